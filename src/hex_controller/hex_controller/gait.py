@@ -1,0 +1,116 @@
+"""The paper's open-loop sinusoid gait: a 24-gene genome -> 18 joint angles at time t.
+
+Each leg runs on its own cycle phase psi = w*t + leg_phase, w = 2*pi*frequency.
+Tripod: lf, lr and rm share leg_phase 0; lm, rf and rr are half a cycle later,
+so three feet are always down.
+
+  coxa   = coxa_amplitude * sin(psi)                (forward while cos(psi) > 0)
+  femur  = range * cos(period * psi + phase) + shift
+  tibia  = range * cos(period * psi + phase) + shift
+
+Only the front, middle and rear legs are evolved; the right side runs the
+left side's genes half a cycle later (PAPER.md). Angles follow the sign
+conventions of hex_sim.robot_model: coxa + forward, femur + up, tibia + out.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+LEG_POSITIONS = ("front", "middle", "rear")
+SEGMENTS = ("femur", "tibia")
+PARAMETERS = ("period", "phase", "range", "shift")
+
+
+@dataclass(frozen=True)
+class GeneSpec:
+    name: str
+    low: float
+    high: float
+    unit: str
+    circular: bool = False
+    discrete: tuple[float, ...] = ()
+
+
+_PARAMETER_SPECS = {
+    "period": (1.0, 2.0, "x coxa cycle", False, (1.0, 2.0)),
+    "phase": (0.0, 2 * math.pi, "rad", True, ()),
+    "range": (0.0, 1.7, "rad", False, ()),
+    "shift": (-1.0, 1.0, "rad", False, ()),
+}
+
+GENES: tuple[GeneSpec, ...] = tuple(
+    GeneSpec(f"{leg}_{seg}_{par}", *_PARAMETER_SPECS[par])
+    for leg in LEG_POSITIONS for seg in SEGMENTS for par in PARAMETERS
+)
+"""The 24 genes, in genome order: front femur period, phase, range, shift; front tibia ...; rear tibia shift."""
+GENE_NAMES = tuple(g.name for g in GENES)
+GENE_LOW = np.array([g.low for g in GENES])
+GENE_HIGH = np.array([g.high for g in GENES])
+
+
+class GenomeError(ValueError):
+    """A genome is malformed or out of bounds; the message names the gene."""
+
+
+def validate_genome(values) -> np.ndarray:
+    """A copy of `values` as a float array, or GenomeError naming the first bad gene."""
+    try:
+        genome = np.array(values, dtype=float).ravel()
+    except (TypeError, ValueError) as err:
+        raise GenomeError(f"a genome is {len(GENES)} numbers: {err}") from err
+    if genome.size != len(GENES):
+        raise GenomeError(f"a genome has {len(GENES)} genes ({', '.join(GENE_NAMES[:2])}, ...), got {genome.size}")
+    for value, spec in zip(genome, GENES):
+        if not math.isfinite(value):
+            raise GenomeError(f"gene {spec.name} is {value}; it must be finite")
+        if spec.discrete and value not in spec.discrete:
+            raise GenomeError(f"gene {spec.name} is {value}; it must be one of {spec.discrete}")
+        if not spec.low <= value <= spec.high:
+            raise GenomeError(f"gene {spec.name} is {value} {spec.unit}; allowed [{spec.low}, {spec.high:.6g}]")
+    return genome
+
+
+@dataclass(frozen=True)
+class GaitConfig:
+    frequency: float = 1.0  # [Hz] coxa cycles per second
+    coxa_amplitude: float = 0.35  # [rad] peak coxa swing either side of the mount direction
+
+    def __post_init__(self):
+        if not (math.isfinite(self.frequency) and self.frequency > 0):
+            raise ValueError(f"gait frequency must be a positive number of Hz, got {self.frequency}")
+        if not 0 <= self.coxa_amplitude <= math.pi / 2:
+            raise ValueError(f"coxa_amplitude must be in [0, pi/2] rad, got {self.coxa_amplitude}")
+
+
+_LEGS = ("lf", "lm", "lr", "rf", "rm", "rr")  # hex_sim.robot_model.LEG_NAMES order
+_LEG_PHASE = np.array([0.0, math.pi, 0.0, math.pi, 0.0, math.pi])  # tripod
+_LEG_POSITION_INDEX = np.array([0, 1, 2, 0, 1, 2])
+
+
+def _per_leg(genome: np.ndarray) -> np.ndarray:
+    """6 legs x 2 segments x 4 parameters, the right side reusing the left side's genes."""
+    return genome.reshape(len(LEG_POSITIONS), len(SEGMENTS), len(PARAMETERS))[_LEG_POSITION_INDEX]
+
+
+def joint_angles(genome: np.ndarray, t: float, config: GaitConfig = GaitConfig()) -> np.ndarray:
+    """18 joint angles [rad] at trial time t [s], in hex_sim JOINT_NAMES order."""
+    psi = 2 * math.pi * config.frequency * t + _LEG_PHASE
+    genes = _per_leg(genome)
+    period, phase, rng, shift = (genes[:, :, i] for i in range(4))
+    femur_tibia = rng * np.cos(period * psi[:, None] + phase) + shift
+    coxa = config.coxa_amplitude * np.sin(psi)
+    return np.column_stack([coxa, femur_tibia]).ravel()
+
+
+def joint_speeds(genome: np.ndarray, t: float, config: GaitConfig = GaitConfig()) -> np.ndarray:
+    """Time derivative of joint_angles [rad/s]."""
+    w = 2 * math.pi * config.frequency
+    psi = w * t + _LEG_PHASE
+    genes = _per_leg(genome)
+    period, phase, rng, _ = (genes[:, :, i] for i in range(4))
+    femur_tibia = -rng * period * w * np.sin(period * psi[:, None] + phase)
+    coxa = config.coxa_amplitude * w * np.cos(psi)
+    return np.column_stack([coxa, femur_tibia]).ravel()

@@ -1,0 +1,59 @@
+"""Genomes as YAML: named genes (the readable form) or a flat list in genome order."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .gait import GENE_NAMES, GaitConfig, GenomeError, validate_genome
+
+GAITS_DIR = Path(__file__).parent / "gaits"
+
+
+def genome_from_mapping(data, source: str = "<data>") -> np.ndarray:
+    """A genome from {gene_name: value} or {'genome': [24 values]}; GenomeError names what is wrong."""
+    if not isinstance(data, dict):
+        raise GenomeError(f"genome {source}: expected a mapping with 'genes' or 'genome'")
+    if "genome" in data:
+        return validate_genome(data["genome"])
+    genes = data.get("genes")
+    if not isinstance(genes, dict):
+        raise GenomeError(f"genome {source}: 'genes' must map each of the {len(GENE_NAMES)} gene names to a value")
+    if unknown := sorted(set(genes) - set(GENE_NAMES)):
+        raise GenomeError(f"genome {source}: unknown gene(s) {unknown}")
+    if missing := [n for n in GENE_NAMES if n not in genes]:
+        raise GenomeError(f"genome {source}: missing gene(s) {missing}")
+    return validate_genome([genes[n] for n in GENE_NAMES])
+
+
+def gait_config_from_mapping(data) -> GaitConfig:
+    gait = (data or {}).get("gait", {}) if isinstance(data, dict) else {}
+    unknown = set(gait) - {"frequency", "coxa_amplitude"}
+    if unknown:
+        raise GenomeError(f"unknown gait field(s) {sorted(unknown)}; allowed: frequency, coxa_amplitude")
+    return GaitConfig(**{k: float(v) for k, v in gait.items()})
+
+
+def load_gait(name_or_path: str | Path) -> tuple[np.ndarray, GaitConfig]:
+    """(genome, gait config) of a shipped gait by name or of a YAML file by path."""
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = GAITS_DIR / f"{name_or_path}.yaml"
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as err:
+        shipped = ", ".join(sorted(p.stem for p in GAITS_DIR.glob("*.yaml")))
+        raise GenomeError(f"cannot read genome file {path}: {err.strerror} (shipped gaits: {shipped})") from err
+    except yaml.YAMLError as err:
+        raise GenomeError(f"genome file {path} is not valid YAML: {err}") from err
+    return genome_from_mapping(data, str(path)), gait_config_from_mapping(data)
+
+
+def dump_gait(genome: np.ndarray, config: GaitConfig, extra: dict | None = None) -> str:
+    genome = validate_genome(genome)
+    data = {**(extra or {}),
+            "gait": {"frequency": config.frequency, "coxa_amplitude": config.coxa_amplitude},
+            "genes": {n: float(v) for n, v in zip(GENE_NAMES, genome)},
+            "genome": [float(v) for v in genome]}
+    return yaml.safe_dump(data, sort_keys=False)

@@ -1,0 +1,52 @@
+"""Joint commands as the sim accepts them, checked before anything reaches the physics (no rclpy)."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .robot_model import JOINT_NAMES
+
+_INDEX = {name: i for i, name in enumerate(JOINT_NAMES)}
+
+
+class CommandRejected(ValueError):
+    """The command is malformed; the previous command stays in force."""
+
+
+@dataclass
+class CommandFilter:
+    """Merges valid (names, positions) commands into 18 held goals; counts what it refuses."""
+
+    goals: np.ndarray
+    rejected: int = 0
+    last_reason: str = ""
+
+    def apply(self, names, positions) -> np.ndarray:
+        """The new goals [rad] after `names`/`positions`, or CommandRejected with the reason."""
+        try:
+            indices = self._check(list(names), list(positions))
+        except CommandRejected as err:
+            self.rejected += 1
+            self.last_reason = str(err)
+            raise
+        goals = self.goals.copy()
+        goals[indices] = positions
+        self.goals = goals
+        return goals
+
+    @staticmethod
+    def _check(names: list[str], positions: list[float]) -> list[int]:
+        if not names:
+            raise CommandRejected("command names no joints")
+        if len(positions) != len(names):
+            raise CommandRejected(f"command has {len(names)} joint names but {len(positions)} positions")
+        if unknown := [n for n in names if n not in _INDEX]:
+            raise CommandRejected(f"unknown joint name(s) {unknown}; joints are j_c1_*, j_thigh_*, j_tibia_* "
+                                  "for lf lm lr rf rm rr")
+        if len(set(names)) != len(names):
+            raise CommandRejected("command names a joint twice")
+        if bad := [n for n, p in zip(names, positions) if not math.isfinite(p)]:
+            raise CommandRejected(f"non-finite position for {bad}")
+        return [_INDEX[n] for n in names]

@@ -1,0 +1,303 @@
+"""Obstacle courses: validated YAML data -> terrain boxes -> one static triangle mesh.
+
+A course is a sequence of segments along +x (the course axis), between two
+walls. The random parts are drawn from the course seed: the same seed gives
+the same terrain, another seed a new instance of the same course. Each
+segment draws from its own child seed, so editing one segment does not
+reshuffle the others.
+
+The whole course becomes one concave triangle mesh on top of a ground plane
+at z = 0: measured as fast as a bare plane in PyBullet, where the same step
+field as separate box bodies or as a heightfield is 1.4-2x slower.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+COURSES_DIR = Path(__file__).parent / "courses"
+
+
+class CourseError(ValueError):
+    """A course file or field is invalid; the message names it and the fix."""
+
+
+@dataclass(frozen=True)
+class Segment:
+    kind: str  # flat | step_field | beam | incline
+    start: float  # [m] along x
+    end: float  # [m]
+    max_height: float = 0.0  # [m] step cells are uniform in [0, max_height]
+    height: float = 0.0  # [m] beam height
+    angle_deg: float = 0.0  # [deg] incline angle
+    top_length: float = 0.0  # [m] flat landing after an incline
+
+
+@dataclass(frozen=True)
+class Course:
+    name: str
+    length: float  # [m] the trial ends when the robot's base passes x = length
+    width: float  # [m] between the walls
+    wall_height: float  # [m] above the highest ground
+    start_x: float  # [m] where the robot's base is placed
+    cell_size: float  # [m] edge of a step-field cell
+    friction: float  # [-] lateral friction of the terrain
+    segments: tuple[Segment, ...]
+    description: str = ""
+    source: str = ""
+
+    def ground_height(self, x: float) -> float:
+        """Height of the incline slab at x, without step cells [m]."""
+        z = 0.0
+        for s in self.segments:
+            if s.kind == "incline" and x >= s.start:
+                z = (min(x, s.end) - s.start) * math.tan(math.radians(s.angle_deg))
+        return z
+
+
+_COMMON = {"name": str, "description": str, "length": float, "width": float, "wall_height": float,
+           "start_x": float, "cell_size": float, "friction": float, "segments": list}
+_REQUIRED = ("name", "length", "width", "start_x", "segments")
+_DEFAULTS = {"description": "", "wall_height": 0.3, "cell_size": 0.2, "friction": 1.0}
+_SEGMENT_FIELDS = {
+    "flat": ({"start", "end"}, set()),
+    "step_field": ({"start", "end", "max_height"}, set()),
+    "beam": ({"at", "depth", "height"}, set()),
+    "incline": ({"start", "end", "angle_deg"}, {"max_height", "top_length"}),
+}
+
+
+def _number(where: str, key: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise CourseError(f"{where}: '{key}' must be a finite number, got {value!r}")
+    return float(value)
+
+
+def _segment(where: str, raw: Any) -> Segment:
+    if not isinstance(raw, dict) or "kind" not in raw:
+        raise CourseError(f"{where}: a segment must be a mapping with a 'kind' "
+                          f"(one of {', '.join(_SEGMENT_FIELDS)})")
+    kind = raw["kind"]
+    if kind not in _SEGMENT_FIELDS:
+        raise CourseError(f"{where}: unknown kind {kind!r}; use one of {', '.join(_SEGMENT_FIELDS)}")
+    required, optional = _SEGMENT_FIELDS[kind]
+    where = f"{where} ({kind})"
+    keys = set(raw) - {"kind"}
+    if unknown := keys - required - optional:
+        raise CourseError(f"{where}: unknown field(s) {sorted(unknown)}; "
+                          f"allowed: {sorted(required | optional)}")
+    if missing := required - keys:
+        raise CourseError(f"{where}: missing field(s) {sorted(missing)}")
+    v = {k: _number(where, k, raw[k]) for k in keys}
+    for k in ("max_height", "height", "depth", "top_length"):
+        if v.get(k, 0.0) < 0:
+            raise CourseError(f"{where}: '{k}' must not be negative, got {v[k]}")
+    if kind == "beam":
+        if v["depth"] <= 0 or v["height"] <= 0:
+            raise CourseError(f"{where}: 'depth' and 'height' must be positive")
+        return Segment("beam", v["at"] - v["depth"] / 2, v["at"] + v["depth"] / 2, height=v["height"])
+    if v["end"] <= v["start"]:
+        raise CourseError(f"{where}: 'end' ({v['end']}) must be greater than 'start' ({v['start']})")
+    if kind == "incline" and not 0 < v["angle_deg"] < 60:
+        raise CourseError(f"{where}: 'angle_deg' must be in (0, 60), got {v['angle_deg']}")
+    return Segment(kind, v["start"], v["end"], max_height=v.get("max_height", 0.0),
+                   angle_deg=v.get("angle_deg", 0.0), top_length=v.get("top_length", 0.5))
+
+
+def _check_layout(where: str, course: Course) -> None:
+    order = sorted(course.segments, key=lambda s: s.start)
+    for a, b in zip(order, order[1:]):
+        if b.start < a.end - 1e-9:
+            raise CourseError(f"{where}: segments overlap: {a.kind} [{a.start}, {a.end}] and "
+                              f"{b.kind} [{b.start}, {b.end}]; move one so they do not")
+    inclines = [s for s in order if s.kind == "incline"]
+    if inclines and (len(inclines) > 1 or order[-1] is not inclines[0]):
+        raise CourseError(f"{where}: an incline must be the last segment, and there can be only one")
+    if not order[0].start <= course.start_x < order[-1].end:
+        raise CourseError(f"{where}: 'start_x' {course.start_x} is outside the segments "
+                          f"[{order[0].start}, {order[-1].end}]")
+    if not course.start_x < course.length <= max(s.end for s in order) + 1e-9:
+        raise CourseError(f"{where}: 'length' {course.length} must lie after 'start_x' and "
+                          f"within the segments (last end {order[-1].end})")
+
+
+def parse_course(data: Any, source: str = "<data>") -> Course:
+    """Validate a course mapping (as read from YAML); errors name the field."""
+    where = f"course {source}"
+    if not isinstance(data, dict):
+        raise CourseError(f"{where}: expected a mapping of fields, got {type(data).__name__}")
+    if unknown := set(data) - set(_COMMON):
+        raise CourseError(f"{where}: unknown field(s) {sorted(unknown)}; allowed: {sorted(_COMMON)}")
+    if missing := [k for k in _REQUIRED if k not in data]:
+        raise CourseError(f"{where}: missing field(s) {missing}")
+    values = {**_DEFAULTS, **data}
+    for key in ("length", "width", "wall_height", "start_x", "cell_size", "friction"):
+        values[key] = _number(where, key, values[key])
+    for key in ("width", "wall_height", "cell_size", "friction"):
+        if values[key] <= 0:
+            raise CourseError(f"{where}: '{key}' must be positive, got {values[key]}")
+    if not isinstance(values["segments"], list) or not values["segments"]:
+        raise CourseError(f"{where}: 'segments' must be a non-empty list")
+    segments = tuple(_segment(f"{where}: segments[{i}]", s) for i, s in enumerate(values["segments"]))
+    course = Course(name=str(values["name"]), description=str(values["description"]),
+                    length=values["length"], width=values["width"], wall_height=values["wall_height"],
+                    start_x=values["start_x"], cell_size=values["cell_size"],
+                    friction=values["friction"], segments=segments, source=source)
+    _check_layout(where, course)
+    return course
+
+
+def available_courses() -> list[str]:
+    return sorted(p.stem for p in COURSES_DIR.glob("*.yaml"))
+
+
+def load_course(name_or_path: str | Path) -> Course:
+    """A shipped course by name (paper, flat, step_field) or a YAML file by path."""
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = COURSES_DIR / f"{name_or_path}.yaml"
+        if not path.exists():
+            raise CourseError(f"unknown course {str(name_or_path)!r}; shipped courses: "
+                              f"{', '.join(available_courses())}, or give a path to a YAML file")
+    try:
+        text = path.read_text()
+    except OSError as err:
+        raise CourseError(f"cannot read course file {path}: {err.strerror}") from err
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        raise CourseError(f"course file {path} is not valid YAML: {err}") from err
+    return parse_course(data, source=str(path))
+
+
+@dataclass(frozen=True)
+class TerrainBox:
+    centre: tuple[float, float, float]  # [m]
+    half_extents: tuple[float, float, float]  # [m]
+    pitch: float = 0.0  # [rad] about y, positive raises the +x end
+    role: str = "cell"  # cell | beam | wall | slab
+
+
+@dataclass
+class Terrain:
+    """Everything solid above the ground plane, drawn for one course seed."""
+
+    course: Course
+    seed: int
+    boxes: list[TerrainBox] = field(default_factory=list)
+    prisms: list[np.ndarray] = field(default_factory=list)  # 6 x 3 vertex arrays [m]
+
+
+def _step_cells(course: Course, seg: Segment, rng: np.random.Generator) -> list[TerrainBox]:
+    cs = course.cell_size
+    nx = max(1, round((seg.end - seg.start) / cs))
+    ny = max(1, round(course.width / cs))
+    dx, dy = (seg.end - seg.start) / nx, course.width / ny
+    heights = rng.uniform(0.0, seg.max_height, size=(nx, ny))
+    return [TerrainBox((seg.start + (i + 0.5) * dx, -course.width / 2 + (j + 0.5) * dy, h / 2),
+                       (dx / 2, dy / 2, h / 2))
+            for i in range(nx) for j in range(ny) if (h := heights[i, j]) > 1e-4]
+
+
+def _incline(course: Course, seg: Segment, rng: np.random.Generator):
+    """A slab under a tilted step field, with a flat landing at the top."""
+    a = math.radians(seg.angle_deg)
+    rise = (seg.end - seg.start) * math.tan(a)
+    w = course.width / 2
+    prism = np.array([[seg.start, -w, 0], [seg.end, -w, 0], [seg.end, -w, rise],
+                      [seg.start, w, 0], [seg.end, w, 0], [seg.end, w, rise]], dtype=float)
+    landing = TerrainBox((seg.end + seg.top_length / 2, 0.0, rise / 2),
+                         (seg.top_length / 2, w, rise / 2), role="slab")
+    cells = []
+    if seg.max_height > 0:
+        slope = (seg.end - seg.start) / math.cos(a)
+        ns, ny = max(1, round(slope / course.cell_size)), max(1, round(course.width / course.cell_size))
+        ds, dy = slope / ns, course.width / ny
+        heights = rng.uniform(0.0, seg.max_height, size=(ns, ny))
+        for i in range(ns):
+            s = (i + 0.5) * ds
+            for j in range(ny):
+                h = heights[i, j]
+                if h <= 1e-4:
+                    continue
+                sx, sz = seg.start + s * math.cos(a), s * math.sin(a)
+                off = h / 2
+                centre = (sx - off * math.sin(a), -w + (j + 0.5) * dy, sz + off * math.cos(a))
+                cells.append(TerrainBox(centre, (ds / 2, dy / 2, h / 2), pitch=a))
+    return prism, [landing] + cells
+
+
+def build_terrain(course: Course, seed: int) -> Terrain:
+    """Draw the course's random parts from `seed` into solid boxes and prisms."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise CourseError(f"course seed must be a non-negative integer, got {seed!r}")
+    terrain = Terrain(course, int(seed))
+    rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(int(seed)).spawn(len(course.segments))]
+    for seg, rng in zip(course.segments, rngs):
+        if seg.kind == "step_field":
+            terrain.boxes += _step_cells(course, seg, rng)
+        elif seg.kind == "beam":
+            terrain.boxes.append(TerrainBox(((seg.start + seg.end) / 2, 0.0, seg.height / 2),
+                                            ((seg.end - seg.start) / 2, course.width / 2, seg.height / 2),
+                                            role="beam"))
+        elif seg.kind == "incline":
+            prism, boxes = _incline(course, seg, rng)
+            terrain.prisms.append(prism)
+            terrain.boxes += boxes
+    terrain.boxes += _walls(course)
+    return terrain
+
+
+def _walls(course: Course) -> list[TerrainBox]:
+    """Walls `wall_height` above the ground on both sides, following an incline up."""
+    x0 = min(s.start for s in course.segments)
+    incline = next((s for s in course.segments if s.kind == "incline"), None)
+    x1 = incline.start if incline else max(s.end for s in course.segments)
+    h, t, y = course.wall_height, 0.025, course.width / 2 + 0.025
+    walls = [TerrainBox(((x0 + x1) / 2, side * y, h / 2), ((x1 - x0) / 2, t, h / 2), role="wall")
+             for side in (1, -1)]
+    if incline:
+        a = math.radians(incline.angle_deg)
+        slope = (incline.end - incline.start) / math.cos(a)
+        rise = (incline.end - incline.start) * math.tan(a)
+        mid = ((incline.start + incline.end) / 2 - h / 2 * math.sin(a), rise / 2 + h / 2 * math.cos(a))
+        land = incline.end + incline.top_length / 2
+        for side in (1, -1):
+            walls.append(TerrainBox((mid[0], side * y, mid[1]), (slope / 2, t, h / 2), pitch=a, role="wall"))
+            walls.append(TerrainBox((land, side * y, (rise + h) / 2), (incline.top_length / 2, t, (rise + h) / 2),
+                                    role="wall"))
+    return walls
+
+
+_BOX_CORNERS = np.array([[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1],
+                         [-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]], dtype=float)
+_BOX_FACES = np.array([[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4],
+                       [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]])
+_PRISM_FACES = np.array([[0, 1, 2], [3, 5, 4], [0, 3, 4], [0, 4, 1], [1, 4, 5], [1, 5, 2],
+                         [0, 2, 5], [0, 5, 3]])
+
+
+def box_vertices(box: TerrainBox) -> np.ndarray:
+    c, s = math.cos(box.pitch), math.sin(box.pitch)
+    rot = np.array([[c, 0, -s], [0, 1, 0], [s, 0, c]])
+    return (_BOX_CORNERS * box.half_extents) @ rot.T + box.centre
+
+
+def solid_mesh(boxes: list[TerrainBox], prisms: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """(vertices N x 3 [m], triangle indices M x 3) of boxes and prisms, outward-facing."""
+    parts = [(box_vertices(b), _BOX_FACES) for b in boxes] + [(p, _PRISM_FACES) for p in prisms]
+    if not parts:
+        return np.zeros((0, 3)), np.zeros((0, 3), dtype=int)
+    offsets = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
+    return (np.concatenate([v for v, _ in parts]),
+            np.concatenate([f + o for (_, f), o in zip(parts, offsets)]))
+
+
+def terrain_mesh(terrain: Terrain) -> tuple[np.ndarray, np.ndarray]:
+    """The whole solid terrain of a course instance as one triangle mesh."""
+    return solid_mesh(terrain.boxes, terrain.prisms)

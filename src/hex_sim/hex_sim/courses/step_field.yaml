@@ -1,0 +1,12 @@
+# The paper's random step field alone, long enough for any 90 s trial.
+name: step_field
+description: Random step field (cells 0-7.6 cm high) from 0 m to 9 m.
+length: 9.0          # [m]
+width: 3.0           # [m]
+wall_height: 0.3     # [m]
+start_x: 0.0         # [m]
+cell_size: 0.2       # [m]
+friction: 1.0
+segments:
+  - {kind: flat, start: -1.0, end: 0.0}
+  - {kind: step_field, start: 0.0, end: 9.0, max_height: 0.076}

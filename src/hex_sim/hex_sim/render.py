@@ -1,0 +1,78 @@
+"""Offscreen pictures of a course with the robot at its start (PyBullet TinyRenderer, no display)."""
+from __future__ import annotations
+
+import struct
+import zlib
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+
+from .course import Course, Terrain, TerrainBox, solid_mesh
+from .world import World
+
+_HEIGHT_COLOURS = np.array([[0.80, 0.72, 0.52], [0.70, 0.55, 0.35], [0.55, 0.40, 0.25], [0.40, 0.28, 0.18]])
+_ROLE_COLOURS = {"beam": (0.85, 0.55, 0.1), "wall": (0.6, 0.65, 0.7), "slab": (0.5, 0.5, 0.55)}
+
+
+def write_png(path: str | Path, rgb: np.ndarray) -> None:
+    """Write an H x W x 3 uint8 image as PNG with the standard library only."""
+    h, w, _ = rgb.shape
+    raw = b"".join(b"\x00" + rgb[row].tobytes() for row in range(h))
+
+    def chunk(tag: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
+
+    header = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)
+    Path(path).write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
+                           + chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b""))
+
+
+def _mesh(client: int, boxes: list[TerrainBox], prisms: list[np.ndarray], rgb) -> None:
+    vertices, faces = solid_mesh(boxes, prisms)
+    if not len(vertices):
+        return
+    shape = pb.createVisualShape(pb.GEOM_MESH, vertices=vertices.tolist(), indices=faces.ravel().tolist(),
+                                 rgbaColor=[*rgb, 1.0], physicsClientId=client)
+    pb.createMultiBody(0, -1, shape, physicsClientId=client)
+
+
+def add_terrain_visuals(client: int, terrain: Terrain) -> None:
+    """Colour step cells by height, beams orange, walls grey; physics is unaffected (visual only)."""
+    cells = [b for b in terrain.boxes if b.role == "cell"]
+    top = max((2 * b.half_extents[2] for b in cells), default=1.0)
+    buckets = [[] for _ in _HEIGHT_COLOURS]
+    for b in cells:
+        buckets[min(int(2 * b.half_extents[2] / top * len(buckets)), len(buckets) - 1)].append(b)
+    for bucket, colour in zip(buckets, _HEIGHT_COLOURS):
+        _mesh(client, bucket, [], colour)
+    for role, colour in _ROLE_COLOURS.items():
+        _mesh(client, [b for b in terrain.boxes if b.role == role], terrain.prisms if role == "slab" else [], colour)
+    floor = pb.createVisualShape(pb.GEOM_BOX, halfExtents=[20, 5, 0.001], rgbaColor=[0.9, 0.9, 0.88, 1],
+                                 physicsClientId=client)
+    pb.createMultiBody(0, -1, floor, basePosition=[0, 0, -0.001], physicsClientId=client)
+
+
+def camera_image(client: int, target, distance: float, yaw: float, pitch: float,
+                 size=(1280, 720)) -> np.ndarray:
+    w, h = size
+    view = pb.computeViewMatrixFromYawPitchRoll(target, distance, yaw, pitch, 0, 2, physicsClientId=client)
+    proj = pb.computeProjectionMatrixFOV(45, w / h, 0.05, 50, physicsClientId=client)
+    _, _, rgba, _, _ = pb.getCameraImage(w, h, view, proj, renderer=pb.ER_TINY_RENDERER, shadow=1,
+                                         lightDirection=[0.4, -0.6, 1.0], physicsClientId=client)
+    return np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3]
+
+
+def render_course(course: Course, seed: int, out: str | Path, size=(1280, 720)) -> None:
+    """The course from behind and above its start, with a close-up of the robot at the start inset."""
+    with World() as world:
+        state = world.reset(course, seed)
+        add_terrain_visuals(world.client, world.terrain)
+        middle = (course.start_x + course.length) / 2
+        distance = max(2.0, 0.9 * (course.length - course.start_x))
+        image = camera_image(world.client, [middle, 0, 0.3], distance, yaw=-50, pitch=-40, size=size)
+        inset_size = (size[0] // 3, size[1] // 3)
+        inset = camera_image(world.client, state.base_position.tolist(), 0.9, yaw=-40, pitch=-25, size=inset_size)
+        border = 4
+        image[border:border + inset_size[1], -inset_size[0] - border:-border] = inset
+        write_png(out, image)

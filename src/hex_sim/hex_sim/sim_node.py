@@ -1,0 +1,271 @@
+"""The sim node: the World behind the standard topics a real PhantomX driver would speak.
+
+Lockstep mode (default): after a reset the node publishes tick k (/clock,
+joint_states, odom) and waits for the joint command stamped with tick k's
+time, then advances exactly one control period. A trial through the graph is
+therefore the same computation as the cores composed in one process.
+Real-time mode: a wall-clock timer advances one control period per period
+with whatever command was last received, as hardware would.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+from trajectory_msgs.msg import JointTrajectory
+
+from .commands import CommandFilter, CommandRejected
+from .course import CourseError, load_course
+from .robot_model import JOINT_NAMES, urdf
+from .world import PhysicsBlowUp, PhysicsConfig, World, WorldState
+
+CLOCK_START = 1.0  # [s] sim time of the first tick: use_sim_time treats 0 as "no clock yet"
+_RETRANSMIT_PERIOD = 0.1  # [s wall] re-publish the awaited tick for late joiners
+
+
+def to_time_msg(seconds: float) -> Time:
+    ns = round(seconds * 1e9)
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def body_frame(quaternion_xyzw: np.ndarray, world_vector: np.ndarray) -> np.ndarray:
+    """Express a course-frame vector in the base_link frame (Odometry twists are in child_frame_id)."""
+    x, y, z, w = quaternion_xyzw
+    rot = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                    [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                    [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return rot.T @ world_vector
+
+
+class SimNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__("hex_sim", **kwargs)
+        p = PhysicsConfig()
+        self.declare_parameter("course", "paper")
+        self.declare_parameter("seed", 0)
+        self.declare_parameter("mode", "lockstep")
+        self.declare_parameter("physics_rate", p.physics_rate)
+        self.declare_parameter("control_rate", p.control_rate)
+        self.declare_parameter("solver_iterations", p.solver_iterations)
+        self.declare_parameter("command_timeout", 2.0)
+        self.mode = self.get_parameter("mode").value
+        if self.mode not in ("lockstep", "realtime"):
+            raise ValueError(f"parameter 'mode' must be 'lockstep' or 'realtime', got {self.mode!r}")
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                             reliability=ReliabilityPolicy.RELIABLE)
+        self.clock_pub = self.create_publisher(Clock, "/clock", 10)
+        self.joint_pub = self.create_publisher(JointState, "joint_states", 10)
+        self.odom_pub = self.create_publisher(Odometry, "odom", 10)
+        self.status_pub = self.create_publisher(DiagnosticStatus, "sim/status", latched)
+        self.create_publisher(String, "robot_description", latched).publish(String(data=urdf()))
+        self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)
+        self.create_service(Trigger, "sim/reset", self._on_reset)
+        self.world: World | None = None
+        self.clock_offset = CLOCK_START
+        self._reset_world()
+        if self.mode == "realtime":
+            self.create_timer(1.0 / self.world.physics.control_rate, self._advance)
+        self.create_timer(_RETRANSMIT_PERIOD, self._watchdog)
+
+    @property
+    def sim_time(self) -> float:
+        return self.clock_offset + self.world.time
+
+    def _physics(self) -> PhysicsConfig:
+        get = lambda name: self.get_parameter(name).value  # noqa: E731
+        return PhysicsConfig(physics_rate=float(get("physics_rate")), control_rate=float(get("control_rate")),
+                             solver_iterations=int(get("solver_iterations")))
+
+    def _reset_world(self) -> None:
+        physics = self._physics()
+        course = load_course(self.get_parameter("course").value)
+        seed = int(self.get_parameter("seed").value)
+        if self.world is not None:
+            self.clock_offset = self.sim_time + 1.0 / self.world.physics.control_rate
+            if self.world.physics != physics:
+                self.world.close()
+                self.world = None
+        if self.world is None:
+            self.world = World(physics=physics)
+        self.state = self.world.reset(course, seed)
+        self.commands = CommandFilter(goals=self.world.stance.copy())
+        self.error, self.blown_up, self.late_commands = "", False, 0
+        self._waiting_since = time.monotonic()
+        self._publish_tick()
+        self._publish_status()
+
+    def _on_reset(self, request, response):
+        try:
+            self._reset_world()
+        except (CourseError, ValueError) as err:
+            response.success, response.message = False, str(err)
+            return response
+        response.success = True
+        response.message = json.dumps({"trial_start": self.clock_offset, "course": self.world.course.name,
+                                       "seed": self.world.terrain.seed})
+        return response
+
+    def _on_command(self, msg: JointTrajectory) -> None:
+        if not msg.points:
+            self._reject("command has no trajectory point")
+            return
+        try:
+            goals = self.commands.apply(msg.joint_names, msg.points[0].positions)
+        except CommandRejected as err:
+            self.get_logger().warning(f"rejected joint command: {err} (held the previous command)")
+            self._publish_status()
+            return
+        if self.mode != "lockstep":
+            return
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        if abs(stamp - self.sim_time) > 0.25 / self.world.physics.control_rate:
+            self.late_commands += 1
+            return
+        self._advance(goals)
+
+    def _reject(self, reason: str) -> None:
+        self.commands.rejected += 1
+        self.commands.last_reason = reason
+        self.get_logger().warning(f"rejected joint command: {reason} (held the previous command)")
+        self._publish_status()
+
+    def _advance(self, goals: np.ndarray | None = None) -> None:
+        if self.blown_up:
+            return
+        try:
+            self.state = self.world.step(self.commands.goals if goals is None else goals)
+        except PhysicsBlowUp as err:
+            self.error, self.blown_up = f"physics blew up: {err}; reset to continue", True
+            self.get_logger().error(self.error)
+            self._publish_status()
+            return
+        self.error = ""
+        self._waiting_since = time.monotonic()
+        self._publish_tick()
+
+    def _watchdog(self) -> None:
+        if self.mode != "lockstep" or self.blown_up:
+            return
+        waited = time.monotonic() - self._waiting_since
+        timeout = float(self.get_parameter("command_timeout").value)
+        if waited > timeout and not self.error:
+            self.error = (f"lockstep stalled: no joint command for t={self.sim_time:.3f} s "
+                          f"after {waited:.1f} s; is the controller running?")
+            self.get_logger().error(self.error)
+            self._publish_status()
+        self._publish_tick()
+
+    def _publish_tick(self) -> None:
+        stamp = to_time_msg(self.sim_time)
+        self.clock_pub.publish(Clock(clock=stamp))
+        s = self.state
+        joints = JointState(name=list(JOINT_NAMES), position=s.joint_positions.tolist(),
+                            velocity=s.joint_velocities.tolist(), effort=s.joint_efforts.tolist())
+        joints.header.stamp = stamp
+        self.joint_pub.publish(joints)
+        self.odom_pub.publish(odometry(s, stamp))
+
+    def _publish_status(self) -> None:
+        level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK
+        values = {"mode": self.mode, "sim_time": f"{self.sim_time:.6f}", "trial_start": f"{self.clock_offset:.6f}",
+                  "course": self.world.course.name, "seed": str(self.world.terrain.seed),
+                  "rejected_commands": str(self.commands.rejected), "late_commands": str(self.late_commands),
+                  "clamped_goals": str(self.world.servos.clamped_goals),
+                  "last_rejection": self.commands.last_reason}
+        self.status_pub.publish(DiagnosticStatus(
+            level=level, name="hex_sim", message=self.error or "running", hardware_id="pybullet",
+            values=[KeyValue(key=k, value=v) for k, v in values.items()]))
+
+    def destroy_node(self):
+        if self.world is not None:
+            self.world.close()
+        super().destroy_node()
+
+
+def odometry(s: WorldState, stamp: Time) -> Odometry:
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, "odom", "base_link"
+    pose = msg.pose.pose
+    pose.position.x, pose.position.y, pose.position.z = s.base_position.tolist()
+    o = pose.orientation
+    o.x, o.y, o.z, o.w = s.base_orientation.tolist()
+    lin = body_frame(s.base_orientation, s.base_linear_velocity)
+    ang = body_frame(s.base_orientation, s.base_angular_velocity)
+    t = msg.twist.twist
+    t.linear.x, t.linear.y, t.linear.z = lin.tolist()
+    t.angular.x, t.angular.y, t.angular.z = ang.tolist()
+    return msg
+
+
+def _parse(argv: list[str]) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(
+        prog="hex-sim", description="PyBullet PhantomX sim node, or one-shot model/course tools. "
+        "Node parameters (course, seed, mode, physics_rate, control_rate, ...) go after --ros-args -p.")
+    parser.add_argument("--export-urdf", metavar="FILE", help="write the robot's URDF to FILE and exit")
+    parser.add_argument("--render-course", metavar="COURSE", help="render COURSE (name or YAML) to --out and exit")
+    parser.add_argument("--out", metavar="FILE.png", help="image file for --render-course")
+    parser.add_argument("--seed", type=int, default=0, help="course seed for --render-course (default 0)")
+    return parser.parse_args(argv)
+
+
+def main(args: list[str] | None = None) -> int:
+    argv = sys.argv if args is None else args
+    from rclpy.utilities import remove_ros_args
+
+    opts = _parse(remove_ros_args(argv)[1:])
+    if opts.export_urdf:
+        with open(opts.export_urdf, "w") as f:
+            f.write(urdf())
+        print(f"wrote {opts.export_urdf}")
+        return 0
+    if opts.render_course:
+        return _render(opts)
+    rclpy.init(args=argv)
+    node = None
+    try:
+        node = SimNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    except (CourseError, ValueError) as err:
+        print(f"hex-sim: {err}", file=sys.stderr)
+        return 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0
+
+
+def _render(opts: argparse.Namespace) -> int:
+    from .render import render_course
+
+    if not opts.out:
+        print("hex-sim: --render-course needs --out FILE.png", file=sys.stderr)
+        return 2
+    try:
+        course = load_course(opts.render_course)
+    except CourseError as err:
+        print(f"hex-sim: {err}", file=sys.stderr)
+        return 2
+    render_course(course, opts.seed, opts.out)
+    print(f"wrote {opts.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

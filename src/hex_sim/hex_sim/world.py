@@ -1,0 +1,236 @@
+"""The simulated world: the PhantomX on a course, in PyBullet, with no ROS in sight.
+
+`World.reset(course, seed)` rebuilds the physics from scratch (the only way
+PyBullet is bit-for-bit repeatable with contacts), stands the robot in its
+neutral stance over the start and lets it settle; `World.step(targets)`
+advances one control period with the 18 joint goals held, through the
+AX-12A servo model.
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from .course import Course, Terrain, build_terrain, terrain_mesh
+from .robot_model import JOINT_NAMES, LEG_NAMES, PhantomXModel, foot_position, urdf
+from .servo import ServoBank
+
+
+class PhysicsBlowUp(RuntimeError):
+    """The simulation diverged (NaN or absurd speeds); the trial cannot go on."""
+
+
+@dataclass(frozen=True)
+class PhysicsConfig:
+    physics_rate: float = 240.0  # [Hz] PyBullet fixed time step = 1 / physics_rate
+    control_rate: float = 40.0  # [Hz] goals held for 1 / control_rate; fits one AX-12 bus cycle
+    solver_iterations: int = 10  # [-] see BENCHMARKS.md for its effect on a gait
+    gravity: float = 9.81  # [m/s^2]
+    servo_position_gain: float = 0.2  # [-] fraction of the position error removed per step
+    servo_velocity_gain: float = 1.0  # [-]
+    settle_time: float = 1.0  # [s] standing still after a reset, before t = 0
+    stance_femur: float = 0.5  # [rad] neutral stance femur lift
+    stance_clearance: float = 0.05  # [m] neutral stance thorax-to-ground clearance
+    max_base_speed: float = 20.0  # [m/s] above this the physics has blown up
+
+    def __post_init__(self):
+        for name in ("physics_rate", "control_rate", "gravity", "settle_time"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0) or (value == 0 and name.endswith("rate")):
+                raise ValueError(f"physics '{name}' must be a positive number, got {value}")
+        ratio = self.physics_rate / self.control_rate
+        if abs(ratio - round(ratio)) > 1e-9 or ratio < 1:
+            raise ValueError(f"physics_rate ({self.physics_rate} Hz) must be a whole multiple of "
+                             f"control_rate ({self.control_rate} Hz)")
+        if not 1 <= self.solver_iterations <= 1000:
+            raise ValueError(f"solver_iterations must be in 1..1000, got {self.solver_iterations}")
+
+    @property
+    def substeps(self) -> int:
+        return round(self.physics_rate / self.control_rate)
+
+
+@dataclass(frozen=True)
+class WorldState:
+    time: float  # [s] since the end of settling
+    joint_positions: np.ndarray  # [rad] in JOINT_NAMES order
+    joint_velocities: np.ndarray  # [rad/s]
+    joint_efforts: np.ndarray  # [N*m] motor torque applied in the last physics step
+    base_position: np.ndarray  # [m] in the course (odom) frame
+    base_orientation: np.ndarray  # quaternion x, y, z, w
+    base_linear_velocity: np.ndarray  # [m/s] in the course frame
+    base_angular_velocity: np.ndarray  # [rad/s] in the course frame
+    foot_contacts: np.ndarray  # bool, one per leg in LEG_NAMES order
+
+
+def neutral_stance(model: PhantomXModel, femur: float, clearance: float) -> np.ndarray:
+    """Joint angles that stand the thorax `clearance` above flat ground with all feet down."""
+    joint_height = clearance + model.thorax_size[2] / 2
+    r = model.foot_radius
+    drop = joint_height - r + model.femur_length * math.sin(femur)
+    cos_abs = drop / (model.tibia_length - r)
+    if not -1 <= cos_abs <= 1:
+        raise ValueError(f"no stance reaches clearance {clearance} m with femur {femur} rad")
+    tibia = math.acos(cos_abs) - femur
+    return np.tile([0.0, femur, tibia], len(LEG_NAMES))
+
+
+class World:
+    """One PyBullet physics client holding one robot on one course."""
+
+    def __init__(self, *, model: PhantomXModel | None = None, physics: PhysicsConfig | None = None):
+        self.model = model or PhantomXModel()
+        self.physics = physics or PhysicsConfig()
+        self.stance = neutral_stance(self.model, self.physics.stance_femur, self.physics.stance_clearance)
+        self._client = pb.connect(pb.DIRECT)
+        self._urdf_dir = tempfile.TemporaryDirectory(prefix="hex_sim_")
+        self._urdf_path = os.path.join(self._urdf_dir.name, "phantomx.urdf")
+        with open(self._urdf_path, "w") as f:
+            f.write(urdf(self.model))
+        self._meshes: dict[tuple[str, int], tuple[list, list]] = {}
+        limits = self.model.joint_limits()
+        self.lower = np.array([limits[n][0] for n in JOINT_NAMES])
+        self.upper = np.array([limits[n][1] for n in JOINT_NAMES])
+        self.servos = ServoBank(self.model.servo, self.lower, self.upper, 1.0 / self.physics.physics_rate)
+        self.course: Course | None = None
+        self.terrain: Terrain | None = None
+        self.time = 0.0
+        self._steps = 0
+
+    def close(self) -> None:
+        if self._client is not None:
+            pb.disconnect(self._client)
+            self._client = None
+            self._urdf_dir.cleanup()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    @property
+    def client(self) -> int:
+        return self._client
+
+    @property
+    def robot(self) -> int:
+        return self._robot
+
+    def reset(self, course: Course, seed: int) -> WorldState:
+        c = self._client
+        pb.resetSimulation(physicsClientId=c)
+        p = self.physics
+        pb.setGravity(0, 0, -p.gravity, physicsClientId=c)
+        pb.setPhysicsEngineParameter(fixedTimeStep=1.0 / p.physics_rate, numSolverIterations=p.solver_iterations,
+                                     deterministicOverlappingPairs=1, physicsClientId=c)
+        self.course, self.terrain = course, build_terrain(course, seed)
+        self._load_course(course, seed)
+        self._load_robot(course)
+        self.time, self._steps = 0.0, 0
+        self._hold(self.stance, p.settle_time)
+        self.time, self._steps = 0.0, 0
+        return self.state()
+
+    def step(self, targets: np.ndarray) -> WorldState:
+        """Hold `targets` [rad, JOINT_NAMES order] for one control period."""
+        targets = np.asarray(targets, dtype=float)
+        if targets.shape != (len(JOINT_NAMES),) or not np.all(np.isfinite(targets)):
+            raise ValueError(f"targets must be {len(JOINT_NAMES)} finite joint angles [rad]")
+        self._hold(targets, 1.0 / self.physics.control_rate)
+        state = self.state()
+        self._check_sane(state)
+        return state
+
+    def _hold(self, targets: np.ndarray, duration: float) -> None:
+        c, robot, idx = self._client, self._robot, self._joints
+        self.servos.set_goal(targets)
+        p = self.physics
+        n = round(duration * p.physics_rate)
+        kp, kd = [p.servo_position_gain] * len(idx), [p.servo_velocity_gain] * len(idx)
+        for _ in range(n):
+            velocity = np.fromiter((s[1] for s in pb.getJointStates(robot, idx, physicsClientId=c)),
+                                   float, len(idx))
+            setpoint, rate, torque = self.servos.step(velocity)
+            pb.setJointMotorControlArray(robot, idx, pb.POSITION_CONTROL, targetPositions=setpoint,
+                                         targetVelocities=rate, forces=torque, positionGains=kp,
+                                         velocityGains=kd, physicsClientId=c)
+            pb.stepSimulation(physicsClientId=c)
+        self._steps += n
+        self.time = self._steps / p.physics_rate
+
+    def state(self) -> WorldState:
+        c, robot = self._client, self._robot
+        js = pb.getJointStates(robot, self._joints, physicsClientId=c)
+        pos, orn = pb.getBasePositionAndOrientation(robot, physicsClientId=c)
+        lin, ang = pb.getBaseVelocity(robot, physicsClientId=c)
+        contacts = np.array([bool(pb.getContactPoints(bodyA=robot, linkIndexA=f, physicsClientId=c))
+                             for f in self._feet])
+        return WorldState(
+            time=self.time,
+            joint_positions=np.array([s[0] for s in js]),
+            joint_velocities=np.array([s[1] for s in js]),
+            joint_efforts=np.array([s[3] for s in js]),
+            base_position=np.array(pos), base_orientation=np.array(orn),
+            base_linear_velocity=np.array(lin), base_angular_velocity=np.array(ang),
+            foot_contacts=contacts,
+        )
+
+    def _check_sane(self, state: WorldState) -> None:
+        values = np.concatenate([state.base_position, state.base_linear_velocity, state.joint_positions])
+        speed = float(np.linalg.norm(state.base_linear_velocity))
+        if not np.all(np.isfinite(values)) or speed > self.physics.max_base_speed:
+            raise PhysicsBlowUp(
+                f"physics diverged at t={state.time:.3f} s (base speed {speed:.3g} m/s, "
+                f"position {state.base_position}); raise physics_rate or solver_iterations")
+
+    def _load_course(self, course: Course, seed: int) -> None:
+        c = self._client
+        plane = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
+        ground = pb.createMultiBody(0, plane, physicsClientId=c)
+        key = (course.source or course.name, int(seed))
+        if key not in self._meshes:
+            vertices, faces = terrain_mesh(self.terrain)
+            self._meshes = {key: (vertices.tolist(), faces.ravel().tolist())}
+        vertices, indices = self._meshes[key]
+        shape = pb.createCollisionShape(pb.GEOM_MESH, vertices=vertices, indices=indices,
+                                        flags=pb.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)
+        self.terrain_body = pb.createMultiBody(0, shape, physicsClientId=c)
+        for body in (ground, self.terrain_body):
+            pb.changeDynamics(body, -1, lateralFriction=course.friction, physicsClientId=c)
+
+    def _load_robot(self, course: Course) -> None:
+        c = self._client
+        z = self._spawn_height(course) + 0.01
+        self._robot = pb.loadURDF(self._urdf_path, [course.start_x, 0.0, z],
+                                  flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
+        by_name = {pb.getJointInfo(self._robot, i, physicsClientId=c)[1].decode(): i
+                   for i in range(pb.getNumJoints(self._robot, physicsClientId=c))}
+        self._joints = [by_name[n] for n in JOINT_NAMES]
+        self._feet = [by_name[f"j_foot_{leg}"] for leg in LEG_NAMES]
+        for i, angle in zip(self._joints, self.stance):
+            pb.resetJointState(self._robot, i, angle, 0.0, physicsClientId=c)
+        self.servos.reset(self.stance)
+
+    def _spawn_height(self, course: Course) -> float:
+        """Base height that puts the lowest foot on the highest terrain under the feet."""
+        feet = _stance_feet(self.model, self.stance)
+        starts = [(course.start_x + x, y, 5.0) for x, y, _ in feet]
+        ends = [(course.start_x + x, y, -1.0) for x, y, _ in feet]
+        hits = pb.rayTestBatch(starts, ends, physicsClientId=self._client)
+        ground = max(0.0, *(h[3][2] for h in hits if h[0] >= 0))
+        return ground - min(z for _, _, z in feet)
+
+
+def _stance_feet(model: PhantomXModel, stance: np.ndarray) -> list[tuple[float, float, float]]:
+    """The lowest point of each foot in base_link [m]."""
+    feet = []
+    for leg, angles in zip(LEG_NAMES, stance.reshape(len(LEG_NAMES), 3)):
+        x, y, z = foot_position(model, leg, *angles)
+        feet.append((x, y, z - model.foot_radius))
+    return feet

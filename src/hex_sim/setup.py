@@ -1,0 +1,27 @@
+"""PyBullet PhantomX hexapod, obstacle courses and the sim node
+
+ROS 2 executables (`ros2 run hex_sim ...`) are installed under lib/hex_sim by colcon;
+the same entry points are plain `hex-*` commands in a venv without ROS.
+"""
+from setuptools import find_packages, setup
+
+package_name = "hex_sim"
+entry_points = {"sim": "hex_sim.sim_node:main", "hex-sim": "hex_sim.sim_node:main"}
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+    ],
+    package_data={package_name: ["courses/*.yaml"]},
+    install_requires=["setuptools"],
+    zip_safe=True,
+    maintainer="hex-evolver developers",
+    maintainer_email="dev@hex-evolver.local",
+    description="PyBullet PhantomX hexapod, obstacle courses and the sim node",
+    license="Apache-2.0",
+    entry_points={"console_scripts": [f"{name} = {target}" for name, target in entry_points.items()]},
+)

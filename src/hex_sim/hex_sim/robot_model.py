@@ -157,14 +157,14 @@ def sphere_inertia(mass: float, radius: float) -> tuple[float, float, float]:
 
 
 def _xyz(v) -> str:
-    return " ".join(f"{c:.6g}" for c in v)
+    return " ".join(f"{c:.9g}" for c in v)
 
 
 def _inertial(mass: float, inertia, xyz=(0.0, 0.0, 0.0)) -> str:
     ixx, iyy, izz = inertia
     return (
-        f'<inertial><origin xyz="{_xyz(xyz)}" rpy="0 0 0"/><mass value="{mass:.6g}"/>'
-        f'<inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" izz="{izz:.6g}"/>'
+        f'<inertial><origin xyz="{_xyz(xyz)}" rpy="0 0 0"/><mass value="{mass:.9g}"/>'
+        f'<inertia ixx="{ixx:.9g}" ixy="0" ixz="0" iyy="{iyy:.9g}" iyz="0" izz="{izz:.9g}"/>'
         "</inertial>"
     )
 
@@ -189,8 +189,8 @@ def _joint(name, kind, parent, child, xyz, rpy=(0, 0, 0), axis=None, limits=None
         text.append(f'<axis xyz="{_xyz(axis)}"/>')
     if limits is not None:
         text.append(
-            f'<limit lower="{limits[0]:.6g}" upper="{limits[1]:.6g}" '
-            f'effort="{servo.stall_torque:.6g}" velocity="{servo.no_load_speed:.6g}"/>'
+            f'<limit lower="{limits[0]:.9g}" upper="{limits[1]:.9g}" '
+            f'effort="{servo.stall_torque:.9g}" velocity="{servo.no_load_speed:.9g}"/>'
         )
     text.append("</joint>")
     return "".join(text)
@@ -235,9 +235,9 @@ def _leg(model: PhantomXModel, mount: LegMount) -> list[str]:
                                         (0, 0, -(lt - r) / 2)) + _box(tibia_size, (0, 0, -(lt - r) / 2), "tibia")),
         _joint(f"j_foot_{leg}", "fixed", f"tibia_{leg}", f"foot_{leg}", (0, 0, -(lt - r))),
         _link(f"foot_{leg}", _inertial(model.foot_mass, sphere_inertia(model.foot_mass, r))
-              + f'<visual><geometry><sphere radius="{r:.6g}"/></geometry><material name="foot"/></visual>'
-              + f'<collision><geometry><sphere radius="{r:.6g}"/></geometry></collision>'
-              + f'<contact><lateral_friction value="{model.foot_friction:.6g}"/></contact>'),
+              + f'<visual><geometry><sphere radius="{r:.9g}"/></geometry><material name="foot"/></visual>'
+              + f'<collision><geometry><sphere radius="{r:.9g}"/></geometry></collision>'
+              + f'<contact><lateral_friction value="{model.foot_friction:.9g}"/></contact>'),
     ]
 
 

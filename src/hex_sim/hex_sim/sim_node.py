@@ -133,6 +133,7 @@ class SimNode(Node):
         stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         if abs(stamp - self.sim_time) > 0.25 / self.world.physics.control_rate:
             self.late_commands += 1
+            self._publish_status()
             return
         self._advance(goals)
 

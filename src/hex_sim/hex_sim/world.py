@@ -33,7 +33,7 @@ class PhysicsConfig:
     gravity: float = 9.81  # [m/s^2]
     servo_position_gain: float = 0.2  # [-] fraction of the position error removed per step
     servo_velocity_gain: float = 1.0  # [-]
-    settle_time: float = 1.0  # [s] standing still after a reset, before t = 0
+    settle_time: float = 2.0  # [s] standing still after a reset, before t = 0
     stance_femur: float = 0.5  # [rad] neutral stance femur lift
     stance_clearance: float = 0.05  # [m] neutral stance thorax-to-ground clearance
     max_base_speed: float = 20.0  # [m/s] above this the physics has blown up
@@ -213,6 +213,8 @@ class World:
                    for i in range(pb.getNumJoints(self._robot, physicsClientId=c))}
         self._joints = [by_name[n] for n in JOINT_NAMES]
         self._feet = [by_name[f"j_foot_{leg}"] for leg in LEG_NAMES]
+        for foot in self._feet:  # static friction holds: without anchors a standing robot creeps
+            pb.changeDynamics(self._robot, foot, frictionAnchor=1, physicsClientId=c)
         for i, angle in zip(self._joints, self.stance):
             pb.resetJointState(self._robot, i, angle, 0.0, physicsClientId=c)
         self.servos.reset(self.stance)

@@ -1,0 +1,114 @@
+"""Shared fixtures: isolated ROS 2 domains and node processes that are always stopped."""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+
+
+@pytest.fixture
+def ros_domain():
+    """A ROS_DOMAIN_ID no other test or process on this machine holds."""
+    from domain_coordinator import domain_id
+
+    with domain_id() as d:
+        yield d
+
+
+@pytest.fixture
+def rclpy_context(ros_domain):
+    """An rclpy context on the test's own domain, shut down afterwards."""
+    import rclpy
+
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=ros_domain)
+    yield context
+    context.try_shutdown()
+
+
+class NodeProcess:
+    """A node started as its own process on a given domain; killed with its group on stop()."""
+
+    def __init__(self, argv: list[str], domain: int, log_path):
+        env = {**os.environ, "ROS_DOMAIN_ID": str(domain), "PYTHONUNBUFFERED": "1"}
+        self.log_path = log_path
+        self._log = open(log_path, "w")
+        self.proc = subprocess.Popen(argv, env=env, stdout=self._log, stderr=subprocess.STDOUT,
+                                     start_new_session=True)
+
+    def log(self) -> str:
+        self._log.flush()
+        return open(self.log_path).read()
+
+    def stop(self, timeout: float = 5.0) -> int:
+        if self.proc.poll() is None:
+            os.killpg(self.proc.pid, signal.SIGINT)
+            try:
+                self.proc.wait(timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+                self.proc.wait()
+        self._log.close()
+        return self.proc.returncode
+
+
+@pytest.fixture
+def start_node(ros_domain, tmp_path):
+    """start_node(module, *args) runs `python -m module args` on the test's domain."""
+    started: list[NodeProcess] = []
+
+    def start(module: str, *args: str) -> NodeProcess:
+        p = NodeProcess([sys.executable, "-m", module, *args], ros_domain,
+                        tmp_path / f"{module.rsplit('.', 1)[-1]}-{len(started)}.log")
+        started.append(p)
+        return p
+
+    yield start
+    for p in started:
+        p.stop()
+
+
+class Probe:
+    """A test-side rclpy node with its own executor on the test's domain."""
+
+    def __init__(self, context, name: str = "probe"):
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.node import Node
+
+        self.node = Node(name, context=context)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+
+    def spin_until(self, predicate, timeout: float) -> bool:
+        """Spin until predicate() is true or `timeout` wall seconds pass; returns predicate()."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if predicate():
+                return True
+            self.executor.spin_once(timeout_sec=0.02)
+        return bool(predicate())
+
+    def call(self, client, request, timeout: float = 10.0):
+        if not client.wait_for_service(timeout_sec=timeout):
+            raise TimeoutError(f"service {client.srv_name} did not appear in {timeout} s")
+        future = client.call_async(request)
+        if not self.spin_until(future.done, timeout):
+            raise TimeoutError(f"service {client.srv_name} did not answer in {timeout} s")
+        return future.result()
+
+    def close(self):
+        self.executor.remove_node(self.node)
+        self.node.destroy_node()
+
+
+@pytest.fixture
+def probe(rclpy_context):
+    p = Probe(rclpy_context)
+    yield p
+    p.close()

@@ -1,0 +1,96 @@
+import math
+
+import numpy as np
+import pybullet as pb
+import pytest
+
+from hex_sim.course import CourseError, available_courses, build_terrain, load_course, parse_course, terrain_mesh
+from hex_sim.world import World
+
+MINIMAL = {"name": "t", "length": 2.0, "width": 1.0, "start_x": 0.0,
+           "segments": [{"kind": "step_field", "start": -0.5, "end": 3.0, "max_height": 0.05}]}
+
+
+def test_shipped_courses():
+    assert {"paper", "flat", "step_field"} <= set(available_courses())
+    assert load_course("flat").length >= 9.0
+
+
+def test_paper_course_has_the_papers_obstacles():
+    course = load_course("paper")
+    assert course.length == pytest.approx(8.2) and course.width == pytest.approx(3.0)
+    beams = [s for s in course.segments if s.kind == "beam"]
+    centres = sorted((b.start + b.end) / 2 for b in beams)
+    assert centres[1:] == pytest.approx([4.75, 5.2])
+    assert all(b.height == pytest.approx(0.114) and b.end - b.start == pytest.approx(0.114) for b in beams)
+    fields = [s for s in course.segments if s.kind == "step_field"]
+    assert fields[0].start == 0.0 and fields[0].end == 3.0 and fields[0].max_height == pytest.approx(0.076)
+    incline = course.segments[-1]
+    assert incline.kind == "incline" and incline.angle_deg == 45 and incline.end == pytest.approx(8.2)
+
+
+def test_same_seed_same_terrain_other_seed_other_terrain():
+    course = load_course("paper")
+    a, b, c = (terrain_mesh(build_terrain(course, s))[0] for s in (3, 3, 4))
+    assert np.array_equal(a, b)
+    assert a.shape != c.shape or not np.array_equal(a, c)
+
+
+def test_step_cells_are_uniform_up_to_7_6_cm_on_a_grid_of_cell_size():
+    terrain = build_terrain(load_course("step_field"), 0)
+    cells = [b for b in terrain.boxes if b.role == "cell"]
+    heights = np.array([2 * b.half_extents[2] for b in cells])
+    assert heights.max() <= 0.076 and heights.mean() == pytest.approx(0.038, abs=0.003)
+    assert {round(2 * b.half_extents[0], 6) for b in cells} == {0.2}
+
+
+def test_the_physics_sees_the_drawn_terrain():
+    """A ray onto a cell's centre hits its top; onto the incline, the slope's height plus its cell."""
+    course = load_course("paper")
+    with World() as world:
+        world.reset(course, 5)
+        cells = [b for b in world.terrain.boxes if b.role == "cell" and b.pitch == 0 and b.centre[0] > 1][:20]
+        hits = pb.rayTestBatch([(b.centre[0], b.centre[1], 3) for b in cells],
+                               [(b.centre[0], b.centre[1], -1) for b in cells], physicsClientId=world.client)
+        for b, h in zip(cells, hits):
+            assert h[3][2] == pytest.approx(2 * b.half_extents[2], abs=1e-4)
+        x = 7.0
+        hit = pb.rayTest((x, 0.1, 5), (x, 0.1, -1), physicsClientId=world.client)[0]
+        slope = (x - 6.0) * math.tan(math.radians(45))
+        assert slope <= hit[3][2] <= slope + 0.076 / math.cos(math.radians(45)) + 1e-3
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"lenght": 3}, "unknown field(s) ['lenght']"),
+    ({"width": -1.0}, "'width' must be positive"),
+    ({"length": "far"}, "'length' must be a finite number"),
+    ({"segments": [{"kind": "lava", "start": 0, "end": 1}]}, "unknown kind 'lava'"),
+    ({"segments": [{"kind": "step_field", "start": 0, "end": 3}]}, "missing field(s) ['max_height']"),
+    ({"segments": [{"kind": "step_field", "start": 0, "end": 3, "max_height": -0.1}]}, "'max_height' must not be negative"),
+    ({"segments": [{"kind": "flat", "start": 2, "end": 1}]}, "'end' (1.0) must be greater than 'start' (2.0)"),
+    ({"segments": [{"kind": "flat", "start": -1, "end": 3}, {"kind": "beam", "at": 1, "depth": 0.1, "height": 0.1},
+                   {"kind": "flat", "start": 0.9, "end": 3.5}]}, "segments overlap"),
+    ({"start_x": 5.0}, "'start_x' 5.0 is outside the segments"),
+    ({"length": 4.0}, "'length' 4.0 must lie after 'start_x'"),
+])
+def test_invalid_courses_are_refused_with_the_field_named(change, message):
+    with pytest.raises(CourseError) as err:
+        parse_course({**MINIMAL, **change}, source="test.yaml")
+    assert message in str(err.value) and "test.yaml" in str(err.value)
+
+
+def test_missing_and_unknown_course_files(tmp_path):
+    with pytest.raises(CourseError, match="unknown course 'moon'; shipped courses: .*paper"):
+        load_course("moon")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: [unclosed\n")
+    with pytest.raises(CourseError, match="not valid YAML"):
+        load_course(bad)
+    missing = {k: v for k, v in MINIMAL.items() if k != "segments"}
+    with pytest.raises(CourseError, match=r"missing field\(s\) \['segments'\]"):
+        parse_course(missing)
+
+
+def test_course_seed_must_be_a_non_negative_integer():
+    with pytest.raises(CourseError, match="non-negative integer"):
+        build_terrain(load_course("paper"), -1)

@@ -1,0 +1,161 @@
+"""The sim node as a real ROS 2 process, driven over DDS from a test node."""
+import math
+import time
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticStatus
+from nav_msgs.msg import Odometry
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+from std_srvs.srv import Trigger
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from hex_sim.course import load_course
+from hex_sim.robot_model import JOINT_NAMES
+from hex_sim.world import World
+
+LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def seconds(stamp) -> float:
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+class SimClient:
+    """What a controller sees of the sim: its topics, its command topic and its reset service."""
+
+    def __init__(self, probe):
+        self.probe, node = probe, probe.node
+        self.clock, self.joints, self.odom, self.status, self.description = [], [], [], [], []
+        node.create_subscription(Clock, "/clock", lambda m: self.clock.append(seconds(m.clock)), 100)
+        node.create_subscription(JointState, "joint_states", self.joints.append, 100)
+        node.create_subscription(Odometry, "odom", self.odom.append, 100)
+        node.create_subscription(DiagnosticStatus, "sim/status", self.status.append, LATCHED)
+        node.create_subscription(String, "robot_description", self.description.append, LATCHED)
+        self.commands = node.create_publisher(JointTrajectory, "joint_commands", 10)
+        self.reset_client = node.create_client(Trigger, "sim/reset")
+
+    def wait_ready(self, timeout=20.0):
+        assert self.probe.spin_until(lambda: self.joints and self.odom and self.status, timeout), "sim never published"
+        deadline = time.monotonic() + timeout
+        while self.commands.get_subscription_count() == 0 and time.monotonic() < deadline:
+            self.probe.spin_until(lambda: False, 0.05)
+
+    @property
+    def now(self) -> float:
+        return seconds(self.joints[-1].header.stamp)
+
+    def send(self, positions, names=JOINT_NAMES, stamp=None):
+        msg = JointTrajectory(joint_names=list(names), points=[JointTrajectoryPoint(positions=list(positions))])
+        msg.header.stamp = self.joints[-1].header.stamp if stamp is None else stamp
+        self.commands.publish(msg)
+
+    def step(self, positions, timeout=5.0):
+        """Send the command for the current tick and wait for the next tick."""
+        before = self.now
+        self.send(positions)
+        advanced = lambda: self.now > before and seconds(self.odom[-1].header.stamp) == self.now  # noqa: E731
+        assert self.probe.spin_until(advanced, timeout), f"no tick after {before}"
+
+    def status_values(self) -> dict:
+        return {kv.key: kv.value for kv in self.status[-1].values}
+
+
+@pytest.fixture
+def sim(start_node, probe):
+    def start(*params: str):
+        args = [a for p in params for a in ("-p", p)]
+        process = start_node("hex_sim.sim_node", "--ros-args", "-p", "course:=flat", *args)
+        client = SimClient(probe)
+        client.wait_ready()
+        return process, client
+
+    return start
+
+
+def test_publishes_description_clock_joints_and_odometry_on_the_contract(sim):
+    _, s = sim()
+    assert s.probe.spin_until(lambda: s.description, 5)
+    robot = ET.fromstring(s.description[-1].data)
+    assert robot.get("name") == "phantomx"
+    js = s.joints[-1]
+    assert list(js.name) == list(JOINT_NAMES) and len(js.position) == len(js.velocity) == len(js.effort) == 18
+    odom = s.odom[-1]
+    assert (odom.header.frame_id, odom.child_frame_id) == ("odom", "base_link")
+    assert odom.pose.pose.position.z == pytest.approx(0.075, abs=0.01)
+    assert s.clock[-1] == pytest.approx(1.0)  # sim time starts at 1 s: use_sim_time treats 0 as unset
+
+
+def test_lockstep_advances_one_control_period_per_command_and_waits_otherwise(sim):
+    _, s = sim()
+    start = s.now
+    stance = np.array(s.joints[-1].position)
+    for _ in range(5):
+        s.step(stance)
+    assert s.now == pytest.approx(start + 5 / 40)
+    s.probe.spin_until(lambda: False, 0.5)  # no command: no progress
+    assert s.now == pytest.approx(start + 5 / 40)
+    s.send(stance, stamp=s.joints[0].header.stamp)  # a command for a past tick does not advance it
+    assert s.probe.spin_until(lambda: s.status_values()["late_commands"] == "1", 5)
+    assert s.now == pytest.approx(start + 5 / 40)
+
+
+def test_a_trajectory_through_the_node_equals_the_same_steps_in_process(sim):
+    _, s = sim("seed:=4", "course:=step_field")
+    with World() as world:
+        world.reset(load_course("step_field"), 4)
+        targets = [world.stance + 0.3 * np.sin(2 * math.pi * k / 40 + np.arange(18)) for k in range(60)]
+        expected = [world.step(t) for t in targets][-1]
+    for t in targets:
+        s.step(t)
+    pose = s.odom[-1].pose.pose
+    got = np.array([pose.position.x, pose.position.y, pose.position.z])
+    assert np.array_equal(got, expected.base_position)
+    assert np.array_equal(np.array(s.joints[-1].position), expected.joint_positions)
+
+
+def test_bad_commands_are_rejected_with_a_reason_and_never_step_the_sim(sim):
+    _, s = sim()
+    before = s.now
+    s.send([0.1], names=["j_knee_lf"])
+    s.send([math.nan] * 18)
+    assert s.probe.spin_until(lambda: s.status_values()["rejected_commands"] == "2", 5)
+    assert "non-finite position" in s.status_values()["last_rejection"]
+    assert s.now == before
+
+
+def test_reset_service_restarts_the_trial_with_monotonic_sim_time(sim):
+    _, s = sim()
+    first = s.odom[-1].pose.pose.position
+    stance = np.array(s.joints[-1].position)
+    for _ in range(3):
+        s.step(stance + 0.3)
+    before = s.now
+    response = s.probe.call(s.reset_client, Trigger.Request())
+    assert response.success and '"trial_start"' in response.message
+    assert s.probe.spin_until(lambda: s.now > before, 5)
+    again = s.odom[-1].pose.pose.position
+    assert (again.x, again.y, again.z) == (first.x, first.y, first.z)
+
+
+def test_a_stalled_lockstep_reports_an_error_naming_the_cause(sim):
+    _, s = sim("command_timeout:=0.3")
+    assert s.probe.spin_until(lambda: s.status[-1].level == DiagnosticStatus.ERROR, 5)
+    assert "lockstep stalled: no joint command" in s.status[-1].message
+
+
+def test_realtime_mode_runs_on_the_wall_clock_without_waiting(sim):
+    _, s = sim("mode:=realtime")
+    start = s.now
+    s.probe.spin_until(lambda: False, 1.0)
+    assert 0.5 < s.now - start < 1.5
+
+
+def test_a_bad_course_parameter_stops_the_node_with_the_reason(start_node):
+    p = start_node("hex_sim.sim_node", "--ros-args", "-p", "course:=moon")
+    assert p.proc.wait(30) == 2
+    assert "unknown course 'moon'" in p.log()

@@ -6,7 +6,7 @@ the same entry points are plain `hex-*` commands in a venv without ROS.
 from setuptools import find_packages, setup
 
 package_name = "hex_controller"
-entry_points = {}
+entry_points = {"controller": "hex_controller.controller_node:main", "hex-controller": "hex_controller.controller_node:main"}
 
 setup(
     name=package_name,

@@ -6,7 +6,11 @@ the same entry points are plain `hex-*` commands in a venv without ROS.
 from setuptools import find_packages, setup
 
 package_name = "hex_evolver"
-entry_points = {"hex-demo": "hex_evolver.demo:main"}
+entry_points = {
+    "demo": "hex_evolver.demo:main", "hex-demo": "hex_evolver.demo:main",
+    "trial": "hex_evolver.trial_cli:main", "hex-trial": "hex_evolver.trial_cli:main",
+    "worker": "hex_evolver.worker:main", "hex-worker": "hex_evolver.worker:main",
+}
 
 setup(
     name=package_name,

@@ -6,7 +6,7 @@ the same entry points are plain `hex-*` commands in a venv without ROS.
 from setuptools import find_packages, setup
 
 package_name = "hex_listener"
-entry_points = {}
+entry_points = {"listener": "hex_listener.listener_node:main", "hex-listener": "hex_listener.listener_node:main"}
 
 setup(
     name=package_name,

@@ -26,10 +26,12 @@ class ServoBank:
         self.goal = np.zeros_like(self.lower)
         self.setpoint = np.zeros_like(self.lower)
         self.clamped_goals = 0  # goals that asked for more than the angle limits
+        self.holding = False  # at the goal, and the motor command that holds it has been issued
 
     def reset(self, positions: np.ndarray) -> None:
         self.setpoint = np.clip(np.asarray(positions, dtype=float), self.lower, self.upper)
         self.goal = self.setpoint.copy()
+        self.holding = False
 
     def set_goal(self, goal: np.ndarray) -> None:
         goal = np.asarray(goal, dtype=float)
@@ -37,12 +39,19 @@ class ServoBank:
         self.clamped_goals += int(np.count_nonzero(limited != goal))
         res = self.spec.resolution
         self.goal = np.clip(np.round(limited / res) * res, self.lower, self.upper)
+        self.holding = False
 
     def step(self, velocity: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Advance one physics step: (setpoint [rad], setpoint rate [rad/s], torque limit [N*m])."""
+        """Advance one physics step: (setpoint [rad], setpoint rate [rad/s], torque limit [N*m]).
+
+        Once a step has not moved the setpoint, every later step until the next goal returns
+        the same command (setpoint = goal, rate 0, stall torque): `holding` says so, and a
+        caller may skip re-issuing it.
+        """
         w0, tau = self.spec.no_load_speed, self.spec.stall_torque
         max_move = w0 * self.dt
         move = np.clip(self.goal - self.setpoint, -max_move, max_move)
+        self.holding = not move.any()
         self.setpoint = self.setpoint + move
         driving = move * velocity > 0
         speed_margin = np.clip(1.0 - np.abs(velocity) / w0, 0.0, 1.0)

@@ -30,15 +30,15 @@ from trajectory_msgs.msg import JointTrajectory
 from .commands import CommandFilter, CommandRejected
 from .course import CourseError, load_course
 from .robot_model import JOINT_NAMES, urdf
+from .timebase import NS_PER_S, control_period_ns, stamp_to_ns
 from .world import PhysicsBlowUp, PhysicsConfig, World, WorldState
 
-CLOCK_START = 1.0  # [s] sim time of the first tick: use_sim_time treats 0 as "no clock yet"
+CLOCK_START_NS = NS_PER_S  # sim time of the first tick, 1 s: use_sim_time treats 0 as "no clock yet"
 _RETRANSMIT_PERIOD = 0.1  # [s wall] re-publish the awaited tick for late joiners
 
 
-def to_time_msg(seconds: float) -> Time:
-    ns = round(seconds * 1e9)
-    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+def to_time_msg(ns: int) -> Time:
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
 
 
 def body_frame(quaternion_xyzw: np.ndarray, world_vector: np.ndarray) -> np.ndarray:
@@ -74,15 +74,19 @@ class SimNode(Node):
         self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)
         self.create_service(Trigger, "sim/reset", self._on_reset)
         self.world: World | None = None
-        self.clock_offset = CLOCK_START
+        self.trial_start_ns, self.tick, self.period_ns = CLOCK_START_NS, 0, 0
         self._reset_world()
         if self.mode == "realtime":
             self.create_timer(1.0 / self.world.physics.control_rate, self._advance)
         self.create_timer(_RETRANSMIT_PERIOD, self._watchdog)
 
     @property
+    def sim_time_ns(self) -> int:
+        return self.trial_start_ns + self.tick * self.period_ns
+
+    @property
     def sim_time(self) -> float:
-        return self.clock_offset + self.world.time
+        return self.sim_time_ns / NS_PER_S
 
     def _physics(self) -> PhysicsConfig:
         get = lambda name: self.get_parameter(name).value  # noqa: E731
@@ -94,13 +98,14 @@ class SimNode(Node):
         course = load_course(self.get_parameter("course").value)
         seed = int(self.get_parameter("seed").value)
         if self.world is not None:
-            self.clock_offset = self.sim_time + 1.0 / self.world.physics.control_rate
+            self.trial_start_ns = self.sim_time_ns + self.period_ns
             if self.world.physics != physics:
                 self.world.close()
                 self.world = None
         if self.world is None:
             self.world = World(physics=physics)
         self.state = self.world.reset(course, seed)
+        self.tick, self.period_ns = 0, control_period_ns(physics.control_rate)
         self.commands = CommandFilter(goals=self.world.stance.copy())
         self.error, self.blown_up, self.late_commands = "", False, 0
         self._waiting_since = time.monotonic()
@@ -114,7 +119,7 @@ class SimNode(Node):
             response.success, response.message = False, str(err)
             return response
         response.success = True
-        response.message = json.dumps({"trial_start": self.clock_offset, "course": self.world.course.name,
+        response.message = json.dumps({"trial_start": self.trial_start_ns / NS_PER_S, "course": self.world.course.name,
                                        "seed": self.world.terrain.seed})
         return response
 
@@ -130,8 +135,7 @@ class SimNode(Node):
             return
         if self.mode != "lockstep":
             return
-        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
-        if abs(stamp - self.sim_time) > 0.25 / self.world.physics.control_rate:
+        if stamp_to_ns(msg.header.stamp) != self.sim_time_ns:
             self.late_commands += 1
             self._publish_status()
             return
@@ -148,6 +152,7 @@ class SimNode(Node):
             return
         try:
             self.state = self.world.step(self.commands.goals if goals is None else goals)
+            self.tick += 1
         except PhysicsBlowUp as err:
             self.error, self.blown_up = f"physics blew up: {err}; reset to continue", True
             self.get_logger().error(self.error)
@@ -170,7 +175,7 @@ class SimNode(Node):
         self._publish_tick()
 
     def _publish_tick(self) -> None:
-        stamp = to_time_msg(self.sim_time)
+        stamp = to_time_msg(self.sim_time_ns)
         self.clock_pub.publish(Clock(clock=stamp))
         s = self.state
         joints = JointState(name=list(JOINT_NAMES), position=s.joint_positions.tolist(),
@@ -181,7 +186,7 @@ class SimNode(Node):
 
     def _publish_status(self) -> None:
         level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK
-        values = {"mode": self.mode, "sim_time": f"{self.sim_time:.6f}", "trial_start": f"{self.clock_offset:.6f}",
+        values = {"mode": self.mode, "sim_time": f"{self.sim_time:.6f}", "trial_start": f"{self.trial_start_ns / NS_PER_S:.9f}",
                   "course": self.world.course.name, "seed": str(self.world.terrain.seed),
                   "rejected_commands": str(self.commands.rejected), "late_commands": str(self.late_commands),
                   "clamped_goals": str(self.world.servos.clamped_goals),

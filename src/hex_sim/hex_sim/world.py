@@ -154,12 +154,13 @@ class World:
         n = round(duration * p.physics_rate)
         kp, kd = [p.servo_position_gain] * len(idx), [p.servo_velocity_gain] * len(idx)
         for _ in range(n):
-            velocity = np.fromiter((s[1] for s in pb.getJointStates(robot, idx, physicsClientId=c)),
-                                   float, len(idx))
-            setpoint, rate, torque = self.servos.step(velocity)
-            pb.setJointMotorControlArray(robot, idx, pb.POSITION_CONTROL, targetPositions=setpoint,
-                                         targetVelocities=rate, forces=torque, positionGains=kp,
-                                         velocityGains=kd, physicsClientId=c)
+            if not self.servos.holding:
+                velocity = np.fromiter((s[1] for s in pb.getJointStates(robot, idx, physicsClientId=c)),
+                                       float, len(idx))
+                setpoint, rate, torque = self.servos.step(velocity)
+                pb.setJointMotorControlArray(robot, idx, pb.POSITION_CONTROL, targetPositions=setpoint,
+                                             targetVelocities=rate, forces=torque, positionGains=kp,
+                                             velocityGains=kd, physicsClientId=c)
             pb.stepSimulation(physicsClientId=c)
         self._steps += n
         self.time = self._steps / p.physics_rate

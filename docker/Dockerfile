@@ -1,0 +1,20 @@
+# A full ROS 2 Jazzy with the workspace built: `ros2 run hex_<pkg> <exe>` works inside.
+#   docker build -f docker/Dockerfile -t hex-evolver .
+#   docker run --rm -v "$PWD/runs:/ws/runs" hex-evolver
+FROM ros:jazzy-ros-base
+
+RUN apt-get update && apt-get install -y --no-install-recommends \
+        python3-pip python3-numpy python3-yaml python3-pytest python3-colcon-common-extensions \
+    && rm -rf /var/lib/apt/lists/*
+# Not packaged for Jazzy's Ubuntu (24.04) in apt: from PyPI, pinned as in requirements.txt.
+RUN pip3 install --no-cache-dir --break-system-packages \
+        pybullet==3.2.7 deap==1.4.4 mcap==1.6.0 mcap-ros2-support==0.6.0
+
+WORKDIR /ws
+COPY src /ws/src
+RUN . /opt/ros/jazzy/setup.sh && colcon build --base-paths src
+COPY docker/entrypoint.sh /entrypoint.sh
+ENV ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+ENTRYPOINT ["/entrypoint.sh"]
+# The main job. It becomes `ros2 run hex_evolver evolve` when the evolver lands.
+CMD ["ros2", "run", "hex_evolver", "demo", "--out", "/ws/runs"]

@@ -1,0 +1,133 @@
+"""The controller node: the genome as a parameter, one joint command per control tick.
+
+With `clock_source: sim` (default) it answers every new /clock tick t at or after
+`trial_start` with the gait's angles for trial time t - trial_start, stamped t: in a
+lockstep sim that command is what advances the world. With `clock_source: wall` it runs
+a wall-clock timer at `control_rate` instead, for a real robot.
+A negative `trial_start` disarms it: it then publishes nothing.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from hex_sim.robot_model import JOINT_NAMES
+from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
+
+from .gait import GaitConfig, GenomeError, joint_angles, validate_genome
+from .genome_io import load_gait
+
+_DEFAULT_GAIT = "tripod"
+_GAIT_PARAMETERS = ("genome", "frequency", "coxa_amplitude")
+
+
+class ControllerNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__("hex_controller", **kwargs)
+        genome, config = load_gait(_DEFAULT_GAIT)
+        self.declare_parameter("genome", genome.tolist(), ParameterDescriptor(
+            description="24 genes: front/middle/rear x femur/tibia x period, phase, range, shift"))
+        self.declare_parameter("frequency", config.frequency, ParameterDescriptor(description="[Hz] coxa cycles"))
+        self.declare_parameter("coxa_amplitude", config.coxa_amplitude, ParameterDescriptor(description="[rad]"))
+        self.declare_parameter("trial_start", -1.0, ParameterDescriptor(
+            description="[s sim time] gait time zero; negative = disarmed"))
+        self.declare_parameter("clock_source", "sim", ParameterDescriptor(description="sim | wall"))
+        self.declare_parameter("control_rate", 40.0, ParameterDescriptor(description="[Hz] wall mode only"))
+        self.genome, self.config = genome, config
+        self.start_ns: int | None = None  # None = disarmed
+        self._load_gait_parameters()
+        self.add_on_set_parameters_callback(self._validate)
+        self.add_post_set_parameters_callback(self._apply)
+        self.publisher = self.create_publisher(JointTrajectory, "joint_commands", 10)
+        self.last_clock: Clock | None = None
+        self.last_commanded_ns: int | None = None
+        source = self.get_parameter("clock_source").value
+        if source == "sim":
+            self.create_subscription(Clock, "/clock", self._on_clock, 10)
+        elif source == "wall":
+            self._armed_at = time.monotonic()
+            self.create_timer(1.0 / float(self.get_parameter("control_rate").value), self._on_wall_tick)
+        else:
+            raise ValueError(f"parameter 'clock_source' must be 'sim' or 'wall', got {source!r}")
+
+    def _load_gait_parameters(self) -> None:
+        values = {name: self.get_parameter(name).value for name in _GAIT_PARAMETERS}
+        self.genome, self.config = _gait_from(values)
+
+    def _validate(self, params) -> SetParametersResult:
+        values = {name: self.get_parameter(name).value for name in _GAIT_PARAMETERS}
+        for p in params:
+            if p.name in values:
+                values[p.name] = p.value
+            if p.name == "trial_start" and not (isinstance(p.value, float) and math.isfinite(p.value)):
+                return SetParametersResult(successful=False, reason="trial_start must be a finite number [s]")
+        try:
+            _gait_from(values)
+        except (GenomeError, ValueError, TypeError) as err:
+            return SetParametersResult(successful=False, reason=str(err))
+        return SetParametersResult(successful=True)
+
+    def _apply(self, params) -> None:
+        names = {p.name for p in params}
+        if names & set(_GAIT_PARAMETERS):
+            self._load_gait_parameters()
+        if "trial_start" in names:
+            start = float(self.get_parameter("trial_start").value)
+            self.start_ns = seconds_to_ns(start) if start >= 0 else None
+            self.last_commanded_ns = None
+            self._armed_at = time.monotonic()
+            if self.last_clock is not None:
+                self._on_clock(self.last_clock)
+
+    def _on_clock(self, msg: Clock) -> None:
+        self.last_clock = msg
+        t_ns = stamp_to_ns(msg.clock)
+        if self.start_ns is not None and t_ns >= self.start_ns and t_ns != self.last_commanded_ns:
+            self._command(trial_time(t_ns - self.start_ns), msg.clock)
+            self.last_commanded_ns = t_ns
+
+    def _on_wall_tick(self) -> None:
+        """Real-robot mode: gait time is wall time since the node was armed."""
+        if self.start_ns is not None:
+            self._command(time.monotonic() - self._armed_at, self.get_clock().now().to_msg())
+
+    def _command(self, trial_t: float, stamp) -> None:
+        angles = joint_angles(self.genome, trial_t, self.config)
+        msg = JointTrajectory(joint_names=list(JOINT_NAMES), points=[JointTrajectoryPoint(positions=angles.tolist())])
+        msg.header.stamp = stamp
+        self.publisher.publish(msg)
+
+
+def _gait_from(values: dict):
+    genome = validate_genome(values["genome"])
+    return genome, GaitConfig(frequency=float(values["frequency"]), coxa_amplitude=float(values["coxa_amplitude"]))
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = ControllerNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    except (GenomeError, ValueError) as err:
+        print(f"hex-controller: {err}", file=sys.stderr)
+        return 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,62 @@
+"""One trial: a genome walked on a course until the fitness monitor ends it (no rclpy).
+
+`run_inproc` composes the cores in one process in exactly the order the node graph
+runs them: the pose of tick k goes to the monitor, then the gait's command for tick k
+steps the world. Trial time is the shared integer-nanosecond time base, so the graph
+(hex_evolver.trial_client) and this function give the same result to the bit.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hex_controller.gait import GaitConfig, joint_angles, validate_genome
+from hex_listener.fitness import FitnessMonitor, TrialLimits, TrialResult
+from hex_sim.course import load_course
+from hex_sim.timebase import control_period_ns, trial_time
+from hex_sim.world import PhysicsConfig, World
+
+
+class TrialFailed(RuntimeError):
+    """The trial could not be run to an end (a node refused or did not answer); says why."""
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    genome: tuple[float, ...]
+    gait: GaitConfig = field(default_factory=GaitConfig)
+    course: str = "paper"
+    seed: int = 0
+    duration: float = 90.0  # [s] trial time limit
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+
+    def __post_init__(self):
+        object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
+        if not (math.isfinite(self.duration) and self.duration > 0):
+            raise ValueError(f"trial duration must be a positive number of seconds, got {self.duration}")
+
+    def limits(self) -> TrialLimits:
+        return TrialLimits(duration=self.duration, finish_x=load_course(self.course).length)
+
+
+def run_inproc(spec: TrialSpec, world: World | None = None) -> TrialResult:
+    """Run the trial with the cores composed in this process (a World is made if none is given)."""
+    if world is None:
+        with World(physics=spec.physics) as own:
+            return run_inproc(spec, own)
+    if world.physics != spec.physics:
+        raise ValueError("the World's physics differ from the trial's; make the World with spec.physics")
+    genome = np.array(spec.genome)
+    monitor = FitnessMonitor(spec.limits())
+    period_ns = control_period_ns(spec.physics.control_rate)
+    state = world.reset(load_course(spec.course), spec.seed)
+    tick = 0
+    while True:
+        t = trial_time(tick * period_ns)
+        result = monitor.update(t, state.base_position, state.base_orientation)
+        if result is not None:
+            return result
+        state = world.step(joint_angles(genome, t, spec.gait))
+        tick += 1

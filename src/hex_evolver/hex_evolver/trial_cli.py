@@ -1,0 +1,86 @@
+"""hex-trial: run one genome on one course, through the node graph or in process."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+from hex_controller.gait import GenomeError
+from hex_controller.genome_io import load_gait
+from hex_listener.fitness import TrialResult
+from hex_sim.course import CourseError, load_course
+
+from .trial import TrialFailed, TrialSpec, run_inproc
+
+
+def _parse(argv):
+    parser = argparse.ArgumentParser(prog="hex-trial", description=__doc__)
+    parser.add_argument("--genome", required=True, help="genome YAML file, or a shipped gait name (tripod, flat_tripod, seed)")
+    parser.add_argument("--course", default="paper", help="course name or YAML file (default paper)")
+    parser.add_argument("--seed", type=int, default=0, help="course seed (default 0)")
+    parser.add_argument("--duration", type=float, default=90.0, help="trial time limit [s] (default 90)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
+    parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
+    parser.add_argument("--timeout", type=float, default=None, help="wall seconds to wait for the result")
+    return parser.parse_args(argv)
+
+
+def run_graph(spec: TrialSpec, single_process: bool = False, timeout: float | None = None) -> TrialResult:
+    """Start a worker graph, run the trial over ROS 2, stop the graph."""
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from .launcher import Graph
+    from .trial_client import TrialClient
+
+    with Graph(params={"course": spec.course, "seed": spec.seed}, single_process=single_process) as graph:
+        context = rclpy.Context()
+        rclpy.init(context=context, domain_id=graph.domain_id)
+        node = rclpy.create_node("hex_trial", context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+
+        def health():
+            if dead := graph.dead():
+                name, code = next(iter(dead.items()))
+                tail = graph.log(name).strip().splitlines()[-3:]
+                raise TrialFailed(f"the {name} node exited with code {code}: {' / '.join(tail)}")
+
+        try:
+            client = TrialClient(node, executor, health=health)
+            client.wait_for_graph()
+            return client.run(spec, timeout)
+        finally:
+            executor.shutdown()
+            node.destroy_node()
+            context.try_shutdown()
+
+
+def main(argv: list[str] | None = None) -> int:
+    opts = _parse(argv)
+    try:
+        genome, gait = load_gait(opts.genome)
+        load_course(opts.course)
+        spec = TrialSpec(genome=tuple(genome), gait=gait, course=opts.course, seed=opts.seed, duration=opts.duration)
+        wall = time.perf_counter()
+        result = run_inproc(spec) if opts.inproc else run_graph(spec, opts.single_process, opts.timeout)
+        wall = time.perf_counter() - wall
+    except (GenomeError, CourseError, ValueError) as err:
+        print(f"hex-trial: {err}", file=sys.stderr)
+        return 2
+    except TrialFailed as err:
+        print(f"hex-trial: trial failed: {err}", file=sys.stderr)
+        return 1
+    if opts.json:
+        print(json.dumps({**result.as_dict(), "wall_time": wall, "mode": "inproc" if opts.inproc else "graph"}))
+    else:
+        print(f"{result.end_reason} after {result.elapsed:.2f} s: distance {result.distance:.3f} m, "
+              f"fitness {result.fitness:.4f}, stability {result.stability:.3f} "
+              f"({result.detail}; {wall:.1f} s wall)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

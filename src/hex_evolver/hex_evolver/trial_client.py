@@ -1,0 +1,100 @@
+"""Run a trial on a worker graph over services and parameters, with timeouts at every step.
+
+Protocol (docs/interfaces.md, "Trial protocol"):
+ 1. controller: genome and gait set atomically with trial_start = -1 (disarmed); refused -> TrialFailed
+ 2. listener:   trial_start = -1
+ 3. sim:        course and seed parameters, then sim/reset -> the new trial's start time T
+ 4. listener:   the trial's limits and trial_start = T (armed)
+ 5. controller: trial_start = T (armed): it commands tick T, which starts the lockstep
+ 6. wait for listener/result stamped with trial_start T (the listener ends stalled trials itself)
+ 7. controller: trial_start = -1, so the sim stops advancing
+"""
+from __future__ import annotations
+
+import json
+import time
+
+from diagnostic_msgs.msg import DiagnosticStatus
+from rcl_interfaces.srv import SetParametersAtomically
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_srvs.srv import Trigger
+
+from hex_listener.fitness import TrialResult
+from hex_listener.listener_node import result_from_status
+
+from .trial import TrialFailed, TrialSpec
+
+_LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+
+
+class TrialClient:
+    """Drives the worker graph in `namespace` from `node`, spinning `executor` while it waits."""
+
+    def __init__(self, node, executor, namespace: str = "", service_timeout: float = 10.0, health=None):
+        """`health()`, called while waiting, may raise TrialFailed (e.g. when a node process died)."""
+        self.node, self.executor, self.timeout, self.health = node, executor, service_timeout, health
+        ns = namespace.rstrip("/")
+        self._params = {name: node.create_client(SetParametersAtomically, f"{ns}/{name}/set_parameters_atomically")
+                        for name in ("hex_sim", "hex_controller", "hex_listener")}
+        self._reset = node.create_client(Trigger, f"{ns}/sim/reset")
+        self._results: list[DiagnosticStatus] = []
+        node.create_subscription(DiagnosticStatus, f"{ns}/listener/result", self._results.append, _LATCHED)
+
+    def spin_until(self, predicate, timeout: float) -> bool:
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            if time.monotonic() > deadline:
+                return False
+            if self.health is not None:
+                self.health()
+            self.executor.spin_once(timeout_sec=0.01)
+        return True
+
+    def wait_for_graph(self, timeout: float = 30.0) -> None:
+        clients = [*self._params.values(), self._reset]
+        if not self.spin_until(lambda: all(c.service_is_ready() for c in clients), timeout):
+            missing = [c.srv_name for c in clients if not c.service_is_ready()]
+            raise TrialFailed(f"worker graph not ready after {timeout:.0f} s: no {', '.join(missing)}")
+
+    def _call(self, client, request, what: str):
+        if not client.wait_for_service(timeout_sec=self.timeout):
+            raise TrialFailed(f"{what}: service {client.srv_name} is not available")
+        future = client.call_async(request)
+        if not self.spin_until(future.done, self.timeout):
+            raise TrialFailed(f"{what}: {client.srv_name} did not answer within {self.timeout:.0f} s")
+        return future.result()
+
+    def set_parameters(self, node_name: str, **values) -> None:
+        request = SetParametersAtomically.Request(
+            parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        result = self._call(self._params[node_name], request, f"setting {', '.join(values)} on {node_name}").result
+        if not result.successful:
+            raise TrialFailed(f"{node_name} refused {', '.join(values)}: {result.reason}")
+
+    def run(self, spec: TrialSpec, result_timeout: float | None = None) -> TrialResult:
+        """Run one trial; TrialFailed says which step failed and why."""
+        limits = spec.limits()
+        self.set_parameters("hex_controller", genome=list(spec.genome), frequency=spec.gait.frequency,
+                            coxa_amplitude=spec.gait.coxa_amplitude, trial_start=-1.0)
+        self.set_parameters("hex_listener", trial_start=-1.0)
+        self.set_parameters("hex_sim", course=spec.course, seed=int(spec.seed))
+        reset = self._call(self._reset, Trigger.Request(), "resetting the sim")
+        if not reset.success:
+            raise TrialFailed(f"the sim refused the reset: {reset.message}")
+        start = float(json.loads(reset.message)["trial_start"])
+        self.set_parameters("hex_listener", duration=limits.duration, finish_x=limits.finish_x, trial_start=start)
+        self.set_parameters("hex_controller", trial_start=start)
+        try:
+            result = self._wait_result(start, result_timeout or 60.0 + 2.0 * spec.duration)
+        finally:
+            self.set_parameters("hex_controller", trial_start=-1.0)
+        return result
+
+    def _wait_result(self, start: float, timeout: float) -> TrialResult:
+        def mine():
+            return [r for r in self._results if result_from_status(r)[0] == start]
+
+        if not self.spin_until(lambda: mine(), timeout):
+            raise TrialFailed(f"no trial result from the listener within {timeout:.0f} s")
+        return result_from_status(mine()[-1])[1]

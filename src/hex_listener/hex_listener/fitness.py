@@ -1,0 +1,136 @@
+"""Fitness and early termination from a stream of ground-truth poses (no rclpy).
+
+    distance   D = x_end - x_start                         [m] forward along the course
+    velocity   v = D / elapsed                             [m/s]
+    instability I = mean over ticks of |w_k - w_(k-1)| / dt  [1/s], w the pose quaternion's w
+    stability  S = 1 / (1 + I / instability_scale)         [0..1], 1 = perfectly steady
+    fitness    F = (1 - stability_weight) * D + stability_weight * S,  stability_weight = 0.05
+
+The velocity term is the distance covered in the trial (v * elapsed): a trial cut short by
+tipping keeps what it walked and gains nothing for speed it could not sustain, and F is on
+the paper's scale (fitness ~6 for a 6.2 m trial, 5.7 for 5.9 m: D weighted 0.95 plus a
+bounded 5 % stability bonus).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "timeout")
+
+
+@dataclass(frozen=True)
+class TrialLimits:
+    duration: float = 90.0  # [s] trial time limit
+    finish_x: float = math.inf  # [m] the trial ends when the base passes this x (course length)
+    max_roll: float = math.radians(45.0)  # [rad]
+    max_pitch: float = math.radians(70.0)  # [rad]
+    max_yaw: float = math.radians(90.0)  # [rad] from the course direction
+    max_backwards: float = 0.2  # [m] behind the furthest x reached
+    stability_weight: float = 0.05  # [-] share of stability in the fitness
+    instability_scale: float = 0.01  # [1/s] mean |dw/dt| at which the stability score is 0.5
+
+    def __post_init__(self):
+        for name, value in asdict(self).items():
+            if not (isinstance(value, (int, float)) and not math.isnan(value) and value > 0):
+                raise ValueError(f"trial limit '{name}' must be a positive number, got {value!r}")
+        if self.stability_weight >= 1:
+            raise ValueError(f"stability_weight must be below 1, got {self.stability_weight}")
+
+
+@dataclass(frozen=True)
+class TrialResult:
+    fitness: float
+    distance: float  # [m]
+    velocity: float  # [m/s]
+    stability: float  # [0..1]
+    instability: float  # [1/s] mean |dw/dt|
+    elapsed: float  # [s] trial time at the end
+    end_reason: str  # one of END_REASONS
+    detail: str = ""  # e.g. the angle that tipped it
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def roll_pitch_yaw(q_xyzw) -> tuple[float, float, float]:
+    """ZYX Euler angles [rad] of a quaternion (x, y, z, w)."""
+    x, y, z, w = q_xyzw
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+@dataclass
+class FitnessMonitor:
+    """Feed it one pose per control tick with `update`; it says when and why the trial ends."""
+
+    limits: TrialLimits = field(default_factory=TrialLimits)
+
+    def __post_init__(self):
+        self.reset()
+
+    def reset(self) -> None:
+        self._start_x: float | None = None
+        self._t0 = 0.0
+        self._last: tuple[float, float] | None = None  # (t, w)
+        self._dw_sum, self._ticks = 0.0, 0
+        self._x, self._max_x, self._elapsed = 0.0, -math.inf, 0.0
+        self.result: TrialResult | None = None
+
+    @property
+    def ended(self) -> bool:
+        return self.result is not None
+
+    def update(self, t: float, position, orientation_xyzw) -> TrialResult | None:
+        """Take the pose at trial time t [s]; returns the result once the trial has ended."""
+        if self.result is not None:
+            return self.result
+        x, w = float(position[0]), float(orientation_xyzw[3])
+        if self._start_x is None:
+            self._start_x, self._t0 = x, t
+        elif t > self._last[0]:
+            self._dw_sum += abs(w - self._last[1]) / (t - self._last[0])
+            self._ticks += 1
+        self._last = (t, w)
+        self._x, self._max_x, self._elapsed = x, max(self._max_x, x), t - self._t0
+        reason, detail = self._end_reason(orientation_xyzw)
+        if reason:
+            self.result = self.summary(reason, detail)
+        return self.result
+
+    def _end_reason(self, q) -> tuple[str, str]:
+        lim = self.limits
+        roll, pitch, yaw = roll_pitch_yaw(q)
+        if abs(roll) > lim.max_roll:
+            return "roll", f"roll {math.degrees(roll):.1f} deg beyond {math.degrees(lim.max_roll):.0f}"
+        if abs(pitch) > lim.max_pitch:
+            return "pitch", f"pitch {math.degrees(pitch):.1f} deg beyond {math.degrees(lim.max_pitch):.0f}"
+        if abs(yaw) > lim.max_yaw:
+            return "yaw", f"yaw {math.degrees(yaw):.1f} deg beyond {math.degrees(lim.max_yaw):.0f}"
+        if self._x < self._max_x - lim.max_backwards:
+            return "backwards", f"{self._max_x - self._x:.2f} m behind its furthest point"
+        if self._x >= lim.finish_x:
+            return "course_end", f"reached x = {self._x:.2f} m"
+        if self._elapsed >= lim.duration - 1e-9:
+            return "time_limit", f"{lim.duration:g} s"
+        return "", ""
+
+    def summary(self, reason: str, detail: str = "") -> TrialResult:
+        """The result as of now, ended for `reason` (also used for a timeout from outside)."""
+        lim = self.limits
+        distance = self._x - self._start_x if self._start_x is not None else 0.0
+        instability = self._dw_sum / self._ticks if self._ticks else 0.0
+        stability = 1.0 / (1.0 + instability / lim.instability_scale)
+        fitness = (1 - lim.stability_weight) * distance + lim.stability_weight * stability
+        velocity = distance / self._elapsed if self._elapsed > 0 else 0.0
+        return TrialResult(fitness=fitness, distance=distance, velocity=velocity, stability=stability,
+                           instability=instability, elapsed=self._elapsed, end_reason=reason, detail=detail)
+
+
+def instability_of(times: np.ndarray, w: np.ndarray) -> float:
+    """Mean |dw/dt| of a sampled w(t) [1/s]; the same formula as FitnessMonitor, for analyses."""
+    return float(np.mean(np.abs(np.diff(w)) / np.diff(times))) if len(times) > 1 else 0.0

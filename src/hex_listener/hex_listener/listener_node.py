@@ -1,0 +1,167 @@
+"""The listener node: odometry in, a running status and a final trial result out.
+
+Armed by setting `trial_start` (sim time of the trial's first tick) with the trial's
+limits; it then feeds every new odometry tick at or after trial_start to the
+FitnessMonitor and publishes the result (latched) once the trial ends: by the monitor's
+rules, or with end reason `timeout` when no new pose arrives for `tick_timeout` wall
+seconds (a stalled sim or a dead controller).
+"""
+from __future__ import annotations
+
+import json
+import math
+import sys
+import time
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_srvs.srv import Trigger
+
+from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
+
+from .fitness import FitnessMonitor, TrialLimits, TrialResult
+
+_LIMIT_PARAMETERS = {  # parameter -> (TrialLimits field, scale to SI)
+    "duration": ("duration", 1.0),
+    "finish_x": ("finish_x", 1.0),
+    "max_roll_deg": ("max_roll", math.pi / 180),
+    "max_pitch_deg": ("max_pitch", math.pi / 180),
+    "max_yaw_deg": ("max_yaw", math.pi / 180),
+    "max_backwards": ("max_backwards", 1.0),
+    "stability_weight": ("stability_weight", 1.0),
+    "instability_scale": ("instability_scale", 1.0),
+}
+_STATUS_PERIOD = 0.5  # [s wall]
+
+
+def result_status(result: TrialResult, trial_start: float, level=DiagnosticStatus.OK) -> DiagnosticStatus:
+    values = {**result.as_dict(), "trial_start": trial_start}
+    return DiagnosticStatus(level=level, name="hex_listener/result", message=result.end_reason,
+                            values=[KeyValue(key=k, value=_text(v)) for k, v in values.items()])
+
+
+def _text(value) -> str:
+    return repr(value) if isinstance(value, float) else str(value)
+
+
+def result_from_status(status: DiagnosticStatus) -> tuple[float, TrialResult]:
+    """(trial_start, result) from a result message; the inverse of result_status."""
+    values = {kv.key: kv.value for kv in status.values}
+    fields = TrialResult.__dataclass_fields__
+    parsed = {k: (float(v) if fields[k].type == "float" else v) for k, v in values.items() if k in fields}
+    return float(values["trial_start"]), TrialResult(**parsed)
+
+
+class ListenerNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__("hex_listener", **kwargs)
+        defaults = TrialLimits()
+        for name, (field_name, scale) in _LIMIT_PARAMETERS.items():
+            value = getattr(defaults, field_name) / scale
+            self.declare_parameter(name, 1e9 if math.isinf(value) else value)
+        self.declare_parameter("trial_start", -1.0)
+        self.declare_parameter("tick_timeout", 5.0)
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                             reliability=ReliabilityPolicy.RELIABLE)
+        self.result_pub = self.create_publisher(DiagnosticStatus, "listener/result", latched)
+        self.status_pub = self.create_publisher(DiagnosticStatus, "listener/status", 10)
+        self.create_subscription(Odometry, "odom", self._on_odom, 10)
+        self.create_service(Trigger, "listener/reset", self._on_reset)
+        self.add_on_set_parameters_callback(self._validate)
+        self.add_post_set_parameters_callback(self._apply)
+        self.monitor = FitnessMonitor(self._limits())
+        self.trial_start, self.start_ns = -1.0, None
+        self.last_odom: Odometry | None = None
+        self.last_tick_ns = -1
+        self._last_progress = time.monotonic()
+        self._last_status = 0.0
+        self.create_timer(0.1, self._watchdog)
+
+    def _limits(self, overrides: dict | None = None) -> TrialLimits:
+        values = {name: self.get_parameter(name).value for name in _LIMIT_PARAMETERS}
+        values.update(overrides or {})
+        return TrialLimits(**{f: float(values[p]) * s for p, (f, s) in _LIMIT_PARAMETERS.items()})
+
+    def _validate(self, params) -> SetParametersResult:
+        try:
+            self._limits({p.name: p.value for p in params if p.name in _LIMIT_PARAMETERS})
+        except (ValueError, TypeError) as err:
+            return SetParametersResult(successful=False, reason=str(err))
+        return SetParametersResult(successful=True)
+
+    def _apply(self, params) -> None:
+        names = {p.name for p in params}
+        if names & set(_LIMIT_PARAMETERS) or "trial_start" in names:
+            self._arm(float(self.get_parameter("trial_start").value))
+
+    def _arm(self, trial_start: float) -> None:
+        self.monitor = FitnessMonitor(self._limits())
+        self.trial_start, self.last_tick_ns = trial_start, -1
+        self.start_ns = seconds_to_ns(trial_start) if trial_start >= 0 else None
+        self._last_progress = time.monotonic()
+        if trial_start >= 0 and self.last_odom is not None:
+            self._on_odom(self.last_odom)
+
+    def _on_reset(self, request, response):
+        self.set_parameters([rclpy.parameter.Parameter("trial_start", value=-1.0)])
+        response.success, response.message = True, "disarmed"
+        return response
+
+    def _on_odom(self, msg: Odometry) -> None:
+        self.last_odom = msg
+        t_ns = stamp_to_ns(msg.header.stamp)
+        if self.start_ns is None or self.monitor.ended or t_ns < self.start_ns or t_ns <= self.last_tick_ns:
+            return
+        self.last_tick_ns = t_ns
+        self._last_progress = time.monotonic()
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        result = self.monitor.update(trial_time(t_ns - self.start_ns), (p.x, p.y, p.z), (q.x, q.y, q.z, q.w))
+        if result is not None:
+            self._finish(result)
+        elif time.monotonic() - self._last_status > _STATUS_PERIOD:
+            self._publish_status(self.monitor.summary("running"))
+
+    def _watchdog(self) -> None:
+        if self.start_ns is None or self.monitor.ended:
+            return
+        waited = time.monotonic() - self._last_progress
+        if waited > float(self.get_parameter("tick_timeout").value):
+            result = self.monitor.summary(
+                "timeout", f"no new pose for {waited:.1f} s (sim stalled or controller not commanding)")
+            self.monitor.result = result
+            self._finish(result, DiagnosticStatus.ERROR)
+
+    def _finish(self, result: TrialResult, level=DiagnosticStatus.OK) -> None:
+        self.result_pub.publish(result_status(result, self.trial_start, level))
+        self._publish_status(result)
+        self.get_logger().info(f"trial at {self.trial_start:.3f} ended: {json.dumps(result.as_dict())}")
+
+    def _publish_status(self, result: TrialResult) -> None:
+        self._last_status = time.monotonic()
+        status = result_status(result, self.trial_start)
+        status.name = "hex_listener/status"
+        self.status_pub.publish(status)
+
+
+def main(args: list[str] | None = None) -> int:
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = ListenerNode()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

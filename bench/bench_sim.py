@@ -31,7 +31,7 @@ TRIAL = 90.0  # [s] sim time, the paper's trial length
 
 
 def gait_targets(physics: PhysicsConfig, duration: float) -> np.ndarray:
-    genome, config = load_gait("tripod")
+    genome, config = load_gait("flat_tripod")
     ticks = round(duration * physics.control_rate)
     return np.array([joint_angles(genome, k / physics.control_rate, config) for k in range(ticks)])
 

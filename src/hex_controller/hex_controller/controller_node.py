@@ -24,7 +24,7 @@ from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
 from .gait import GaitConfig, GenomeError, joint_angles, validate_genome
 from .genome_io import load_gait
 
-_DEFAULT_GAIT = "tripod"
+_DEFAULT_GAIT = "all_terrain"
 _GAIT_PARAMETERS = ("genome", "frequency", "coxa_amplitude")
 
 

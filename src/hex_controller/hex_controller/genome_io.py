@@ -12,12 +12,18 @@ GAITS_DIR = Path(__file__).parent / "gaits"
 
 
 def genome_from_mapping(data, source: str = "<data>") -> np.ndarray:
-    """A genome from {gene_name: value} or {'genome': [24 values]}; GenomeError names what is wrong."""
-    if not isinstance(data, dict):
-        raise GenomeError(f"genome {source}: expected a mapping with 'genes' or 'genome'")
-    if "genome" in data:
-        return validate_genome(data["genome"])
-    genes = data.get("genes")
+    """A genome from {'genes': {name: value}} and/or {'genome': [24 values]}; both must agree."""
+    if not isinstance(data, dict) or not ({"genes", "genome"} & set(data)):
+        raise GenomeError(f"genome {source}: expected a mapping with 'genes' (named) or 'genome' (a list)")
+    named = _named_genes(data["genes"], source) if "genes" in data else None
+    listed = validate_genome(data["genome"]) if "genome" in data else None
+    if named is not None and listed is not None and not np.array_equal(named, listed):
+        differ = [n for n, a, b in zip(GENE_NAMES, named, listed) if a != b]
+        raise GenomeError(f"genome {source}: 'genes' and 'genome' disagree on {differ}; keep one or make them equal")
+    return named if named is not None else listed
+
+
+def _named_genes(genes, source: str) -> np.ndarray:
     if not isinstance(genes, dict):
         raise GenomeError(f"genome {source}: 'genes' must map each of the {len(GENE_NAMES)} gene names to a value")
     if unknown := sorted(set(genes) - set(GENE_NAMES)):

@@ -38,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", default="runs", help="parent folder of the run folder (default runs/)")
     parser.add_argument("--duration", type=float, default=30.0, help="sim seconds per course (default 30)")
     parser.add_argument("--seed", type=int, default=0, help="course seed (default 0)")
-    parser.add_argument("--gait", default="tripod", help="shipped gait name or genome YAML (default tripod)")
+    parser.add_argument("--gait", default="all_terrain", help="shipped gait name or genome YAML (default all_terrain)")
     opts = parser.parse_args(argv)
     run_dir = Path(opts.out) / datetime.now().strftime("demo-%Y%m%d-%H%M%S")
     run_dir.mkdir(parents=True, exist_ok=True)

@@ -16,7 +16,7 @@ from .trial import TrialFailed, TrialSpec, run_inproc
 
 def _parse(argv):
     parser = argparse.ArgumentParser(prog="hex-trial", description=__doc__)
-    parser.add_argument("--genome", required=True, help="genome YAML file, or a shipped gait name (tripod, flat_tripod, seed)")
+    parser.add_argument("--genome", required=True, help="genome YAML file, or a shipped gait name (flat_tripod, all_terrain)")
     parser.add_argument("--course", default="paper", help="course name or YAML file (default paper)")
     parser.add_argument("--seed", type=int, default=0, help="course seed (default 0)")
     parser.add_argument("--duration", type=float, default=90.0, help="trial time limit [s] (default 90)")

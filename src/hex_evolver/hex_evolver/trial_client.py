@@ -11,6 +11,7 @@ Protocol (docs/interfaces.md, "Trial protocol"):
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import time
 
@@ -86,10 +87,10 @@ class TrialClient:
         self.set_parameters("hex_listener", duration=limits.duration, finish_x=limits.finish_x, trial_start=start)
         self.set_parameters("hex_controller", trial_start=start)
         try:
-            result = self._wait_result(start, result_timeout or 60.0 + 2.0 * spec.duration)
+            return self._wait_result(start, result_timeout or 60.0 + 2.0 * spec.duration)
         finally:
-            self.set_parameters("hex_controller", trial_start=-1.0)
-        return result
+            with contextlib.suppress(TrialFailed):  # a dead controller has stopped commanding anyway
+                self.set_parameters("hex_controller", trial_start=-1.0)
 
     def _wait_result(self, start: float, timeout: float) -> TrialResult:
         def mine():

@@ -1,0 +1,55 @@
+# all_terrain with every femur and tibia phase shifted by pi: it walks backwards.
+name: backwards
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 2.8584
+  front_femur_range: 0.53
+  front_femur_shift: 0.52
+  front_tibia_period: 1.0
+  front_tibia_phase: 5.1016
+  front_tibia_range: 0.35
+  front_tibia_shift: 0.17
+  middle_femur_period: 1.0
+  middle_femur_phase: 2.8584
+  middle_femur_range: 0.53
+  middle_femur_shift: 0.52
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 5.1016
+  middle_tibia_range: 0.35
+  middle_tibia_shift: 0.17
+  rear_femur_period: 1.0
+  rear_femur_phase: 2.8584
+  rear_femur_range: 0.53
+  rear_femur_shift: 0.52
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 5.1016
+  rear_tibia_range: 0.35
+  rear_tibia_shift: 0.17
+genome:
+- 1.0
+- 2.8584
+- 0.53
+- 0.52
+- 1.0
+- 5.1016
+- 0.35
+- 0.17
+- 1.0
+- 2.8584
+- 0.53
+- 0.52
+- 1.0
+- 5.1016
+- 0.35
+- 0.17
+- 1.0
+- 2.8584
+- 0.53
+- 0.52
+- 1.0
+- 5.1016
+- 0.35
+- 0.17

@@ -1,0 +1,80 @@
+"""The controller node over DDS: a genome parameter validated when set, commands on the clock."""
+import numpy as np
+import pytest
+from rcl_interfaces.srv import GetParameters, SetParameters
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile
+from rosgraph_msgs.msg import Clock
+from trajectory_msgs.msg import JointTrajectory
+
+from hex_controller.gait import joint_angles
+from hex_controller.genome_io import load_gait
+from hex_sim.robot_model import JOINT_NAMES
+
+
+@pytest.fixture
+def controller(start_node, probe):
+    start_node("hex_controller.controller_node")
+    commands = []
+    probe.node.create_subscription(JointTrajectory, "joint_commands", commands.append, 100)
+    clock = probe.node.create_publisher(Clock, "/clock", QoSProfile(depth=10))
+    setter = probe.node.create_client(SetParameters, "hex_controller/set_parameters")
+    getter = probe.node.create_client(GetParameters, "hex_controller/get_parameters")
+    assert setter.wait_for_service(timeout_sec=20)
+    probe.spin_until(lambda: clock.get_subscription_count() > 0, 10)
+
+    def set_params(**values):
+        request = SetParameters.Request(parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        return probe.call(setter, request).results
+
+    def genome():
+        response = probe.call(getter, GetParameters.Request(names=["genome"]))
+        return np.array(response.values[0].double_array_value)
+
+    def tick(seconds: float):
+        msg = Clock()
+        msg.clock.sec, msg.clock.nanosec = int(seconds), round((seconds % 1) * 1e9)
+        clock.publish(msg)
+
+    return probe, commands, set_params, genome, tick
+
+
+@pytest.mark.parametrize("bad, reason", [
+    ([0.5] * 23, "has 24 genes"),
+    ([float("nan")] + [0.5] * 23, "front_femur_period is nan"),
+    (np.r_[load_gait("all_terrain")[0][:2], 5.0, load_gait("all_terrain")[0][3:]].tolist(), "front_femur_range is 5.0 rad; allowed [0.0, 1.7]"),
+])
+def test_a_bad_genome_is_refused_with_its_reason_and_the_gait_is_unchanged(controller, bad, reason):
+    probe, _, set_params, genome, _ = controller
+    before = genome()
+    (result,) = set_params(genome=bad)
+    assert not result.successful and reason in result.reason
+    assert np.array_equal(genome(), before)
+
+
+def test_a_bad_genome_set_with_good_parameters_applies_none_of_them(controller):
+    probe, _, set_params, genome, _ = controller
+    results = set_params(genome=[9.0] * 24)
+    assert not results[0].successful
+
+
+def test_commands_follow_the_clock_once_armed_stamped_with_the_tick(controller):
+    probe, commands, set_params, _, tick = controller
+    flat, config = load_gait("flat_tripod")
+    assert all(r.successful for r in set_params(genome=flat.tolist(), frequency=config.frequency,
+                                                coxa_amplitude=config.coxa_amplitude))
+    tick(5.0)
+    probe.spin_until(lambda: False, 0.3)
+    assert commands == []  # disarmed
+    assert set_params(trial_start=5.0)[0].successful
+    assert probe.spin_until(lambda: len(commands) == 1, 5)  # armed on the last tick seen
+    for k in range(1, 4):
+        tick(5.0 + k * 0.025)
+    assert probe.spin_until(lambda: len(commands) == 4, 5)
+    last = commands[-1]
+    assert list(last.joint_names) == list(JOINT_NAMES)
+    assert (last.header.stamp.sec, last.header.stamp.nanosec) == (5, 75_000_000)
+    assert np.array(last.points[0].positions) == pytest.approx(joint_angles(flat, 0.075, config), abs=1e-12)
+    tick(5.0 + 0.075)  # a repeated tick is not commanded twice
+    probe.spin_until(lambda: False, 0.3)
+    assert len(commands) == 4

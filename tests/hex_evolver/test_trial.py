@@ -1,0 +1,117 @@
+"""Whole trials: through the node graph and in process, and the paper's baselines."""
+import os
+import threading
+from pathlib import Path
+
+import pytest
+
+from hex_controller.genome_io import load_gait
+from hex_evolver.launcher import Graph
+from hex_evolver.trial import TrialFailed, TrialSpec, run_inproc
+from hex_evolver.trial_cli import run_graph
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+
+def spec(gait: str, course: str, **kw) -> TrialSpec:
+    genome, config = load_gait(gait)
+    return TrialSpec(genome=tuple(genome), gait=config, course=course, **kw)
+
+
+@pytest.mark.parametrize("single_process", [False, True], ids=["three processes", "one process"])
+def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process):
+    s = spec("all_terrain", "step_field", seed=3, duration=12.0)
+    assert run_graph(s, single_process=single_process) == run_inproc(s)
+
+
+def test_graph_and_in_process_agree_when_the_trial_ends_early():
+    genome, config = load_gait(str(DATA / "tipping.yaml"))
+    s = TrialSpec(genome=tuple(genome), gait=config, course="paper", duration=30.0)
+    graph, inproc = run_graph(s), run_inproc(s)
+    assert graph == inproc and graph.end_reason == "roll"
+
+
+def test_the_flat_gait_beats_the_papers_8_6_m_in_34_8_s_on_flat():
+    result = run_inproc(spec("flat_tripod", "flat", duration=34.8))
+    assert result.end_reason == "time_limit" and result.distance >= 8.6
+
+
+def test_the_flat_gait_does_much_worse_on_the_step_field():
+    flat = run_inproc(spec("flat_tripod", "flat", duration=34.8)).distance
+    for seed in (0, 1):
+        assert run_inproc(spec("flat_tripod", "step_field", seed=seed, duration=34.8)).distance < flat / 4
+
+
+def test_the_all_terrain_seed_makes_steady_progress_on_the_step_field():
+    for seed in (0, 1):
+        result = run_inproc(spec("all_terrain", "step_field", seed=seed, duration=34.8))
+        assert result.end_reason == "time_limit" and result.distance > 3.0
+
+
+def test_a_genome_that_tips_the_robot_ends_early_with_the_tipping_reason():
+    genome, config = load_gait(str(DATA / "tipping.yaml"))
+    result = run_inproc(TrialSpec(genome=tuple(genome), gait=config, course="paper", duration=30.0))
+    assert result.end_reason == "roll" and result.elapsed < 10 and "beyond 45" in result.detail
+
+
+def test_walking_backwards_ends_with_the_reverse_reason():
+    genome, config = load_gait(str(DATA / "backwards.yaml"))
+    result = run_inproc(TrialSpec(genome=tuple(genome), gait=config, course="flat", duration=30.0))
+    assert result.end_reason == "backwards" and result.distance < -0.19
+
+
+def test_a_genome_the_controller_refuses_fails_the_trial_with_the_reason(rclpy_context):
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from hex_evolver.trial_client import TrialClient
+
+    with Graph(params={"course": "flat"}) as graph:
+        context = rclpy.Context()
+        rclpy.init(context=context, domain_id=graph.domain_id)
+        node = rclpy.create_node("t", context=context)
+        executor = SingleThreadedExecutor(context=context)
+        executor.add_node(node)
+        client = TrialClient(node, executor)
+        client.wait_for_graph()
+        with pytest.raises(TrialFailed, match="hex_controller refused genome.*front_femur_period is 3.0"):
+            client.set_parameters("hex_controller", genome=[3.0] + [0.5] * 23)
+        node.destroy_node()
+        context.try_shutdown()
+
+
+def test_a_killed_controller_ends_the_trial_with_a_timeout_and_leaves_no_process():
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    from hex_evolver.trial_client import TrialClient
+
+    graph = Graph(params={"course": "flat", "tick_timeout": 1.0})
+    graph.start()
+    pids = [p.pid for p in graph.processes.values()]
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=graph.domain_id)
+    node = rclpy.create_node("t", context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    try:
+        client = TrialClient(node, executor, service_timeout=2.0)
+        client.wait_for_graph()
+        threading.Timer(1.0, graph.kill, args=("controller",)).start()
+        result = client.run(spec("all_terrain", "flat", duration=60.0), result_timeout=30.0)
+        assert result.end_reason == "timeout" and "controller" in result.detail
+        assert 0 < result.elapsed < 60.0
+    finally:
+        node.destroy_node()
+        context.try_shutdown()
+        graph.stop()
+    for pid in pids:
+        assert not _alive(pid), f"process {pid} outlived the graph"
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return Path(f"/proc/{pid}/stat").exists() and Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"

@@ -1,0 +1,71 @@
+import math
+
+import numpy as np
+import pytest
+
+from hex_listener.fitness import FitnessMonitor, TrialLimits, instability_of, roll_pitch_yaw
+
+
+def quat(roll=0.0, pitch=0.0, yaw=0.0):
+    cr, sr, cp, sp, cy, sy = (f(a / 2) for a in (roll, pitch, yaw) for f in (math.cos, math.sin))
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+
+
+def run(poses, limits=TrialLimits(), dt=0.025):
+    monitor = FitnessMonitor(limits)
+    for k, (x, q) in enumerate(poses):
+        result = monitor.update(k * dt, (x, 0.0, 0.1), q)
+        if result:
+            return result, k
+    return monitor.summary("unfinished"), len(poses)
+
+
+def test_roll_pitch_yaw_inverts_the_quaternion():
+    assert roll_pitch_yaw(quat(0.1, -0.2, 0.3)) == pytest.approx((0.1, -0.2, 0.3))
+
+
+def test_distance_velocity_stability_and_fitness_follow_the_documented_formula():
+    steady = [(0.05 * k, quat()) for k in range(3601)]  # 0.05 m per 25 ms tick: 2 m/s
+    result, ticks = run(steady)
+    assert result.end_reason == "time_limit" and ticks == 3600 and result.elapsed == pytest.approx(90.0)
+    assert result.distance == pytest.approx(180.0) and result.velocity == pytest.approx(2.0)
+    assert result.instability == 0.0 and result.stability == 1.0
+    assert result.fitness == pytest.approx(0.95 * 180.0 + 0.05 * 1.0)
+    wobbly = [(0.0, quat(roll=0.2 * math.sin(k / 3))) for k in range(200)]
+    res, _ = run(wobbly, TrialLimits(duration=4.0))
+    w = np.array([q[3] for _, q in wobbly[:161]])
+    expected = instability_of(np.arange(161) * 0.025, w)
+    assert res.instability == pytest.approx(expected) and res.stability == pytest.approx(1 / (1 + expected / 0.01))
+
+
+def test_on_the_papers_scale_a_6_2_m_trial_scores_about_6():
+    walk = [(6.2 * k / 3600, quat(pitch=0.01 * math.sin(k / 20))) for k in range(3601)]
+    result, _ = run(walk)
+    assert 5.9 < result.fitness < 6.1
+
+
+@pytest.mark.parametrize("poses, reason", [
+    ([(0.0, quat(roll=math.radians(46)))], "roll"),
+    ([(0.0, quat(pitch=math.radians(-71)))], "pitch"),
+    ([(0.0, quat(yaw=math.radians(91)))], "yaw"),
+    ([(0.0, quat()), (0.5, quat()), (0.29, quat())], "backwards"),
+    ([(0.0, quat()), (8.3, quat())], "course_end"),
+])
+def test_each_early_end_has_its_named_reason(poses, reason):
+    result, _ = run(poses, TrialLimits(finish_x=8.2))
+    assert result.end_reason == reason and result.detail
+
+
+def test_within_the_thresholds_nothing_ends_and_thresholds_are_configuration():
+    near = [(0.0, quat(roll=math.radians(44), pitch=math.radians(69), yaw=math.radians(89))), (0.0, quat()), (-0.19, quat())]
+    result, ticks = run(near)
+    assert result.end_reason == "unfinished" and ticks == 3
+    result, _ = run([(0.0, quat(roll=math.radians(11)))], TrialLimits(max_roll=math.radians(10)))
+    assert result.end_reason == "roll"
+
+
+def test_bad_limits_are_refused_by_name():
+    with pytest.raises(ValueError, match="trial limit 'duration' must be a positive number"):
+        TrialLimits(duration=0)
+    with pytest.raises(ValueError, match="stability_weight must be below 1"):
+        TrialLimits(stability_weight=1.0)

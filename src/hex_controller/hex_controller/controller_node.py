@@ -19,6 +19,7 @@ from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from hex_sim.robot_model import JOINT_NAMES
+from hex_sim.executor import spin
 from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
 
 from .gait import GaitConfig, GenomeError, joint_angles, validate_genome
@@ -49,8 +50,9 @@ class ControllerNode(Node):
         self.last_clock: Clock | None = None
         self.last_commanded_ns: int | None = None
         source = self.get_parameter("clock_source").value
+        self.hot_subscriptions = []
         if source == "sim":
-            self.create_subscription(Clock, "/clock", self._on_clock, 10)
+            self.hot_subscriptions.append(self.create_subscription(Clock, "/clock", self._on_clock, 100))
         elif source == "wall":
             self._armed_at = time.monotonic()
             self.create_timer(1.0 / float(self.get_parameter("control_rate").value), self._on_wall_tick)
@@ -115,7 +117,7 @@ def main(args: list[str] | None = None) -> int:
     node = None
     try:
         node = ControllerNode()
-        rclpy.spin(node)
+        spin([node], node.hot_subscriptions)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     except (GenomeError, ValueError) as err:

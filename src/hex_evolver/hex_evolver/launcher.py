@@ -10,6 +10,7 @@ from __future__ import annotations
 import atexit
 import contextlib
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -50,7 +51,8 @@ class Graph:
 
     def __post_init__(self):
         self._domain_ctx = None
-        if self.log_dir is None:
+        self._own_log_dir = self.log_dir is None
+        if self._own_log_dir:
             self.log_dir = Path(tempfile.mkdtemp(prefix="hex_graph_"))
 
     def __enter__(self) -> "Graph":
@@ -119,6 +121,8 @@ class Graph:
         if self._domain_ctx is not None:
             self._domain_ctx.__exit__(None, None, None)
             self._domain_ctx = None
+        if self._own_log_dir:
+            shutil.rmtree(self.log_dir, ignore_errors=True)
 
 
 def _ros_value(value) -> str:

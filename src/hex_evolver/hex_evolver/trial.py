@@ -34,6 +34,7 @@ class TrialSpec:
 
     def __post_init__(self):
         object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
+        object.__setattr__(self, "duration", float(self.duration))
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"trial duration must be a positive number of seconds, got {self.duration}")
 

@@ -24,9 +24,21 @@ from std_srvs.srv import Trigger
 from hex_listener.fitness import TrialResult
 from hex_listener.listener_node import result_from_status
 
+from hex_sim.world import PhysicsConfig
+
 from .trial import TrialFailed, TrialSpec
 
 _LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def _sim_physics(physics: PhysicsConfig) -> dict:
+    """The physics settings the sim node takes as parameters; any other must be the default."""
+    exposed = {"physics_rate": float(physics.physics_rate), "control_rate": float(physics.control_rate),
+               "solver_iterations": int(physics.solver_iterations)}
+    default = PhysicsConfig()
+    if other := [f for f in vars(physics) if f not in exposed and getattr(physics, f) != getattr(default, f)]:
+        raise TrialFailed(f"physics setting(s) {other} cannot be set on the sim node; use the defaults or --inproc")
+    return exposed
 
 
 class TrialClient:
@@ -79,12 +91,13 @@ class TrialClient:
         self.set_parameters("hex_controller", genome=list(spec.genome), frequency=spec.gait.frequency,
                             coxa_amplitude=spec.gait.coxa_amplitude, trial_start=-1.0)
         self.set_parameters("hex_listener", trial_start=-1.0)
-        self.set_parameters("hex_sim", course=spec.course, seed=int(spec.seed))
+        self.set_parameters("hex_sim", course=spec.course, seed=int(spec.seed), **_sim_physics(spec.physics))
         reset = self._call(self._reset, Trigger.Request(), "resetting the sim")
         if not reset.success:
             raise TrialFailed(f"the sim refused the reset: {reset.message}")
         start = float(json.loads(reset.message)["trial_start"])
-        self.set_parameters("hex_listener", duration=limits.duration, finish_x=limits.finish_x, trial_start=start)
+        self.set_parameters("hex_listener", duration=float(limits.duration), finish_x=float(limits.finish_x),
+                            control_rate=float(spec.physics.control_rate), trial_start=start)
         self.set_parameters("hex_controller", trial_start=start)
         try:
             return self._wait_result(start, result_timeout or 60.0 + 2.0 * spec.duration)
@@ -98,4 +111,7 @@ class TrialClient:
 
         if not self.spin_until(lambda: mine(), timeout):
             raise TrialFailed(f"no trial result from the listener within {timeout:.0f} s")
-        return result_from_status(mine()[-1])[1]
+        _, result, missed = result_from_status(mine()[-1])
+        if missed:
+            raise TrialFailed(f"the listener missed {missed} poses of the trial; its result would not be exact")
+        return result

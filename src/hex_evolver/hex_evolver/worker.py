@@ -4,22 +4,21 @@ from __future__ import annotations
 import sys
 
 import rclpy
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException
 
 from hex_controller.controller_node import ControllerNode
 from hex_listener.listener_node import ListenerNode
 from hex_sim.course import CourseError
+from hex_sim.executor import spin
 from hex_sim.sim_node import SimNode
 
 
 def main(args: list[str] | None = None) -> int:
     rclpy.init(args=args)
-    nodes, executor = [], SingleThreadedExecutor()
+    nodes = []
     try:
         nodes = [SimNode(), ControllerNode(), ListenerNode()]
-        for node in nodes:
-            executor.add_node(node)
-        executor.spin()
+        spin(nodes, [sub for node in nodes for sub in node.hot_subscriptions])
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except (CourseError, ValueError) as err:

@@ -21,7 +21,9 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
-from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
+from hex_sim.executor import spin
+from hex_sim.sim_node import TICK_QOS
+from hex_sim.timebase import control_period_ns, seconds_to_ns, stamp_to_ns, trial_time
 
 from .fitness import FitnessMonitor, TrialLimits, TrialResult
 
@@ -38,8 +40,9 @@ _LIMIT_PARAMETERS = {  # parameter -> (TrialLimits field, scale to SI)
 _STATUS_PERIOD = 0.5  # [s wall]
 
 
-def result_status(result: TrialResult, trial_start: float, level=DiagnosticStatus.OK) -> DiagnosticStatus:
-    values = {**result.as_dict(), "trial_start": trial_start}
+def result_status(result: TrialResult, trial_start: float, missed_poses: int = 0,
+                  level=DiagnosticStatus.OK) -> DiagnosticStatus:
+    values = {**result.as_dict(), "trial_start": trial_start, "missed_poses": missed_poses}
     return DiagnosticStatus(level=level, name="hex_listener/result", message=result.end_reason,
                             values=[KeyValue(key=k, value=_text(v)) for k, v in values.items()])
 
@@ -48,12 +51,12 @@ def _text(value) -> str:
     return repr(value) if isinstance(value, float) else str(value)
 
 
-def result_from_status(status: DiagnosticStatus) -> tuple[float, TrialResult]:
-    """(trial_start, result) from a result message; the inverse of result_status."""
+def result_from_status(status: DiagnosticStatus) -> tuple[float, TrialResult, int]:
+    """(trial_start, result, missed_poses) from a result message; the inverse of result_status."""
     values = {kv.key: kv.value for kv in status.values}
     fields = TrialResult.__dataclass_fields__
     parsed = {k: (float(v) if fields[k].type == "float" else v) for k, v in values.items() if k in fields}
-    return float(values["trial_start"]), TrialResult(**parsed)
+    return float(values["trial_start"]), TrialResult(**parsed), int(values.get("missed_poses", 0))
 
 
 class ListenerNode(Node):
@@ -65,11 +68,12 @@ class ListenerNode(Node):
             self.declare_parameter(name, 1e9 if math.isinf(value) else value)
         self.declare_parameter("trial_start", -1.0)
         self.declare_parameter("tick_timeout", 5.0)
+        self.declare_parameter("control_rate", 40.0)
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                              reliability=ReliabilityPolicy.RELIABLE)
         self.result_pub = self.create_publisher(DiagnosticStatus, "listener/result", latched)
         self.status_pub = self.create_publisher(DiagnosticStatus, "listener/status", 10)
-        self.create_subscription(Odometry, "odom", self._on_odom, 10)
+        self.hot_subscriptions = [self.create_subscription(Odometry, "odom", self._on_odom, TICK_QOS)]
         self.create_service(Trigger, "listener/reset", self._on_reset)
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
@@ -100,7 +104,8 @@ class ListenerNode(Node):
 
     def _arm(self, trial_start: float) -> None:
         self.monitor = FitnessMonitor(self._limits())
-        self.trial_start, self.last_tick_ns = trial_start, -1
+        self.trial_start, self.last_tick_ns, self.missed_poses = trial_start, -1, 0
+        self.period_ns = control_period_ns(float(self.get_parameter("control_rate").value))
         self.start_ns = seconds_to_ns(trial_start) if trial_start >= 0 else None
         self._last_progress = time.monotonic()
         if trial_start >= 0 and self.last_odom is not None:
@@ -116,6 +121,8 @@ class ListenerNode(Node):
         t_ns = stamp_to_ns(msg.header.stamp)
         if self.start_ns is None or self.monitor.ended or t_ns < self.start_ns or t_ns <= self.last_tick_ns:
             return
+        if self.last_tick_ns >= 0 and t_ns - self.last_tick_ns != self.period_ns:
+            self.missed_poses += round((t_ns - self.last_tick_ns) / self.period_ns) - 1
         self.last_tick_ns = t_ns
         self._last_progress = time.monotonic()
         p, q = msg.pose.pose.position, msg.pose.pose.orientation
@@ -136,13 +143,15 @@ class ListenerNode(Node):
             self._finish(result, DiagnosticStatus.ERROR)
 
     def _finish(self, result: TrialResult, level=DiagnosticStatus.OK) -> None:
-        self.result_pub.publish(result_status(result, self.trial_start, level))
+        if self.missed_poses:
+            level = DiagnosticStatus.ERROR
+        self.result_pub.publish(result_status(result, self.trial_start, self.missed_poses, level))
         self._publish_status(result)
         self.get_logger().info(f"trial at {self.trial_start:.3f} ended: {json.dumps(result.as_dict())}")
 
     def _publish_status(self, result: TrialResult) -> None:
         self._last_status = time.monotonic()
-        status = result_status(result, self.trial_start)
+        status = result_status(result, self.trial_start, self.missed_poses)
         status.name = "hex_listener/status"
         self.status_pub.publish(status)
 
@@ -152,7 +161,7 @@ def main(args: list[str] | None = None) -> int:
     node = None
     try:
         node = ListenerNode()
-        rclpy.spin(node)
+        spin([node], node.hot_subscriptions)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:

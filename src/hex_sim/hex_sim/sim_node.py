@@ -27,6 +27,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
+from .executor import spin
 from .commands import CommandFilter, CommandRejected
 from .course import CourseError, load_course
 from .robot_model import JOINT_NAMES, urdf
@@ -35,6 +36,8 @@ from .world import PhysicsBlowUp, PhysicsConfig, World, WorldState
 
 CLOCK_START_NS = NS_PER_S  # sim time of the first tick, 1 s: use_sim_time treats 0 as "no clock yet"
 _RETRANSMIT_PERIOD = 0.1  # [s wall] re-publish the awaited tick for late joiners
+TICK_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+"""Per-tick state: 25 s of ticks may queue up for a busy subscriber before any is lost."""
 
 
 def to_time_msg(ns: int) -> Time:
@@ -67,11 +70,11 @@ class SimNode(Node):
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
                              reliability=ReliabilityPolicy.RELIABLE)
         self.clock_pub = self.create_publisher(Clock, "/clock", 10)
-        self.joint_pub = self.create_publisher(JointState, "joint_states", 10)
-        self.odom_pub = self.create_publisher(Odometry, "odom", 10)
+        self.joint_pub = self.create_publisher(JointState, "joint_states", TICK_QOS)
+        self.odom_pub = self.create_publisher(Odometry, "odom", TICK_QOS)
         self.status_pub = self.create_publisher(DiagnosticStatus, "sim/status", latched)
         self.create_publisher(String, "robot_description", latched).publish(String(data=urdf()))
-        self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)
+        self.hot_subscriptions = [self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)]
         self.create_service(Trigger, "sim/reset", self._on_reset)
         self.world: World | None = None
         self.trial_start_ns, self.tick, self.period_ns = CLOCK_START_NS, 0, 0
@@ -243,7 +246,7 @@ def main(args: list[str] | None = None) -> int:
     node = None
     try:
         node = SimNode()
-        rclpy.spin(node)
+        spin([node], node.hot_subscriptions)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     except (CourseError, ValueError) as err:

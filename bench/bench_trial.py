@@ -1,0 +1,114 @@
+"""The same 90 s trial through the node graph and in process, side by side, and messages per tick.
+
+    python bench/bench_trial.py [--repeats 3] [--course paper] [--gait all_terrain]
+
+Graph wall time counts from the first service call of the trial to its result (the
+graph is started and discovered beforehand); start-up is reported separately. The three
+modes are interleaved and the best of N kept, on this noisy 2-core machine.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+
+import rclpy
+from nav_msgs.msg import Odometry
+from rclpy.executors import SingleThreadedExecutor
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory
+from diagnostic_msgs.msg import DiagnosticStatus
+
+from hex_controller.genome_io import load_gait
+from hex_evolver.launcher import Graph
+from hex_evolver.trial import TrialSpec, run_inproc
+from hex_evolver.trial_client import TrialClient
+
+TOPICS = {"/clock": Clock, "joint_states": JointState, "odom": Odometry, "joint_commands": JointTrajectory,
+          "listener/status": DiagnosticStatus, "sim/status": DiagnosticStatus}
+
+
+class GraphSession:
+    """A started graph with a client node on its domain; optionally counting every topic's messages."""
+
+    def __init__(self, single_process: bool, count: bool = False):
+        t0 = time.perf_counter()
+        self.graph = Graph(single_process=single_process)
+        self.graph.start()
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context, domain_id=self.graph.domain_id)
+        self.node = rclpy.create_node("bench", context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.counts = {t: 0 for t in TOPICS}
+        if count:
+            for topic, kind in TOPICS.items():
+                self.node.create_subscription(kind, topic, lambda _m, t=topic: self.counts.__setitem__(t, self.counts[t] + 1), 1000)
+        self.client = TrialClient(self.node, self.executor)
+        self.client.wait_for_graph()
+        self.startup = time.perf_counter() - t0
+
+    def run(self, spec: TrialSpec) -> tuple[float, object]:
+        t0 = time.perf_counter()
+        result = self.client.run(spec)
+        return time.perf_counter() - t0, result
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+        self.context.try_shutdown()
+        self.graph.stop()
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--course", default="paper")
+    parser.add_argument("--gait", default="all_terrain")
+    opts = parser.parse_args()
+    genome, config = load_gait(opts.gait)
+    spec = TrialSpec(genome=tuple(genome), gait=config, course=opts.course, seed=0, duration=90.0)
+    sessions = {"graph, 3 processes": GraphSession(False), "graph, 1 process": GraphSession(True)}
+    times = {name: [] for name in ["in process", *sessions]}
+    results = {}
+    try:
+        for _ in range(opts.repeats):
+            t0 = time.perf_counter()
+            results["in process"] = run_inproc(spec)
+            times["in process"].append(time.perf_counter() - t0)
+            for name, session in sessions.items():
+                wall, results[name] = session.run(spec)
+                times[name].append(wall)
+        startups = {name: s.startup for name, s in sessions.items()}
+    finally:
+        for s in sessions.values():
+            s.close()
+    counter = GraphSession(False, count=True)
+    try:
+        counter.run(spec)
+        counter.client.spin_until(lambda: False, 1.0)
+        counts = dict(counter.counts)
+    finally:
+        counter.close()
+    ticks = round(results["in process"].elapsed * 40) + 1
+    base = min(times["in process"])
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python {platform.python_version()}; "
+          f"{opts.gait} on {opts.course}, seed 0, {results['in process'].elapsed:.0f} s trial, best of {opts.repeats}")
+    print("\n| mode | trial wall | / in process | start-up | same result |")
+    print("|---|---|---|---|---|")
+    for name, ts in times.items():
+        same = "yes" if results[name] == results["in process"] else "NO"
+        startup = f"{startups[name]:.1f} s" if name in startups else "-"
+        print(f"| {name} | {min(ts):.2f} s | {min(ts) / base:.2f} | {startup} | {same} |")
+    print(f"\nmessages per control tick ({ticks} ticks, counted by a subscriber on every topic):")
+    print("| topic | messages | per tick |\n|---|---|---|")
+    for topic, n in counts.items():
+        print(f"| {topic} | {n} | {n / ticks:.2f} |")
+    per_tick = sum(counts[t] for t in ("/clock", "joint_states", "odom", "joint_commands")) / ticks
+    print(f"| total on the lockstep path | | {per_tick:.2f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,88 @@
+"""The listener node over DDS: armed by parameters, fed odometry, publishes the trial result."""
+import math
+
+import pytest
+from diagnostic_msgs.msg import DiagnosticStatus
+from nav_msgs.msg import Odometry
+from rcl_interfaces.srv import SetParameters
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from hex_listener.listener_node import result_from_status
+from hex_sim.sim_node import TICK_QOS
+
+LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+PERIOD_NS = 25_000_000
+
+
+@pytest.fixture
+def listener(start_node, probe):
+    start_node("hex_listener.listener_node", "--ros-args", "-p", "tick_timeout:=1.0")
+    results = []
+    probe.node.create_subscription(DiagnosticStatus, "listener/result", results.append, LATCHED)
+    odom = probe.node.create_publisher(Odometry, "odom", TICK_QOS)
+    setter = probe.node.create_client(SetParameters, "hex_listener/set_parameters")
+    assert setter.wait_for_service(timeout_sec=20)
+    probe.spin_until(lambda: odom.get_subscription_count() > 0, 10)
+
+    def set_params(**values):
+        request = SetParameters.Request(parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        return probe.call(setter, request).results
+
+    def pose(tick: int, x: float, start_ns: int = 2_000_000_000, roll: float = 0.0):
+        msg = Odometry()
+        ns = start_ns + tick * PERIOD_NS
+        msg.header.stamp.sec, msg.header.stamp.nanosec = ns // 10**9, ns % 10**9
+        msg.pose.pose.position.x = x
+        msg.pose.pose.orientation.x, msg.pose.pose.orientation.w = math.sin(roll / 2), math.cos(roll / 2)
+        odom.publish(msg)
+
+    return probe, results, set_params, pose
+
+
+def test_an_armed_listener_ends_the_trial_at_its_duration_with_the_named_parts(listener):
+    probe, results, set_params, pose = listener
+    assert all(r.successful for r in set_params(duration=1.0, trial_start=2.0))
+    for k in range(41):
+        pose(k, 0.01 * k)
+    assert probe.spin_until(lambda: results, 5)
+    start, result, missed = result_from_status(results[-1])
+    assert start == 2.0 and missed == 0 and results[-1].level == DiagnosticStatus.OK
+    assert result.end_reason == "time_limit" and result.elapsed == pytest.approx(1.0)
+    assert result.distance == pytest.approx(0.4) and result.fitness == pytest.approx(0.95 * 0.4 + 0.05)
+
+
+def test_poses_before_the_trial_start_are_ignored_and_tipping_ends_it(listener):
+    probe, results, set_params, pose = listener
+    set_params(trial_start=2.0)
+    pose(-3, 5.0)  # the previous trial
+    pose(0, 0.0)
+    pose(1, 0.01, roll=math.radians(50))
+    assert probe.spin_until(lambda: results, 5)
+    _, result, _ = result_from_status(results[-1])
+    assert result.end_reason == "roll" and result.distance == pytest.approx(0.01)
+
+
+def test_a_missed_pose_is_reported_so_the_result_is_not_trusted(listener):
+    probe, results, set_params, pose = listener
+    set_params(duration=0.2, trial_start=2.0)
+    for k in (0, 1, 2, 4, 5, 6, 7, 8):
+        pose(k, 0.0)
+    assert probe.spin_until(lambda: results, 5)
+    _, _, missed = result_from_status(results[-1])
+    assert missed == 1 and results[-1].level == DiagnosticStatus.ERROR
+
+
+def test_no_new_pose_ends_the_trial_with_a_timeout(listener):
+    probe, results, set_params, pose = listener
+    set_params(trial_start=2.0)
+    pose(0, 0.0)
+    assert probe.spin_until(lambda: results, 5)
+    _, result, _ = result_from_status(results[-1])
+    assert result.end_reason == "timeout" and "no new pose" in result.detail
+
+
+def test_bad_limits_are_refused_with_the_reason(listener):
+    _, _, set_params, _ = listener
+    (result,) = set_params(duration=-5.0)
+    assert not result.successful and "'duration' must be a positive number" in result.reason

@@ -6,8 +6,9 @@ Part 1: a 90 s tripod-gait trial on `flat` and `paper`, through World (servo mod
 state read-back, sanity checks) and through a bare loop that steps the same URDF on
 the same terrain mesh with only setJointMotorControlArray + stepSimulation. Both are
 measured in this run, interleaved, best of N, on one core.
-Part 2: distance walked by the same gait in 90 s at the default physics settings and
-at finer ones (4x finer time step, 5x the solver iterations), over several course seeds.
+Part 2: the distance of real 90 s trials (ended early by the listener's rules) of both
+shipped gaits at the default physics settings and at coarser and finer ones (up to a
+4x finer time step with 5x the solver iterations), over several course seeds.
 """
 from __future__ import annotations
 
@@ -23,6 +24,7 @@ import pybullet as pb
 
 from hex_controller.gait import joint_angles
 from hex_controller.genome_io import load_gait
+from hex_evolver.trial import TrialSpec, run_inproc
 from hex_sim.course import build_terrain, load_course, terrain_mesh
 from hex_sim.robot_model import JOINT_NAMES, urdf
 from hex_sim.world import PhysicsConfig, World
@@ -97,22 +99,31 @@ def speed(courses, repeats: int) -> list[dict]:
 
 SETTINGS = {
     "default (240 Hz, 10 it)": PhysicsConfig(),
-    "160 Hz, 10 it": PhysicsConfig(physics_rate=160.0),
     "200 Hz, 10 it": PhysicsConfig(physics_rate=200.0),
+    "480 Hz, 20 it": PhysicsConfig(physics_rate=480.0, solver_iterations=20),
     "240 Hz, 50 it": PhysicsConfig(solver_iterations=50),
     "reference (960 Hz, 50 it)": PhysicsConfig(physics_rate=960.0, solver_iterations=50),
 }
 
 
 def fidelity(courses, seeds, duration: float) -> list[dict]:
+    """Distance of real trials (the listener's rules end them) for each physics setting."""
     rows = []
     for name, physics in SETTINGS.items():
-        targets = gait_targets(physics, duration)
         for course in courses:
-            results = [project_trial(course, s, physics, targets) for s in seeds]
-            distances = [d for _, d in results]
-            rows.append({"setting": name, "course": course, "seeds": list(seeds), "distances": distances,
-                         "mean_distance": float(np.mean(distances)), "wall_s_per_trial": float(np.mean([w for w, _ in results]))})
+            for gait in ("flat_tripod", "all_terrain"):
+                genome, config = load_gait(gait)
+                results = []
+                for s in seeds:
+                    t0 = time.perf_counter()
+                    r = run_inproc(TrialSpec(genome=tuple(genome), gait=config, course=course, seed=s,
+                                             duration=duration, physics=physics))
+                    results.append((time.perf_counter() - t0, r))
+                rows.append({"setting": name, "course": course, "gait": gait, "seeds": list(seeds),
+                             "distances": [r.distance for _, r in results],
+                             "end_reasons": [r.end_reason for _, r in results],
+                             "mean_distance": float(np.mean([r.distance for _, r in results])),
+                             "wall_s_per_trial": float(np.mean([w for w, _ in results]))})
     return rows
 
 
@@ -131,11 +142,13 @@ def main() -> None:
         print(f"| {r['course']} | {r['project_steps_per_s']:.0f} | {r['bare_steps_per_s']:.0f} | "
               f"{r['ratio_project_over_bare']:.2f} | {r['project_wall_s']:.2f} s | {r['real_time_factor']:.0f} |")
     fid = fidelity(["flat", "step_field", "paper"], seeds, duration)
-    print(f"\n| physics | course | distance in {duration:.0f} s, mean over seeds {list(seeds)} | per seed | wall per trial |")
-    print("|---|---|---|---|---|")
+    print(f"\n| physics | course | gait | trial distance ({duration:.0f} s limit), mean over seeds {list(seeds)} "
+          "| per seed (end reason) | wall per trial |")
+    print("|---|---|---|---|---|---|")
     for r in fid:
-        per_seed = ", ".join(f"{d:.2f}" for d in r["distances"])
-        print(f"| {r['setting']} | {r['course']} | {r['mean_distance']:.2f} m | {per_seed} | {r['wall_s_per_trial']:.2f} s |")
+        per_seed = ", ".join(f"{d:.2f} ({e})" for d, e in zip(r["distances"], r["end_reasons"]))
+        print(f"| {r['setting']} | {r['course']} | {r['gait']} | {r['mean_distance']:.2f} m | {per_seed} | "
+              f"{r['wall_s_per_trial']:.2f} s |")
     if opts.json:
         with open(opts.json, "w") as f:
             json.dump({"speed": rows, "fidelity": fid}, f, indent=2)

@@ -2,10 +2,11 @@
 
     python bench/bench_sim.py [--quick] [--json OUT.json]
 
-Part 1: a 90 s tripod-gait trial on `flat` and `paper`, through World (servo model,
-state read-back, sanity checks) and through a bare loop that steps the same URDF on
-the same terrain mesh with only setJointMotorControlArray + stepSimulation. Both are
-measured in this run, interleaved, best of N, on one core.
+Part 1: 90 s of the all-terrain seed gait on `flat` and `paper`, through World (servo
+model, state read-back, sanity checks) and through a bare loop that replays the very same
+motor commands into the same PyBullet world with only setJointMotorControlArray +
+stepSimulation, so both compute the same physics and the ratio is the project's own
+overhead. Measured in this run, interleaved, best of N, on one core.
 Part 2: the distance of real 90 s trials (ended early by the listener's rules) of both
 shipped gaits at the default physics settings and at coarser and finer ones (up to a
 4x finer time step with 5x the solver iterations), over several course seeds.
@@ -16,7 +17,6 @@ import argparse
 import json
 import os
 import platform
-import tempfile
 import time
 
 import numpy as np
@@ -25,59 +25,80 @@ import pybullet as pb
 from hex_controller.gait import joint_angles
 from hex_controller.genome_io import load_gait
 from hex_evolver.trial import TrialSpec, run_inproc
-from hex_sim.course import build_terrain, load_course, terrain_mesh
-from hex_sim.robot_model import JOINT_NAMES, urdf
+from hex_sim.course import load_course
 from hex_sim.world import PhysicsConfig, World
 
 TRIAL = 90.0  # [s] sim time, the paper's trial length
 
 
-def gait_targets(physics: PhysicsConfig, duration: float) -> np.ndarray:
-    genome, config = load_gait("flat_tripod")
+def gait_targets(physics: PhysicsConfig, duration: float, gait: str = "all_terrain") -> np.ndarray:
+    genome, config = load_gait(gait)
     ticks = round(duration * physics.control_rate)
     return np.array([joint_angles(genome, k / physics.control_rate, config) for k in range(ticks)])
 
 
-def project_trial(course: str, seed: int, physics: PhysicsConfig, targets: np.ndarray) -> tuple[float, float]:
-    """(wall seconds of the stepping, distance walked [m]) through World."""
+class RecordingServos:
+    """Wraps World's ServoBank and logs every motor command it issues, for the bare replay."""
+
+    def __init__(self, bank):
+        self.bank, self.log = bank, []
+
+    def __getattr__(self, name):
+        return getattr(self.bank, name)
+
+    def step(self, velocity):
+        out = self.bank.step(velocity)
+        self.log.append(tuple(np.array(a, copy=True) for a in out))
+        return out
+
+
+def project_trial(course: str, seed: int, physics: PhysicsConfig, targets: np.ndarray, log_commands=False):
+    """(wall seconds of the stepping, distance walked [m], motor commands per physics step) through World."""
     with World(physics=physics) as world:
         start = world.reset(load_course(course), seed).base_position[0]
+        recorder = RecordingServos(world.servos) if log_commands else None
+        if recorder:
+            world.servos = recorder
         t0 = time.perf_counter()
         for goal in targets:
+            if recorder:
+                recorder.log.append("tick")
             state = world.step(goal)
-        return time.perf_counter() - t0, float(state.base_position[0] - start)
+        wall = time.perf_counter() - t0
+        return wall, float(state.base_position[0] - start), (recorder.log if recorder else None)
 
 
-def bare_trial(course: str, seed: int, physics: PhysicsConfig, targets: np.ndarray) -> float:
-    """Wall seconds of the same number of physics steps with no project code in the loop."""
-    c = pb.connect(pb.DIRECT)
-    try:
-        pb.setGravity(0, 0, -physics.gravity, physicsClientId=c)
-        pb.setPhysicsEngineParameter(fixedTimeStep=1 / physics.physics_rate,
-                                     numSolverIterations=physics.solver_iterations, physicsClientId=c)
-        pb.createMultiBody(0, pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c), physicsClientId=c)
-        vertices, faces = terrain_mesh(build_terrain(load_course(course), seed))
-        mesh = pb.createCollisionShape(pb.GEOM_MESH, vertices=vertices.tolist(), indices=faces.ravel().tolist(),
-                                       flags=pb.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=c)
-        pb.createMultiBody(0, mesh, physicsClientId=c)
-        with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as f:
-            f.write(urdf())
-        robot = pb.loadURDF(f.name, [0, 0, 0.2], flags=pb.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
-        os.unlink(f.name)
-        names = {pb.getJointInfo(robot, i, physicsClientId=c)[1].decode(): i
-                 for i in range(pb.getNumJoints(robot, physicsClientId=c))}
-        joints = [names[n] for n in JOINT_NAMES]
-        forces = [1.5] * len(joints)
+def bare_trial(course: str, seed: int, physics: PhysicsConfig, commands: list) -> float:
+    """Wall seconds of the same physics steps with the same motor commands, no project code in the loop.
+
+    The world is built and settled by World (so the start state is the project's, bit for bit);
+    then the loop is only setJointMotorControlArray (where the servo model issued a command)
+    and stepSimulation.
+    """
+    with World(physics=physics) as world:
+        world.reset(load_course(course), seed)
+        c, robot, joints = world.client, world.robot, world._joints
+        kp, kd = [physics.servo_position_gain] * 18, [physics.servo_velocity_gain] * 18
         substeps = physics.substeps
+        plan, i = [], 0
+        while i < len(commands):  # per tick: the commands issued before each of its physics steps
+            assert commands[i] == "tick"
+            i += 1
+            tick = []
+            while i < len(commands) and not isinstance(commands[i], str):
+                tick.append(commands[i])
+                i += 1
+            plan.append(tick)
         t0 = time.perf_counter()
-        for goal in targets:
-            for _ in range(substeps):
-                pb.setJointMotorControlArray(robot, joints, pb.POSITION_CONTROL, targetPositions=goal,
-                                             forces=forces, physicsClientId=c)
+        for tick in plan:
+            for k in range(substeps):
+                if k < len(tick):
+                    setpoint, rate, torque = tick[k]
+                    pb.setJointMotorControlArray(robot, joints, pb.POSITION_CONTROL, targetPositions=setpoint,
+                                                 targetVelocities=rate, forces=torque, positionGains=kp,
+                                                 velocityGains=kd, physicsClientId=c)
                 pb.stepSimulation(physicsClientId=c)
         return time.perf_counter() - t0
-    finally:
-        pb.disconnect(c)
 
 
 def speed(courses, repeats: int) -> list[dict]:
@@ -87,8 +108,9 @@ def speed(courses, repeats: int) -> list[dict]:
     rows = []
     for course in courses:
         project, bare = [], []
+        _, _, commands = project_trial(course, 0, physics, targets, log_commands=True)
         for _ in range(repeats):
-            bare.append(bare_trial(course, 0, physics, targets))
+            bare.append(bare_trial(course, 0, physics, commands))
             project.append(project_trial(course, 0, physics, targets)[0])
         p, b = min(project), min(bare)
         rows.append({"course": course, "physics_steps": steps, "project_wall_s": p, "bare_wall_s": b,
@@ -131,6 +153,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="1 repeat, 1 seed, 30 s fidelity trials")
     parser.add_argument("--json", help="also write the figures to this file")
+    parser.add_argument("--speed-only", action="store_true", help="part 1 only")
     opts = parser.parse_args()
     repeats, seeds, duration = (1, (0,), 30.0) if opts.quick else (3, (0, 1, 2), TRIAL)
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
@@ -141,6 +164,8 @@ def main() -> None:
     for r in rows:
         print(f"| {r['course']} | {r['project_steps_per_s']:.0f} | {r['bare_steps_per_s']:.0f} | "
               f"{r['ratio_project_over_bare']:.2f} | {r['project_wall_s']:.2f} s | {r['real_time_factor']:.0f} |")
+    if opts.speed_only:
+        return
     fid = fidelity(["flat", "step_field", "paper"], seeds, duration)
     print(f"\n| physics | course | gait | trial distance ({duration:.0f} s limit), mean over seeds {list(seeds)} "
           "| per seed (end reason) | wall per trial |")

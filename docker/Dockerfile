@@ -16,5 +16,5 @@ RUN . /opt/ros/jazzy/setup.sh && colcon build --base-paths src
 COPY docker/entrypoint.sh /entrypoint.sh
 ENV ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 ENTRYPOINT ["/entrypoint.sh"]
-# The main job. It becomes `ros2 run hex_evolver evolve` when the evolver lands.
-CMD ["ros2", "run", "hex_evolver", "demo", "--out", "/ws/runs"]
+# The main job: the small evolution preset; `--preset paper` for the paper's experiment.
+CMD ["ros2", "run", "hex_evolver", "evolve", "--out", "/ws/runs"]

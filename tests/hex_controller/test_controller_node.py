@@ -67,7 +67,7 @@ def test_commands_follow_the_clock_once_armed_stamped_with_the_tick(controller):
     probe.spin_until(lambda: False, 0.3)
     assert commands == []  # disarmed
     assert set_params(trial_start=5.0)[0].successful
-    assert probe.spin_until(lambda: len(commands) == 1, 5)  # armed on the last tick seen
+    assert probe.spin_until(lambda: (tick(5.0), len(commands) == 1)[1], 5)  # the same tick is commanded once
     for k in range(1, 4):
         tick(5.0 + k * 0.025)
     assert probe.spin_until(lambda: len(commands) == 4, 5)

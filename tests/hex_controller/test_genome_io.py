@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 import yaml
 
-from hex_controller.gait import GENE_NAMES, GaitConfig, GenomeError
+from hex_controller.gait import GENE_NAMES, GenomeError
 from hex_controller.genome_io import dump_gait, genome_from_mapping, load_gait
 
 

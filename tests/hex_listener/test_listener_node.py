@@ -8,7 +8,7 @@ from rcl_interfaces.srv import SetParameters
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-from hex_listener.listener_node import result_from_status
+from hex_listener.messages import result_from_status
 from hex_sim.sim_node import TICK_QOS
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
@@ -18,8 +18,9 @@ PERIOD_NS = 25_000_000
 @pytest.fixture
 def listener(start_node, probe):
     start_node("hex_listener.listener_node", "--ros-args", "-p", "tick_timeout:=1.0")
-    results = []
+    results, statuses = [], []
     probe.node.create_subscription(DiagnosticStatus, "listener/result", results.append, LATCHED)
+    probe.node.create_subscription(DiagnosticStatus, "listener/status", statuses.append, 10)
     odom = probe.node.create_publisher(Odometry, "odom", TICK_QOS)
     setter = probe.node.create_client(SetParameters, "hex_listener/set_parameters")
     assert setter.wait_for_service(timeout_sec=20)
@@ -37,13 +38,19 @@ def listener(start_node, probe):
         msg.pose.pose.orientation.x, msg.pose.pose.orientation.w = math.sin(roll / 2), math.cos(roll / 2)
         odom.publish(msg)
 
+    def first_pose(x: float = 0.0):
+        """Send tick 0 until the listener has it (its first tick publishes a status): no discovery race."""
+        assert probe.spin_until(lambda: (pose(0, x), statuses)[1] or results, 10)
+
+    pose.first = first_pose
     return probe, results, set_params, pose
 
 
 def test_an_armed_listener_ends_the_trial_at_its_duration_with_the_named_parts(listener):
     probe, results, set_params, pose = listener
     assert all(r.successful for r in set_params(duration=1.0, trial_start=2.0))
-    for k in range(41):
+    pose.first()
+    for k in range(1, 41):
         pose(k, 0.01 * k)
     assert probe.spin_until(lambda: results, 5)
     start, result, missed = result_from_status(results[-1])
@@ -56,7 +63,7 @@ def test_poses_before_the_trial_start_are_ignored_and_tipping_ends_it(listener):
     probe, results, set_params, pose = listener
     set_params(trial_start=2.0)
     pose(-3, 5.0)  # the previous trial
-    pose(0, 0.0)
+    pose.first()
     pose(1, 0.01, roll=math.radians(50))
     assert probe.spin_until(lambda: results, 5)
     _, result, _ = result_from_status(results[-1])
@@ -66,7 +73,8 @@ def test_poses_before_the_trial_start_are_ignored_and_tipping_ends_it(listener):
 def test_a_missed_pose_is_reported_so_the_result_is_not_trusted(listener):
     probe, results, set_params, pose = listener
     set_params(duration=0.2, trial_start=2.0)
-    for k in (0, 1, 2, 4, 5, 6, 7, 8):
+    pose.first()
+    for k in (1, 2, 4, 5, 6, 7, 8):
         pose(k, 0.0)
     assert probe.spin_until(lambda: results, 5)
     _, _, missed = result_from_status(results[-1])
@@ -76,7 +84,7 @@ def test_a_missed_pose_is_reported_so_the_result_is_not_trusted(listener):
 def test_no_new_pose_ends_the_trial_with_a_timeout(listener):
     probe, results, set_params, pose = listener
     set_params(trial_start=2.0)
-    pose(0, 0.0)
+    pose.first()
     assert probe.spin_until(lambda: results, 5)
     _, result, _ = result_from_status(results[-1])
     assert result.end_reason == "timeout" and "no new pose" in result.detail

@@ -1,4 +1,3 @@
-import hashlib
 import json
 import math
 import subprocess
@@ -10,7 +9,7 @@ import pytest
 
 from hex_sim.course import load_course
 from hex_sim.servo import ServoBank
-from hex_sim.robot_model import JOINT_NAMES, ServoSpec
+from hex_sim.robot_model import ServoSpec
 from hex_sim.world import PhysicsBlowUp, PhysicsConfig, World
 
 _WALK = """

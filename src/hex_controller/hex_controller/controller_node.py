@@ -16,9 +16,9 @@ import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
-from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+from trajectory_msgs.msg import JointTrajectory
 
-from hex_sim.robot_model import JOINT_NAMES
+from hex_sim.messages import command_msg
 from hex_sim.executor import spin
 from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
 
@@ -101,10 +101,7 @@ class ControllerNode(Node):
             self._command(time.monotonic() - self._armed_at, self.get_clock().now().to_msg())
 
     def _command(self, trial_t: float, stamp) -> None:
-        angles = joint_angles(self.genome, trial_t, self.config)
-        msg = JointTrajectory(joint_names=list(JOINT_NAMES), points=[JointTrajectoryPoint(positions=angles.tolist())])
-        msg.header.stamp = stamp
-        self.publisher.publish(msg)
+        self.publisher.publish(command_msg(joint_angles(self.genome, trial_t, self.config), stamp))
 
 
 def _gait_from(values: dict):

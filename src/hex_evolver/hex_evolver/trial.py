@@ -42,11 +42,15 @@ class TrialSpec:
         return TrialLimits(duration=self.duration, finish_x=load_course(self.course).length)
 
 
-def run_inproc(spec: TrialSpec, world: World | None = None) -> TrialResult:
-    """Run the trial with the cores composed in this process (a World is made if none is given)."""
+def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> TrialResult:
+    """Run the trial with the cores composed in this process (a World is made if none is given).
+
+    `observer(tick, state, command)`, if given, sees every tick's state and the command that
+    follows it (None on the last tick): the hook for recording.
+    """
     if world is None:
         with World(physics=spec.physics) as own:
-            return run_inproc(spec, own)
+            return run_inproc(spec, own, observer)
     if world.physics != spec.physics:
         raise ValueError("the World's physics differ from the trial's; make the World with spec.physics")
     genome = np.array(spec.genome)
@@ -58,6 +62,11 @@ def run_inproc(spec: TrialSpec, world: World | None = None) -> TrialResult:
         t = trial_time(tick * period_ns)
         result = monitor.update(t, state.base_position, state.base_orientation)
         if result is not None:
+            if observer is not None:
+                observer(tick, state, None)
             return result
-        state = world.step(joint_angles(genome, t, spec.gait))
+        command = joint_angles(genome, t, spec.gait)
+        if observer is not None:
+            observer(tick, state, command)
+        state = world.step(command)
         tick += 1

@@ -22,7 +22,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
 from hex_listener.fitness import TrialResult
-from hex_listener.listener_node import result_from_status
+from hex_listener.messages import result_from_status
 
 from hex_sim.world import PhysicsConfig
 
@@ -96,6 +96,7 @@ class TrialClient:
         if not reset.success:
             raise TrialFailed(f"the sim refused the reset: {reset.message}")
         start = float(json.loads(reset.message)["trial_start"])
+        self.trial_start = start
         self.set_parameters("hex_listener", duration=float(limits.duration), finish_x=float(limits.finish_x),
                             control_rate=float(spec.physics.control_rate), trial_start=start)
         self.set_parameters("hex_controller", trial_start=start)

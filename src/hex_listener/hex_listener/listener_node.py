@@ -14,7 +14,7 @@ import sys
 import time
 
 import rclpy
-from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
@@ -26,6 +26,7 @@ from hex_sim.sim_node import TICK_QOS
 from hex_sim.timebase import control_period_ns, seconds_to_ns, stamp_to_ns, trial_time
 
 from .fitness import FitnessMonitor, TrialLimits, TrialResult
+from .messages import result_status
 
 _LIMIT_PARAMETERS = {  # parameter -> (TrialLimits field, scale to SI)
     "duration": ("duration", 1.0),
@@ -38,25 +39,6 @@ _LIMIT_PARAMETERS = {  # parameter -> (TrialLimits field, scale to SI)
     "instability_scale": ("instability_scale", 1.0),
 }
 _STATUS_PERIOD = 0.5  # [s wall]
-
-
-def result_status(result: TrialResult, trial_start: float, missed_poses: int = 0,
-                  level=DiagnosticStatus.OK) -> DiagnosticStatus:
-    values = {**result.as_dict(), "trial_start": trial_start, "missed_poses": missed_poses}
-    return DiagnosticStatus(level=level, name="hex_listener/result", message=result.end_reason,
-                            values=[KeyValue(key=k, value=_text(v)) for k, v in values.items()])
-
-
-def _text(value) -> str:
-    return repr(value) if isinstance(value, float) else str(value)
-
-
-def result_from_status(status: DiagnosticStatus) -> tuple[float, TrialResult, int]:
-    """(trial_start, result, missed_poses) from a result message; the inverse of result_status."""
-    values = {kv.key: kv.value for kv in status.values}
-    fields = TrialResult.__dataclass_fields__
-    parsed = {k: (float(v) if fields[k].type == "float" else v) for k, v in values.items() if k in fields}
-    return float(values["trial_start"]), TrialResult(**parsed), int(values.get("missed_poses", 0))
 
 
 class ListenerNode(Node):

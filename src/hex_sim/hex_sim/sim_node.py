@@ -16,7 +16,6 @@ import time
 
 import numpy as np
 import rclpy
-from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
@@ -28,29 +27,17 @@ from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
 from .executor import spin
+from .messages import joint_state_msg, odometry_msg, time_msg
 from .commands import CommandFilter, CommandRejected
 from .course import CourseError, load_course
-from .robot_model import JOINT_NAMES, urdf
+from .robot_model import urdf
 from .timebase import NS_PER_S, control_period_ns, stamp_to_ns
-from .world import PhysicsBlowUp, PhysicsConfig, World, WorldState
+from .world import PhysicsBlowUp, PhysicsConfig, World
 
 CLOCK_START_NS = NS_PER_S  # sim time of the first tick, 1 s: use_sim_time treats 0 as "no clock yet"
 _RETRANSMIT_PERIOD = 0.1  # [s wall] re-publish the awaited tick for late joiners
 TICK_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 """Per-tick state: 25 s of ticks may queue up for a busy subscriber before any is lost."""
-
-
-def to_time_msg(ns: int) -> Time:
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
-
-
-def body_frame(quaternion_xyzw: np.ndarray, world_vector: np.ndarray) -> np.ndarray:
-    """Express a course-frame vector in the base_link frame (Odometry twists are in child_frame_id)."""
-    x, y, z, w = quaternion_xyzw
-    rot = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                    [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                    [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
-    return rot.T @ world_vector
 
 
 class SimNode(Node):
@@ -178,14 +165,10 @@ class SimNode(Node):
         self._publish_tick()
 
     def _publish_tick(self) -> None:
-        stamp = to_time_msg(self.sim_time_ns)
+        stamp = time_msg(self.sim_time_ns)
         self.clock_pub.publish(Clock(clock=stamp))
-        s = self.state
-        joints = JointState(name=list(JOINT_NAMES), position=s.joint_positions.tolist(),
-                            velocity=s.joint_velocities.tolist(), effort=s.joint_efforts.tolist())
-        joints.header.stamp = stamp
-        self.joint_pub.publish(joints)
-        self.odom_pub.publish(odometry(s, stamp))
+        self.joint_pub.publish(joint_state_msg(self.state, stamp))
+        self.odom_pub.publish(odometry_msg(self.state, stamp))
 
     def _publish_status(self) -> None:
         level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK
@@ -202,21 +185,6 @@ class SimNode(Node):
         if self.world is not None:
             self.world.close()
         super().destroy_node()
-
-
-def odometry(s: WorldState, stamp: Time) -> Odometry:
-    msg = Odometry()
-    msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, "odom", "base_link"
-    pose = msg.pose.pose
-    pose.position.x, pose.position.y, pose.position.z = s.base_position.tolist()
-    o = pose.orientation
-    o.x, o.y, o.z, o.w = s.base_orientation.tolist()
-    lin = body_frame(s.base_orientation, s.base_linear_velocity)
-    ang = body_frame(s.base_orientation, s.base_angular_velocity)
-    t = msg.twist.twist
-    t.linear.x, t.linear.y, t.linear.z = lin.tolist()
-    t.angular.x, t.angular.y, t.angular.z = ang.tolist()
-    return msg
 
 
 def _parse(argv: list[str]) -> argparse.Namespace:

@@ -1,0 +1,202 @@
+"""Evaluating many trials at once: in worker processes, or on worker graphs over ROS 2.
+
+Both evaluators take jobs and yield outcomes as trials finish (in any order). A trial's
+result does not depend on which worker ran it, so a run is the same with 1 or N workers.
+The graph evaluator survives workers that die or stop answering: the trial goes back in
+the queue, the worker graph is restarted, and after `max_attempts` failures of the same
+trial the outcome carries the error instead.
+"""
+from __future__ import annotations
+
+import multiprocessing
+import queue
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from hex_listener.fitness import TrialResult
+
+from .trial import TrialFailed, TrialSpec, run_inproc
+
+
+@dataclass
+class Job:
+    key: tuple  # (generation, individual)
+    spec: TrialSpec
+    record_path: Path | None = None
+    metadata: dict = field(default_factory=dict)
+    attempts: int = 0
+
+
+@dataclass
+class Outcome:
+    key: tuple
+    result: TrialResult | None
+    error: str = ""
+    worker: str = ""
+    wall_time: float = 0.0
+    record_path: Path | None = None
+
+
+_WORLDS: dict = {}
+
+
+def _inproc_job(args) -> Outcome:
+    job, decimation = args
+    from hex_sim.world import World
+
+    from .inproc_recording import InprocRecording
+
+    world = _WORLDS.get(job.spec.physics)
+    if world is None:
+        world = _WORLDS[job.spec.physics] = World(physics=job.spec.physics)
+    t0 = time.perf_counter()
+    recording = InprocRecording(job.record_path, decimation, job.spec) if job.record_path else None
+    try:
+        result = run_inproc(job.spec, world, recording.observe if recording else None)
+    except Exception as err:  # a physics blow-up, a bad course: reported per trial, the run goes on
+        if recording:
+            recording.abort()
+        return Outcome(job.key, None, f"{type(err).__name__}: {err}", multiprocessing.current_process().name)
+    if recording:
+        recording.finish(result, job.metadata)
+    return Outcome(job.key, result, worker=multiprocessing.current_process().name,
+                   wall_time=time.perf_counter() - t0, record_path=job.record_path)
+
+
+class InprocEvaluator:
+    """Trials in `workers` processes, the cores composed in each (no ROS)."""
+
+    def __init__(self, workers: int = 1, decimation: int = 4):
+        self.workers, self.decimation = workers, decimation
+        self._pool = multiprocessing.get_context("spawn").Pool(workers) if workers > 1 else None
+
+    def run(self, jobs):
+        args = [(job, self.decimation) for job in jobs]
+        if self._pool is None:
+            yield from map(_inproc_job, args)
+        else:
+            yield from self._pool.imap_unordered(_inproc_job, args)
+
+    def close(self):
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool.join()
+
+
+class _GraphWorker:
+    """One worker graph and the client that drives it, owned by one thread."""
+
+    def __init__(self, index: int, single_process: bool, decimation: int):
+        self.name = f"worker{index}"
+        self.single_process, self.decimation = single_process, decimation
+        self.restarts = 0
+        self._start()
+
+    def _start(self):
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+
+        from .launcher import Graph
+        from .trial_client import TrialClient
+        from .graph_recording import GraphRecording
+
+        self.graph = Graph(single_process=self.single_process)
+        self.graph.start()
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context, domain_id=self.graph.domain_id)
+        self.node = rclpy.create_node(f"hex_evolver_{self.name}", context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.client = TrialClient(self.node, self.executor, health=self._health)
+        self.recording = GraphRecording(self.node)
+        self.client.wait_for_graph()
+
+    def _health(self):
+        if dead := self.graph.dead():
+            name, code = next(iter(dead.items()))
+            raise TrialFailed(f"{self.name}: the {name} node exited with code {code}")
+
+    def run(self, job: Job) -> Outcome:
+        t0 = time.perf_counter()
+        if job.record_path:
+            self.recording.begin(job.record_path, self.decimation, job.spec)
+        try:
+            result = self.client.run(job.spec)
+        except TrialFailed:
+            self.recording.abort()
+            raise
+        if job.record_path:
+            self.recording.finish(self.client, result, job.metadata)
+        return Outcome(job.key, result, worker=self.name, wall_time=time.perf_counter() - t0,
+                       record_path=job.record_path)
+
+    def restart(self):
+        self.stop()
+        self.restarts += 1
+        self._start()
+
+    def stop(self):
+        try:
+            self.executor.shutdown()
+            self.node.destroy_node()
+            self.context.try_shutdown()
+        finally:
+            self.graph.stop()
+
+
+class GraphEvaluator:
+    """Trials on `workers` worker graphs (each on its own ROS domain), dispatched as workers free up."""
+
+    def __init__(self, workers: int = 1, single_process: bool = False, decimation: int = 4,
+                 max_attempts: int = 3, log=print):
+        self.max_attempts, self.log = max_attempts, log
+        self.workers = [_GraphWorker(i, single_process, decimation) for i in range(workers)]
+
+    def run(self, jobs):
+        todo: queue.Queue = queue.Queue()
+        done: queue.Queue = queue.Queue()
+        for job in jobs:
+            todo.put(job)
+        pending = todo.qsize()
+        threads = [threading.Thread(target=self._serve, args=(w, todo, done), daemon=True) for w in self.workers]
+        for t in threads:
+            t.start()
+        try:
+            while pending:
+                try:
+                    outcome = done.get(timeout=1.0)
+                except queue.Empty:
+                    if not any(t.is_alive() for t in threads):
+                        raise TrialFailed(f"every worker failed; {pending} trials were not run")
+                    continue
+                pending -= 1
+                yield outcome
+        finally:
+            for _ in threads:
+                todo.put(None)
+            for t in threads:
+                t.join()
+
+    def _serve(self, worker: _GraphWorker, todo: queue.Queue, done: queue.Queue):
+        while (job := todo.get()) is not None:
+            try:
+                done.put(worker.run(job))
+            except TrialFailed as err:
+                job.attempts += 1
+                self.log(f"{worker.name}: trial {job.key} failed ({err}); "
+                         f"{'retrying' if job.attempts < self.max_attempts else 'giving up'}, restarting the worker")
+                if job.attempts < self.max_attempts:
+                    todo.put(job)
+                else:
+                    done.put(Outcome(job.key, None, str(err), worker.name))
+                try:
+                    worker.restart()
+                except Exception as restart_error:  # the worker is gone for good; others go on
+                    self.log(f"{worker.name}: could not restart ({restart_error}); it stops taking trials")
+                    return
+
+    def close(self):
+        for w in self.workers:
+            w.stop()

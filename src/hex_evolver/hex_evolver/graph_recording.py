@@ -1,0 +1,65 @@
+"""Recording a graph trial: raw CDR from the worker's topics, cut to the trial's ticks."""
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+from nav_msgs.msg import Odometry
+from rclpy.serialization import serialize_message
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory
+
+from hex_listener.messages import result_status
+from hex_sim.sim_node import TICK_QOS
+from hex_sim.timebase import control_period_ns, seconds_to_ns
+
+from .recording import TrialRecorder, header_stamp_ns
+
+_TOPICS = {"joint_states": JointState, "odom": Odometry, "joint_commands": JointTrajectory}  # written in this order
+
+
+class GraphRecording:
+    """Buffers the worker's per-tick messages during a trial and writes the trial's own ticks."""
+
+    def __init__(self, node, namespace: str = ""):
+        ns = namespace.rstrip("/")
+        self._lock = threading.Lock()
+        self._buffer: list | None = None
+        for topic, kind in _TOPICS.items():
+            node.create_subscription(kind, f"{ns}/{topic}", lambda raw, t=topic: self._take(t, raw), TICK_QOS, raw=True)
+
+    def _take(self, topic: str, raw: bytes) -> None:
+        with self._lock:
+            if self._buffer is not None:
+                self._buffer.append((topic, raw, header_stamp_ns(raw)))
+
+    def begin(self, path: Path, decimation: int, spec) -> None:
+        self.path, self.decimation = path, decimation
+        self.period_ns = control_period_ns(spec.physics.control_rate)
+        with self._lock:
+            self._buffer = []
+
+    def finish(self, client, result, metadata: dict) -> Path:
+        start_ns = seconds_to_ns(client.trial_start)
+        end_ns = start_ns + round(result.elapsed * 1e9 / self.period_ns) * self.period_ns
+
+        def have_last_tick():
+            with self._lock:
+                return sum(1 for t, _, s in self._buffer if s == end_ns and t != "joint_commands") >= 2
+
+        client.spin_until(have_last_tick, 5.0)
+        with self._lock:
+            messages, self._buffer = self._buffer, None
+        recorder = TrialRecorder(self.path, self.decimation)
+        unique = {(topic, stamp): raw for topic, raw, stamp in reversed(messages)}  # the sim re-sends a waiting tick
+        for (topic, stamp), raw in sorted(unique.items(), key=lambda m: (m[0][1], list(_TOPICS).index(m[0][0]))):
+            tick = (stamp - start_ns) // self.period_ns
+            last_command = topic == "joint_commands" and stamp == end_ns  # the trial had ended: not part of it
+            if start_ns <= stamp <= end_ns and recorder.wants(tick) and not last_command:
+                recorder.write(f"/{topic}", raw, stamp)
+        recorder.write("/listener/result", serialize_message(result_status(result, client.trial_start)), end_ns)
+        return recorder.finish(metadata)
+
+    def abort(self) -> None:
+        with self._lock:
+            self._buffer = None

@@ -1,0 +1,55 @@
+"""WorldState -> the standard ROS 2 messages of the interface contract (message types only, no node)."""
+from __future__ import annotations
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from .robot_model import JOINT_NAMES
+from .timebase import NS_PER_S
+from .world import WorldState
+
+_NAMES = list(JOINT_NAMES)
+
+
+def time_msg(ns: int) -> Time:
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
+def body_frame(quaternion_xyzw: np.ndarray, world_vector: np.ndarray) -> np.ndarray:
+    """Express a course-frame vector in the base_link frame (Odometry twists are in child_frame_id)."""
+    x, y, z, w = quaternion_xyzw
+    rot = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                    [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                    [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return rot.T @ world_vector
+
+
+def joint_state_msg(s: WorldState, stamp: Time) -> JointState:
+    msg = JointState(name=_NAMES, position=s.joint_positions.tolist(),
+                     velocity=s.joint_velocities.tolist(), effort=s.joint_efforts.tolist())
+    msg.header.stamp = stamp
+    return msg
+
+
+def odometry_msg(s: WorldState, stamp: Time) -> Odometry:
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, "odom", "base_link"
+    pose = msg.pose.pose
+    pose.position.x, pose.position.y, pose.position.z = s.base_position.tolist()
+    o = pose.orientation
+    o.x, o.y, o.z, o.w = s.base_orientation.tolist()
+    lin = body_frame(s.base_orientation, s.base_linear_velocity)
+    ang = body_frame(s.base_orientation, s.base_angular_velocity)
+    t = msg.twist.twist
+    t.linear.x, t.linear.y, t.linear.z = lin.tolist()
+    t.angular.x, t.angular.y, t.angular.z = ang.tolist()
+    return msg
+
+
+def command_msg(angles: np.ndarray, stamp: Time) -> JointTrajectory:
+    msg = JointTrajectory(joint_names=_NAMES, points=[JointTrajectoryPoint(positions=angles.tolist())])
+    msg.header.stamp = stamp
+    return msg

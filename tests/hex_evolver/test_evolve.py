@@ -1,0 +1,176 @@
+"""Evolution runs end to end: files, MCAP contents, resume, a killed worker, 1 vs 2 workers."""
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from hex_controller.genome_io import load_gait
+from hex_evolver.ea import EAConfig
+from hex_evolver.evaluate import GraphEvaluator, InprocEvaluator
+from hex_evolver.evolve_cli import main as evolve
+from hex_evolver.recording import read_trial
+from hex_evolver.run import Run, RunConfig
+from hex_evolver.trial import TrialSpec, run_inproc
+
+TINY = ["--population", "6", "--generations", "2", "--duration", "3", "--course", "step_field"]
+
+
+def records(folder: Path) -> dict:
+    lines = (folder / "individuals.jsonl").read_text().splitlines()
+    return {(r["generation"], r["individual"]): r for r in map(json.loads, lines)}
+
+
+@pytest.fixture(scope="module")
+def graph_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("runs")
+    assert evolve([*TINY, "--workers", "2", "--out", str(out), "--name", "tiny"]) == 0
+    return out / "tiny"
+
+
+def test_a_tiny_run_through_real_nodes_writes_every_file(graph_run):
+    for name in ("config.json", "individuals.jsonl", "generations.csv", "best.yaml", "checkpoint.json"):
+        assert (graph_run / name).exists(), name
+    assert len(records(graph_run)) == 12
+    rows = list(csv.DictReader(open(graph_run / "generations.csv")))
+    assert [int(r["generation"]) for r in rows] == [0, 1]
+    for r in rows:
+        gen = [v for (g, _), v in records(graph_run).items() if g == int(r["generation"])]
+        assert float(r["best_fitness"]) == max(v["result"]["fitness"] for v in gen)
+        assert float(r["mean_distance"]) == pytest.approx(np.mean([v["result"]["distance"] for v in gen]))
+    assert len(list((graph_run / "trials").glob("*.mcap"))) == 12
+    assert not list((graph_run / "trials").glob("*.part"))
+
+
+def test_best_yaml_is_loadable_by_hex_trial_and_reproduces_its_result(graph_run):
+    best = yaml.safe_load((graph_run / "best.yaml").read_text())
+    genome, gait = load_gait(graph_run / "best.yaml")
+    result = run_inproc(TrialSpec(genome=tuple(genome), gait=gait, course="step_field", duration=3.0))
+    assert result.fitness == best["result"]["fitness"]
+    assert best["result"]["fitness"] == max(r["result"]["fitness"] for r in records(graph_run).values())
+
+
+def test_mcap_recordings_read_back_and_agree_with_the_run_log(graph_run):
+    for (g, i), record in records(graph_run).items():
+        metadata, messages = read_trial(graph_run / record["trial_file"])
+        assert (metadata["generation"], metadata["individual"]) == (g, i)
+        assert metadata["genome"] == record["genome"] and metadata["course"] == "step_field"
+        result = messages["/listener/result"][-1][1]
+        values = {kv.key: kv.value for kv in result.values}
+        assert float(values["fitness"]) == record["result"]["fitness"]
+        assert values["end_reason"] == record["result"]["end_reason"]
+        odom = messages["/odom"]
+        ticks = round(record["result"]["elapsed"] * 40)
+        assert len(odom) == ticks // 4 + 1  # every 4th tick at the default 10 Hz, the first included
+        assert all(b[0] - a[0] == 100_000_000 for a, b in zip(odom, odom[1:]))
+        assert len(messages["/joint_states"]) == len(odom) and messages["/joint_states"][0][1].name[0] == "j_c1_lf"
+        start = odom[0][1].pose.pose.position.x
+        if ticks % 4 == 0:  # the last pose is recorded: it gives the distance exactly
+            assert odom[-1][1].pose.pose.position.x - start == pytest.approx(record["result"]["distance"], abs=1e-12)
+
+
+def test_one_and_two_workers_and_in_process_give_the_same_run(graph_run, tmp_path):
+    assert evolve([*TINY, "--workers", "1", "--out", str(tmp_path), "--name", "one", "--no-record"]) == 0
+    assert evolve([*TINY, "--workers", "2", "--inproc", "--out", str(tmp_path), "--name", "inproc", "--no-record"]) == 0
+    two = {k: (r["genome"], r["result"]) for k, r in records(graph_run).items()}
+    for name in ("one", "inproc"):
+        assert {k: (r["genome"], r["result"]) for k, r in records(tmp_path / name).items()} == two
+
+
+def _config(**kw):
+    return RunConfig(ea=EAConfig(population=6, generations=3, seed=kw.pop("seed", 0)), course="step_field",
+                     duration=2.0, record=False, **kw)
+
+
+def test_an_interrupted_run_resumes_to_the_same_result(tmp_path):
+    whole = Run.create(tmp_path, _config(), "whole")
+    whole.execute(InprocEvaluator(1))
+    cut = Run.create(tmp_path, _config(), "cut")
+
+    class StopAfter(InprocEvaluator):
+        delivered = 0
+
+        def run(self, jobs):
+            for outcome in super().run(jobs):
+                yield outcome
+                self.delivered += 1
+                if self.left is not None and self.delivered >= self.left:
+                    raise KeyboardInterrupt
+
+    evaluator = StopAfter(1)
+    evaluator.left = 8  # into the second generation
+    with pytest.raises(KeyboardInterrupt):
+        cut.execute(evaluator)
+    assert len(records(tmp_path / "cut")) == 8
+    with open(tmp_path / "cut" / "individuals.jsonl", "a") as f:
+        f.write('{"generation": 1, "indiv')  # a torn line, as kill -9 mid-write leaves
+    evaluator.left = None
+    Run.open(tmp_path / "cut").execute(evaluator)
+    strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
+    assert strip(records(tmp_path / "cut")) == strip(records(tmp_path / "whole"))
+    assert (tmp_path / "cut" / "generations.csv").read_text() == (tmp_path / "whole" / "generations.csv").read_text()
+
+
+def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path):
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    args = [sys.executable, "-m", "hex_evolver.evolve_cli", "--population", "6", "--generations", "2", "--duration", "4",
+            "--course", "step_field", "--inproc", "--workers", "1", "--out", str(tmp_path), "--name", "k"]
+    proc = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+    lines = []
+    for line in proc.stdout:
+        lines.append(line)
+        if "trials 3/12" in line:
+            os.killpg(proc.pid, signal.SIGKILL)
+            break
+    proc.wait()
+    done = records(tmp_path / "k")
+    assert 3 <= len(done) < 12
+    assert all(read_trial(tmp_path / "k" / r["trial_file"]) for r in done.values())  # every finished MCAP reads
+    assert evolve(["--resume", str(tmp_path / "k"), "--inproc", "--workers", "1"]) == 0
+    assert len(records(tmp_path / "k")) == 12
+    assert not list((tmp_path / "k" / "trials").glob("*.part"))  # the trial in flight was run again
+    assert len(list((tmp_path / "k" / "trials").glob("*.mcap"))) == 12
+
+
+def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
+    reference = Run.create(tmp_path, _config(), "reference")
+    reference.execute(InprocEvaluator(1))
+    run = Run.create(tmp_path, _config(), "disturbed")
+    evaluator = GraphEvaluator(2, log=lambda m: None)
+    victim = evaluator.workers[0]
+    killer = threading.Timer(4.0, lambda: victim.graph.kill("sim"))
+    killer.start()
+    try:
+        run.execute(evaluator)
+    finally:
+        killer.cancel()
+        evaluator.close()
+    assert victim.restarts >= 1
+    strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
+    assert strip(records(tmp_path / "disturbed")) == strip(records(tmp_path / "reference"))
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--population", "1"], "population must be a whole number of at least 2"),
+    (["--course", "moon"], "unknown course 'moon'"),
+    (["--seed-gait", "nonexistent"], "cannot read genome file"),
+    (["--record-rate", "7"], "record_rate must divide the 40 Hz control rate"),
+    (["--workers", "0"], "--workers must be at least 1"),
+])
+def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, args, message):
+    assert evolve([*args, "--out", str(tmp_path), "--name", "bad"]) == 2
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "bad").exists()
+
+
+def test_resume_of_a_folder_that_is_not_a_run_says_so(tmp_path, capsys):
+    assert evolve(["--resume", str(tmp_path)]) == 2
+    assert "is not a run folder" in capsys.readouterr().err

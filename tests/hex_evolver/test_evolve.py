@@ -163,7 +163,7 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     (["--course", "moon"], "unknown course 'moon'"),
     (["--seed-gait", "nonexistent"], "cannot read genome file"),
     (["--record-rate", "7"], "record_rate must divide the 40 Hz control rate"),
-    (["--workers", "0"], "--workers must be at least 1"),
+    (["--workers", "0"], "--workers must be at least 1 (or 0 with --worker NAMESPACE)"),
 ])
 def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, args, message):
     assert evolve([*args, "--out", str(tmp_path), "--name", "bad"]) == 2
@@ -174,3 +174,19 @@ def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, a
 def test_resume_of_a_folder_that_is_not_a_run_says_so(tmp_path, capsys):
     assert evolve(["--resume", str(tmp_path)]) == 2
     assert "is not a run folder" in capsys.readouterr().err
+
+
+def test_a_worker_already_running_elsewhere_is_found_by_namespace(tmp_path, ros_domain, monkeypatch):
+    """A graph started on its own (here: another process group, namespace /robot1) serves the run."""
+    from hex_evolver.launcher import Graph
+
+    with Graph(namespace="/robot1", domain_id=ros_domain) as remote:
+        monkeypatch.setenv("ROS_DOMAIN_ID", str(ros_domain))
+        assert evolve([*TINY, "--workers", "0", "--worker", "/robot1", "--out", str(tmp_path), "--name", "remote"]) == 0
+        assert not remote.dead()
+    reference = Run.create(tmp_path, RunConfig(ea=EAConfig(population=6, generations=2), course="step_field",
+                                               duration=3.0, record=False), "reference")
+    reference.execute(InprocEvaluator(1))
+    strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
+    assert strip(records(tmp_path / "remote")) == strip(records(tmp_path / "reference"))
+    assert {r["worker"] for r in records(tmp_path / "remote").values()} == {"/robot1"}

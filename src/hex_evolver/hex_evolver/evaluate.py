@@ -86,11 +86,17 @@ class InprocEvaluator:
 
 
 class _GraphWorker:
-    """One worker graph and the client that drives it, owned by one thread."""
+    """One worker graph and the client that drives it, owned by one thread.
 
-    def __init__(self, index: int, single_process: bool, decimation: int):
-        self.name = f"worker{index}"
-        self.single_process, self.decimation = single_process, decimation
+    A local worker is a graph this process starts on a domain of its own; a remote one
+    (`namespace` given) is a graph already running on this ROS_DOMAIN_ID under that
+    namespace: another process, another machine, or a real robot.
+    """
+
+    def __init__(self, index: int, single_process: bool, decimation: int, namespace: str | None = None,
+                 wait: float = 30.0):
+        self.name = namespace or f"worker{index}"
+        self.namespace, self.single_process, self.decimation, self.wait = namespace, single_process, decimation, wait
         self.restarts = 0
         self._start()
 
@@ -98,23 +104,28 @@ class _GraphWorker:
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
 
+        from .graph_recording import GraphRecording
         from .launcher import Graph
         from .trial_client import TrialClient
-        from .graph_recording import GraphRecording
 
-        self.graph = Graph(single_process=self.single_process)
-        self.graph.start()
+        self.graph = None
+        if self.namespace is None:
+            self.graph = Graph(single_process=self.single_process)
+            self.graph.start()
         self.context = rclpy.Context()
-        rclpy.init(context=self.context, domain_id=self.graph.domain_id)
-        self.node = rclpy.create_node(f"hex_evolver_{self.name}", context=self.context)
+        domain = {"domain_id": self.graph.domain_id} if self.graph else {}
+        rclpy.init(context=self.context, **domain)
+        node_name = "hex_evolver_" + "".join(c if c.isalnum() else "_" for c in self.name.strip("/"))
+        self.node = rclpy.create_node(node_name, context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
-        self.client = TrialClient(self.node, self.executor, health=self._health)
-        self.recording = GraphRecording(self.node)
-        self.client.wait_for_graph()
+        ns = self.namespace or ""
+        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health)
+        self.recording = GraphRecording(self.node, ns)
+        self.client.wait_for_graph(self.wait)
 
     def _health(self):
-        if dead := self.graph.dead():
+        if self.graph is not None and (dead := self.graph.dead()):
             name, code = next(iter(dead.items()))
             raise TrialFailed(f"{self.name}: the {name} node exited with code {code}")
 
@@ -143,16 +154,25 @@ class _GraphWorker:
             self.node.destroy_node()
             self.context.try_shutdown()
         finally:
-            self.graph.stop()
+            if self.graph is not None:
+                self.graph.stop()
 
 
 class GraphEvaluator:
-    """Trials on `workers` worker graphs (each on its own ROS domain), dispatched as workers free up."""
+    """Trials on worker graphs, dispatched as workers free up.
+
+    `workers` local graphs are started, each on its own ROS domain; `remote` names the
+    namespaces of graphs already running on this process's ROS_DOMAIN_ID, used as well.
+    """
 
     def __init__(self, workers: int = 1, single_process: bool = False, decimation: int = 4,
-                 max_attempts: int = 3, log=print):
+                 max_attempts: int = 3, log=print, remote: tuple[str, ...] = ()):
         self.max_attempts, self.log = max_attempts, log
         self.workers = [_GraphWorker(i, single_process, decimation) for i in range(workers)]
+        self.workers += [_GraphWorker(len(self.workers) + i, single_process, decimation, namespace=ns)
+                         for i, ns in enumerate(remote)]
+        if not self.workers:
+            raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")
 
     def run(self, jobs):
         todo: queue.Queue = queue.Queue()

@@ -28,9 +28,13 @@ def _parse(argv):
     p.add_argument("--seed", type=int, default=0, help="the EA's random seed (default 0)")
     p.add_argument("--seed-gait", default="all_terrain", help="gait generation 0 mutates (default all_terrain)")
     p.add_argument("--mutation-sigma", type=float, default=0.1, help="Gaussian sigma, fraction of each gene's range")
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel trials (default: one per core)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                   help="local worker graphs started by this run (default: one per core; 0 with --worker)")
+    p.add_argument("--worker", action="append", default=[], metavar="NAMESPACE",
+                   help="also use the worker graph running under NAMESPACE on this ROS_DOMAIN_ID (repeatable)")
     p.add_argument("--inproc", action="store_true", help="run trials in worker processes without ROS")
-    p.add_argument("--single-process", action="store_true", help="each worker graph's nodes in one process")
+    p.add_argument("--process-per-node", action="store_true",
+                   help="start each local worker as three processes (sim, controller, listener) instead of one")
     p.add_argument("--no-record", action="store_true", help="do not write an MCAP per trial")
     p.add_argument("--record-rate", type=float, default=10.0, help="MCAP ticks per second (default 10 of 40)")
     p.add_argument("--out", default="runs", help="parent folder of the run folder (default runs/)")
@@ -86,21 +90,23 @@ def _evaluator(opts, decimation: int):
         return InprocEvaluator(opts.workers, decimation)
     from .evaluate import GraphEvaluator
 
-    return GraphEvaluator(opts.workers, opts.single_process, decimation, log=lambda m: print(m, file=sys.stderr))
+    return GraphEvaluator(opts.workers, not opts.process_per_node, decimation, remote=tuple(opts.worker),
+                          log=lambda m: print(m, file=sys.stderr))
 
 
 def main(argv: list[str] | None = None) -> int:
     opts = _parse(argv)
     try:
-        if opts.workers < 1:
-            raise ValueError(f"--workers must be at least 1, got {opts.workers}")
+        if opts.workers < 0 or (opts.workers == 0 and not opts.worker) or (opts.inproc and opts.workers < 1):
+            raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
         run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), _config(opts), opts.name)
     except (ValueError, GenomeError, CourseError, FileNotFoundError, FileExistsError) as err:
         print(f"hex-evolve: {err}", file=sys.stderr)
         return 2
     c = run.config
     print(f"run {run.folder}: population {c.ea.population} x {c.ea.generations} generations, {c.duration:g} s trials "
-          f"on {c.course} (seed {c.course_seed}), {opts.workers} {'process' if opts.inproc else 'graph'} worker(s)"
+          f"on {c.course} (seed {c.course_seed}), {opts.workers + len(opts.worker)} "
+          f"{'process' if opts.inproc else 'graph'} worker(s)"
           + (" [resumed]" if opts.resume else ""), flush=True)
     t0 = time.monotonic()
     evaluator = None

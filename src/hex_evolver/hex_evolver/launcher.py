@@ -79,8 +79,8 @@ class Graph:
 
     def _spawn(self, name: str, module: str) -> subprocess.Popen:
         args = [sys.executable, "-m", module, "--ros-args"]
-        if self.namespace:
-            args += ["-r", f"__ns:={self.namespace}"]
+        if self.namespace:  # several graphs on one domain: each its own clock
+            args += ["-r", f"__ns:={self.namespace}", "-r", f"/clock:={self.namespace.rstrip('/')}/clock"]
         for key, value in self.params.items():
             args += ["-p", f"{key}:={_ros_value(value)}"]
         env = {**os.environ, "ROS_DOMAIN_ID": str(self.domain_id), "PYTHONUNBUFFERED": "1"}

@@ -1,0 +1,94 @@
+"""Evolution throughput: trials per minute with 1 and 2 workers, recording cost, MCAP size.
+
+    python bench/bench_evolve.py [--trials 8] [--duration 90]
+
+The same jobs (generation 0 of a paper-preset run: mutants of the seed gait on `paper`)
+are evaluated by each evaluator in turn, in this run. Worker start-up is excluded (it
+happens once per run). Prints a Markdown table and the projected wall time of the paper
+preset (200 x 23 = 4,600 trials of 90 s).
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import tempfile
+import time
+from pathlib import Path
+
+from hex_evolver.ea import EAConfig, PaperEA
+from hex_evolver.evaluate import GraphEvaluator, InprocEvaluator, Job
+from hex_evolver.run import RunConfig
+from hex_controller.genome_io import load_gait
+from hex_evolver.trial import TrialSpec
+
+PAPER_TRIALS = 200 * 23
+
+
+def jobs(n: int, duration: float, folder: Path | None) -> list[Job]:
+    genome, gait = load_gait("all_terrain")
+    ea = PaperEA(EAConfig(population=n, seed=0), genome)
+    out = []
+    for i, g in enumerate(ea.ask()):
+        spec = TrialSpec(genome=tuple(g), gait=gait, course="paper", seed=0, duration=duration)
+        out.append(Job((0, i), spec, folder / f"i{i:03d}.mcap" if folder else None, {"individual": i}))
+    return out
+
+
+def measure(make, n: int, duration: float, record: bool) -> dict:
+    evaluator = make()
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            folder = Path(tmp) if record else None
+            t0 = time.perf_counter()
+            outcomes = list(evaluator.run(jobs(n, duration, folder)))
+            wall = time.perf_counter() - t0
+            sizes = [o.record_path.stat().st_size for o in outcomes if o.record_path]
+    finally:
+        evaluator.close()
+    assert all(o.result is not None for o in outcomes), [o.error for o in outcomes]
+    sim_seconds = sum(o.result.elapsed for o in outcomes)
+    return {"wall": wall, "per_minute": 60 * n / wall, "sim_seconds": sim_seconds,
+            "mcap_bytes": sum(sizes) / len(sizes) if sizes else 0, "mcap_per_sim_s": sum(sizes) / sim_seconds if sizes else 0}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--trials", type=int, default=8)
+    parser.add_argument("--duration", type=float, default=90.0)
+    opts = parser.parse_args()
+    decimation = RunConfig().decimation()
+    setups = {
+        "graph, 1 worker, recording": (lambda: GraphEvaluator(1, decimation=decimation), True),
+        "graph, 2 workers, recording": (lambda: GraphEvaluator(2, decimation=decimation), True),
+        "graph, 2 workers, no recording": (lambda: GraphEvaluator(2, decimation=decimation), False),
+        "graph, 2 one-process workers, recording": (lambda: GraphEvaluator(2, True, decimation), True),
+        "in process, 1 worker, recording": (lambda: InprocEvaluator(1, decimation), True),
+        "in process, 2 workers, recording": (lambda: InprocEvaluator(2, decimation), True),
+        "in process, 2 workers, no recording": (lambda: InprocEvaluator(2, decimation), False),
+    }
+    rows = {name: measure(make, opts.trials, opts.duration, record) for name, (make, record) in setups.items()}
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python {platform.python_version()}; "
+          f"{opts.trials} trials of up to {opts.duration:g} s on paper (generation 0 of the paper preset)\n")
+    print("| evaluator | trials/min | vs 1 worker | wall | MCAP per trial | projected paper preset |")
+    print("|---|---|---|---|---|---|")
+    base = {"graph": rows["graph, 1 worker, recording"]["per_minute"],
+            "in process": rows["in process, 1 worker, recording"]["per_minute"]}
+    for name, r in rows.items():
+        kind = "graph" if name.startswith("graph") else "in process"
+        per_trial_sim = r["sim_seconds"] / opts.trials
+        projected_h = PAPER_TRIALS / r["per_minute"] / 60 * (opts.duration / per_trial_sim)
+        size = f"{r['mcap_bytes'] / 1e3:.0f} kB ({r['mcap_per_sim_s'] / 1e3:.1f} kB/s)" if r["mcap_bytes"] else "-"
+        print(f"| {name} | {r['per_minute']:.1f} | {r['per_minute'] / base[kind]:.2f} | {r['wall']:.1f} s | {size} | "
+              f"{projected_h:.1f} h |")
+    mcap = rows["graph, 2 workers, recording"]["mcap_per_sim_s"]
+    print(f"\nrecording overhead (graph, 2 workers): "
+          f"{rows['graph, 2 workers, no recording']['per_minute'] / rows['graph, 2 workers, recording']['per_minute']:.2f}x "
+          f"trials/min without; a full paper run records about {mcap * 90 * PAPER_TRIALS / 1e9:.1f} GB "
+          f"(4,600 x 90 s at {mcap / 1e3:.1f} kB per sim second)")
+    print("projected: scaled to 90 s trials (trials that end early take less); the paper's real-time Gazebo "
+          "needed 4,600 x 90 s = 115 h of simulated time")
+
+
+if __name__ == "__main__":
+    main()

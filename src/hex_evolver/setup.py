@@ -8,7 +8,6 @@ from setuptools import find_packages, setup
 package_name = "hex_evolver"
 entry_points = {
     "evolve": "hex_evolver.evolve_cli:main", "hex-evolve": "hex_evolver.evolve_cli:main",
-    "demo": "hex_evolver.demo:main", "hex-demo": "hex_evolver.demo:main",
     "trial": "hex_evolver.trial_cli:main", "hex-trial": "hex_evolver.trial_cli:main",
     "worker": "hex_evolver.worker:main", "hex-worker": "hex_evolver.worker:main",
 }

@@ -1,6 +1,7 @@
 """Whole trials: through the node graph and in process, and the paper's baselines."""
 import os
 import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -115,3 +116,21 @@ def _alive(pid: int) -> bool:
     except ProcessLookupError:
         return False
     return Path(f"/proc/{pid}/stat").exists() and Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
+
+
+def test_nodes_shut_down_when_their_launcher_is_killed_outright(tmp_path):
+    import subprocess
+    import sys
+
+    script = ("from hex_evolver.launcher import Graph; import time, sys\n"
+              "g = Graph(); g.start(); print(' '.join(str(p.pid) for p in g.processes.values()), flush=True)\n"
+              "time.sleep(120)\n")
+    launcher = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    pids = [int(p) for p in launcher.stdout.readline().split()]
+    time.sleep(3.0)  # the nodes are up and spinning
+    launcher.kill()
+    launcher.wait()
+    deadline = time.monotonic() + 15
+    while any(_alive(p) for p in pids) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not any(_alive(p) for p in pids), "node processes outlived their killed launcher"

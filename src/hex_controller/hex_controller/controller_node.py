@@ -12,14 +12,13 @@ import math
 import sys
 import time
 
-import rclpy
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
 
 from hex_sim.messages import command_msg
-from hex_sim.executor import spin
+from hex_sim.executor import run_nodes
 from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
 
 from .gait import GaitConfig, GenomeError, joint_angles, validate_genome
@@ -110,23 +109,7 @@ def _gait_from(values: dict):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = ControllerNode()
-        spin([node], node.hot_subscriptions)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    except (GenomeError, ValueError) as err:
-        print(f"hex-controller: {err}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return 0
-
+    return run_nodes(lambda: [ControllerNode()], args, "hex-controller", (GenomeError, ValueError))
 
 if __name__ == "__main__":
     sys.exit(main())

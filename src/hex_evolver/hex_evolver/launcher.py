@@ -3,7 +3,9 @@
 There is no ros2 launch from PyPI, so this is the project's own: each node is a child
 process in its own process group, on a ROS_DOMAIN_ID reserved for this graph, with
 discovery limited to this machine. `stop()` (also run at interpreter exit, on SIGTERM
-and SIGINT) sends SIGINT, then SIGKILL to any group still alive, so no node outlives it.
+and SIGINT) sends SIGINT, then SIGKILL to any group still alive, so no node outlives it;
+and should this process die without stopping them (SIGKILL, a hard crash), each node
+notices its parent is gone and shuts down by itself.
 """
 from __future__ import annotations
 
@@ -18,6 +20,8 @@ import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from hex_sim.executor import PARENT_ENV
 
 NODES = {"sim": "hex_sim.sim_node", "controller": "hex_controller.controller_node",
          "listener": "hex_listener.listener_node"}
@@ -83,7 +87,8 @@ class Graph:
             args += ["-r", f"__ns:={self.namespace}", "-r", f"/clock:={self.namespace.rstrip('/')}/clock"]
         for key, value in self.params.items():
             args += ["-p", f"{key}:={_ros_value(value)}"]
-        env = {**os.environ, "ROS_DOMAIN_ID": str(self.domain_id), "PYTHONUNBUFFERED": "1"}
+        env = {**os.environ, "ROS_DOMAIN_ID": str(self.domain_id), "PYTHONUNBUFFERED": "1",
+               PARENT_ENV: str(os.getpid())}
         env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         log = open(self.log_dir / f"{name}.log", "w")
         return subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,

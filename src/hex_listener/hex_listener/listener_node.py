@@ -21,7 +21,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
-from hex_sim.executor import spin
+from hex_sim.executor import run_nodes
 from hex_sim.sim_node import TICK_QOS
 from hex_sim.timebase import control_period_ns, seconds_to_ns, stamp_to_ns, trial_time
 
@@ -139,20 +139,7 @@ class ListenerNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = ListenerNode()
-        spin([node], node.hot_subscriptions)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return 0
-
+    return run_nodes(lambda: [ListenerNode()], args, "hex-listener")
 
 if __name__ == "__main__":
     sys.exit(main())

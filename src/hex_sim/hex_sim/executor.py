@@ -10,13 +10,23 @@ are idle and at least every `service_period`, for services, parameters and timer
 """
 from __future__ import annotations
 
+import os
+import sys
 import time
 
-from rclpy.executors import SingleThreadedExecutor
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
 from rclpy.signals import SignalHandlerGuardCondition
 
 _IDLE_WAIT_NS = 2_000_000  # wait this long for a hot message before giving the executor a turn
+PARENT_ENV = "HEX_PARENT_PID"
+"""Set by the launcher: a node whose launcher is gone (even killed with SIGKILL) shuts down."""
+
+
+def _orphaned() -> bool:
+    parent = os.environ.get(PARENT_ENV)
+    return parent is not None and os.getppid() != int(parent)
 
 
 def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
@@ -42,6 +52,8 @@ def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
                 if sub.handle.pointer in ready:
                     _take_all(sub)
             if not ready or time.monotonic() - last_turn > service_period:
+                if _orphaned():
+                    raise KeyboardInterrupt
                 executor.spin_once(timeout_sec=0)
                 last_turn = time.monotonic()
     finally:
@@ -56,3 +68,27 @@ def _take_all(sub) -> None:
         if taken is None:
             return
         sub.callback(taken[0])
+
+
+def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (ValueError,)) -> int:
+    """A node executable's whole life: init, make the nodes, spin, always destroy and shut down.
+
+    Errors in `user_errors` (a bad parameter, an unknown course) print `prog: reason` and
+    exit with 2; Ctrl-C and an external shutdown exit with 0.
+    """
+    rclpy.init(args=args)
+    nodes = []
+    try:
+        nodes = make_nodes()
+        spin(nodes, [sub for node in nodes for sub in node.hot_subscriptions])
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except user_errors as err:
+        print(f"{prog}: {err}", file=sys.stderr)
+        return 2
+    finally:
+        for node in nodes:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0

@@ -15,7 +15,6 @@ import sys
 import time
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
@@ -26,7 +25,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
-from .executor import spin
+from .executor import run_nodes
 from .messages import joint_state_msg, odometry_msg, time_msg
 from .commands import CommandFilter, CommandRejected
 from .course import CourseError, load_course
@@ -210,22 +209,7 @@ def main(args: list[str] | None = None) -> int:
         return 0
     if opts.render_course:
         return _render(opts)
-    rclpy.init(args=argv)
-    node = None
-    try:
-        node = SimNode()
-        spin([node], node.hot_subscriptions)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    except (CourseError, ValueError) as err:
-        print(f"hex-sim: {err}", file=sys.stderr)
-        return 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return 0
+    return run_nodes(lambda: [SimNode()], argv, "hex-sim", (CourseError, ValueError))
 
 
 def _render(opts: argparse.Namespace) -> int:

@@ -67,14 +67,16 @@ def test_commands_follow_the_clock_once_armed_stamped_with_the_tick(controller):
     probe.spin_until(lambda: False, 0.3)
     assert commands == []  # disarmed
     assert set_params(trial_start=5.0)[0].successful
-    assert probe.spin_until(lambda: (tick(5.0), len(commands) == 1)[1], 5)  # the same tick is commanded once
+    assert probe.spin_until(lambda: (tick(5.0), len(commands) >= 1)[1], 5)
+    probe.spin_until(lambda: False, 0.2)
+    before = len(commands)
     for k in range(1, 4):
         tick(5.0 + k * 0.025)
-    assert probe.spin_until(lambda: len(commands) == 4, 5)
+    assert probe.spin_until(lambda: len(commands) == before + 3, 5)
     last = commands[-1]
     assert list(last.joint_names) == list(JOINT_NAMES)
     assert (last.header.stamp.sec, last.header.stamp.nanosec) == (5, 75_000_000)
     assert np.array(last.points[0].positions) == pytest.approx(joint_angles(flat, 0.075, config), abs=1e-12)
-    tick(5.0 + 0.075)  # a repeated tick is not commanded twice
-    probe.spin_until(lambda: False, 0.3)
-    assert len(commands) == 4
+    tick(5.0 + 0.075)  # a re-sent tick is answered again, with the same command
+    assert probe.spin_until(lambda: len(commands) == before + 4, 5)
+    assert commands[-1] == last

@@ -1,6 +1,5 @@
 """The sim node as a real ROS 2 process, driven over DDS from a test node."""
 import math
-import time
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -39,11 +38,15 @@ class SimClient:
         self.commands = node.create_publisher(JointTrajectory, "joint_commands", 10)
         self.reset_client = node.create_client(Trigger, "sim/reset")
 
-    def wait_ready(self, timeout=20.0):
+    def wait_ready(self, timeout=20.0, handshake=True):
         assert self.probe.spin_until(lambda: self.joints and self.odom and self.status, timeout), "sim never published"
-        deadline = time.monotonic() + timeout
-        while self.commands.get_subscription_count() == 0 and time.monotonic() < deadline:
-            self.probe.spin_until(lambda: False, 0.05)
+        # Handshake: a command for another time is counted as late; once the sim counts one,
+        # it has matched this publisher and no command of the test can be lost to discovery.
+        if not handshake:
+            return
+        zero = JointTrajectory().header.stamp
+        assert self.probe.spin_until(lambda: (self.send([0.0], ["j_c1_lf"], stamp=zero),
+                                              self.status_values()["late_commands"] != "0")[1], timeout)
 
     @property
     def now(self) -> float:
@@ -71,7 +74,7 @@ def sim(start_node, probe):
         args = [a for p in params for a in ("-p", p)]
         process = start_node("hex_sim.sim_node", "--ros-args", "-p", "course:=flat", *args)
         client = SimClient(probe)
-        client.wait_ready()
+        client.wait_ready(handshake="mode:=realtime" not in params)
         return process, client
 
     return start
@@ -99,8 +102,9 @@ def test_lockstep_advances_one_control_period_per_command_and_waits_otherwise(si
     assert s.now == pytest.approx(start + 5 / 40)
     s.probe.spin_until(lambda: False, 0.5)  # no command: no progress
     assert s.now == pytest.approx(start + 5 / 40)
+    late = int(s.status_values()["late_commands"])
     s.send(stance, stamp=s.joints[0].header.stamp)  # a command for a past tick does not advance it
-    assert s.probe.spin_until(lambda: s.status_values()["late_commands"] == "1", 5)
+    assert s.probe.spin_until(lambda: int(s.status_values()["late_commands"]) == late + 1, 5)
     assert s.now == pytest.approx(start + 5 / 40)
 
 

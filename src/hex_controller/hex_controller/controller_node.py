@@ -1,6 +1,6 @@
 """The controller node: the genome as a parameter, one joint command per control tick.
 
-With `clock_source: sim` (default) it answers every new /clock tick t at or after
+With `clock_source: sim` (default) it answers every /clock tick t at or after
 `trial_start` with the gait's angles for trial time t - trial_start, stamped t: in a
 lockstep sim that command is what advances the world. With `clock_source: wall` it runs
 a wall-clock timer at `control_rate` instead, for a real robot.
@@ -47,7 +47,6 @@ class ControllerNode(Node):
         self.add_post_set_parameters_callback(self._apply)
         self.publisher = self.create_publisher(JointTrajectory, "joint_commands", 10)
         self.last_clock: Clock | None = None
-        self.last_commanded_ns: int | None = None
         source = self.get_parameter("clock_source").value
         self.hot_subscriptions = []
         if source == "sim":
@@ -82,17 +81,18 @@ class ControllerNode(Node):
         if "trial_start" in names:
             start = float(self.get_parameter("trial_start").value)
             self.start_ns = seconds_to_ns(start) if start >= 0 else None
-            self.last_commanded_ns = None
             self._armed_at = time.monotonic()
             if self.last_clock is not None:
                 self._on_clock(self.last_clock)
 
     def _on_clock(self, msg: Clock) -> None:
+        """Answer every tick, also one the sim re-sends: that is how a lost command is recovered
+        (a lockstep sim re-sends the tick it waits for; a second command for a tick it has
+        already taken is counted as late and ignored)."""
         self.last_clock = msg
         t_ns = stamp_to_ns(msg.clock)
-        if self.start_ns is not None and t_ns >= self.start_ns and t_ns != self.last_commanded_ns:
+        if self.start_ns is not None and t_ns >= self.start_ns:
             self._command(trial_time(t_ns - self.start_ns), msg.clock)
-            self.last_commanded_ns = t_ns
 
     def _on_wall_tick(self) -> None:
         """Real-robot mode: gait time is wall time since the node was armed."""

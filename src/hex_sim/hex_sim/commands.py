@@ -23,14 +23,18 @@ class CommandFilter:
     rejected: int = 0
     last_reason: str = ""
 
-    def apply(self, names, positions) -> np.ndarray:
-        """The new goals [rad] after `names`/`positions`, or CommandRejected with the reason."""
+    def validate(self, names, positions) -> list[int]:
+        """The joint indices of a well-formed command, or CommandRejected (counted) with the reason."""
         try:
-            indices = self._check(list(names), list(positions))
+            return self._check(list(names), list(positions))
         except CommandRejected as err:
             self.rejected += 1
             self.last_reason = str(err)
             raise
+
+    def apply(self, names, positions) -> np.ndarray:
+        """The new goals [rad] after `names`/`positions`, or CommandRejected with the reason."""
+        indices = self.validate(names, positions)
         goals = self.goals.copy()
         goals[indices] = positions
         self.goals = goals

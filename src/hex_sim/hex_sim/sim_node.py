@@ -116,19 +116,20 @@ class SimNode(Node):
         if not msg.points:
             self._reject("command has no trajectory point")
             return
+        names, positions = msg.joint_names, msg.points[0].positions
         try:
-            goals = self.commands.apply(msg.joint_names, msg.points[0].positions)
+            self.commands.validate(names, positions)
         except CommandRejected as err:
             self.get_logger().warning(f"rejected joint command: {err} (held the previous command)")
             self._publish_status()
             return
-        if self.mode != "lockstep":
-            return
-        if stamp_to_ns(msg.header.stamp) != self.sim_time_ns:
-            self.late_commands += 1
+        if self.mode == "lockstep" and stamp_to_ns(msg.header.stamp) != self.sim_time_ns:
+            self.late_commands += 1  # for another tick: neither applied nor stepped
             self._publish_status()
             return
-        self._advance(goals)
+        goals = self.commands.apply(names, positions)
+        if self.mode == "lockstep":
+            self._advance(goals)
 
     def _reject(self, reason: str) -> None:
         self.commands.rejected += 1

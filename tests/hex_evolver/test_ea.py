@@ -18,9 +18,11 @@ def test_generation_zero_is_mutations_of_the_seed_without_the_seed():
     population = ea.ask()
     assert len(population) == 50
     assert not any(np.array_equal(g, SEED) for g in population)
-    continuous = [i for i in range(24) if i not in PERIODS]  # a 0.1 sigma never flips a period
+    continuous = [i for i in range(24) if i not in PERIODS]
     changed = np.mean([np.mean(g[continuous] != SEED[continuous]) for g in population])
     assert changed == pytest.approx(0.4, abs=0.05)  # each gene mutated with probability 0.4
+    flipped = np.mean([np.mean(g[PERIODS] != SEED[PERIODS]) for g in population])
+    assert flipped == pytest.approx(0.2, abs=0.05)  # picked with 0.4, drawn anew from {1, 2}
 
 
 def test_parents_are_the_fittest_of_each_half_and_do_not_survive():
@@ -61,7 +63,7 @@ def test_mutation_rate_per_gene_is_0_4():
     population = ea.ask()
     ea.tell(np.r_[1.0, np.zeros(1999)])
     parent = population[0]
-    continuous = [i for i in range(24) if i not in PERIODS]  # periods round back at this sigma
+    continuous = [i for i in range(24) if i not in PERIODS]
     rate = np.mean([np.mean(~np.isclose(c[continuous], parent[continuous])) for c in ea.ask()])
     assert rate == pytest.approx(0.4, abs=0.02)
 
@@ -72,7 +74,7 @@ def test_genes_stay_in_bounds_phases_wrap_and_periods_stay_1_or_2():
         population = np.array(ea.ask())
         assert np.all(population >= GENE_LOW) and np.all(population <= GENE_HIGH)
         assert set(np.unique(population[:, PERIODS])) <= {1.0, 2.0}
-        assert len(np.unique(population[:, PERIODS])) == 2  # sigma this wide flips some
+        assert len(np.unique(population[:, PERIODS])) == 2
         ea.tell(np.random.default_rng(0).random(300))
     wrapped = repair(np.r_[SEED[:1], 2 * math.pi + 0.25, SEED[2:]])
     assert wrapped[1] == pytest.approx(0.25)  # wrapped, not clipped to 2 pi

@@ -60,7 +60,7 @@ def test_best_yaml_is_loadable_by_hex_trial_and_reproduces_its_result(graph_run)
 def test_mcap_recordings_read_back_and_agree_with_the_run_log(graph_run):
     for (g, i), record in records(graph_run).items():
         metadata, messages = read_trial(graph_run / record["trial_file"])
-        assert (metadata["generation"], metadata["individual"]) == (g, i)
+        assert [metadata["generation"], metadata["individual"]] == record.get("duplicate_of", [g, i])
         assert metadata["genome"] == record["genome"] and metadata["course"] == "step_field"
         result = messages["/listener/result"][-1][1]
         values = {kv.key: kv.value for kv in result.values}
@@ -160,6 +160,9 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
 
 @pytest.mark.parametrize("args, message", [
     (["--population", "1"], "population must be a whole number of at least 2"),
+    (["--population", "0"], "population must be a whole number of at least 2"),
+    (["--duration", "0"], "duration must be a positive number"),
+    (["--course-seed", "-1"], "course seed must be a non-negative integer"),
     (["--course", "moon"], "unknown course 'moon'"),
     (["--seed-gait", "nonexistent"], "cannot read genome file"),
     (["--record-rate", "7"], "record_rate must divide the 40 Hz control rate"),

@@ -7,8 +7,11 @@
   (each gene with probability `gene_mutation_prob`), otherwise a two-point crossover of
   the fitter with the other parent (DEAP's cxTwoPoint; the child is its first offspring).
 - No elitism: the parents do not survive into the next generation.
+- A period multiplier picked for mutation is drawn anew from {1, 2} (a Gaussian step of
+  0.1 of its range would never leave its value); the paper saw period 2 in the first
+  generation only, after which it converged to 1.
 - After every operator, genes are put back in their domain: phases wrap onto [0, 2 pi),
-  period multipliers round to 1 or 2, everything else is clipped to its bounds.
+  periods stay 1 or 2, everything else is clipped to its bounds.
 
 DEAP's operators draw from Python's global `random`. The EA owns its own stream: it loads
 its state into `random` around each operator call and takes it back after, so the run is
@@ -117,6 +120,10 @@ class PaperEA:
         with self._deap_random():
             (mutant,) = tools.mutGaussian(genome.tolist(), mu=0.0, sigma=(sigma * _SPAN).tolist(),
                                           indpb=self.config.gene_mutation_prob)
+        for i, allowed in _DISCRETE:
+            mutant[i] = genome[i]
+            if self._random.random() < self.config.gene_mutation_prob:
+                mutant[i] = float(self._random.choice(allowed.tolist()))
         return repair(mutant)
 
     @contextmanager

@@ -127,7 +127,8 @@ class _GraphWorker:
     def _health(self):
         if self.graph is not None and (dead := self.graph.dead()):
             name, code = next(iter(dead.items()))
-            raise TrialFailed(f"{self.name}: the {name} node exited with code {code}")
+            tail = " / ".join(self.graph.log(name).strip().splitlines()[-3:])
+            raise TrialFailed(f"{self.name}: the {name} node exited with code {code}: {tail}")
 
     def run(self, job: Job) -> Outcome:
         t0 = time.perf_counter()
@@ -135,6 +136,8 @@ class _GraphWorker:
             self.recording.begin(job.record_path, self.decimation, job.spec)
         try:
             result = self.client.run(job.spec)
+            if result.end_reason == "timeout":  # the graph stalled: not a property of the genome
+                raise TrialFailed(f"{self.name}: {result.detail}")
         except TrialFailed:
             self.recording.abort()
             raise
@@ -194,6 +197,11 @@ class GraphEvaluator:
                 pending -= 1
                 yield outcome
         finally:
+            while True:  # on an early exit, the rest of the queue is not run
+                try:
+                    todo.get_nowait()
+                except queue.Empty:
+                    break
             for _ in threads:
                 todo.put(None)
             for t in threads:
@@ -203,7 +211,7 @@ class GraphEvaluator:
         while (job := todo.get()) is not None:
             try:
                 done.put(worker.run(job))
-            except TrialFailed as err:
+            except Exception as err:  # TrialFailed, or anything else: never lose the job
                 job.attempts += 1
                 self.log(f"{worker.name}: trial {job.key} failed ({err}); "
                          f"{'retrying' if job.attempts < self.max_attempts else 'giving up'}, restarting the worker")

@@ -45,11 +45,11 @@ def _parse(argv):
 
 def _config(opts) -> RunConfig:
     preset = PRESETS[opts.preset]
-    ea = EAConfig(population=opts.population or preset["population"],
-                  generations=opts.generations or preset["generations"],
+    pick = lambda value, key: preset[key] if value is None else value  # noqa: E731  (0 is refused, not defaulted)
+    ea = EAConfig(population=pick(opts.population, "population"), generations=pick(opts.generations, "generations"),
                   mutation_sigma=opts.mutation_sigma, initial_sigma=opts.mutation_sigma, seed=opts.seed)
-    return RunConfig(ea=ea, seed_gait=opts.seed_gait, course=opts.course or preset["course"],
-                     course_seed=opts.course_seed, duration=opts.duration or preset["duration"],
+    return RunConfig(ea=ea, seed_gait=opts.seed_gait, course=pick(opts.course, "course"),
+                     course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
                      record=not opts.no_record, record_rate=opts.record_rate)
 
 

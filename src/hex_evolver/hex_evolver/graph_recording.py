@@ -14,6 +14,7 @@ from hex_sim.sim_node import TICK_QOS
 from hex_sim.timebase import control_period_ns, seconds_to_ns
 
 from .recording import TrialRecorder, header_stamp_ns
+from .trial import TrialFailed
 
 _TOPICS = {"joint_states": JointState, "odom": Odometry, "joint_commands": JointTrajectory}  # written in this order
 
@@ -47,11 +48,18 @@ class GraphRecording:
             with self._lock:
                 return sum(1 for t, _, s in self._buffer if s == end_ns and t != "joint_commands") >= 2
 
-        client.spin_until(have_last_tick, 5.0)
+        if not client.spin_until(have_last_tick, 5.0):
+            self.abort()
+            raise TrialFailed(f"the recording did not receive the trial's last tick ({end_ns} ns)")
         with self._lock:
             messages, self._buffer = self._buffer, None
-        recorder = TrialRecorder(self.path, self.decimation)
         unique = {(topic, stamp): raw for topic, raw, stamp in reversed(messages)}  # the sim re-sends a waiting tick
+        ticks = (end_ns - start_ns) // self.period_ns + 1
+        for topic in ("joint_states", "odom"):
+            have = sum(1 for (t, st) in unique if t == topic and start_ns <= st <= end_ns)
+            if have != ticks:
+                raise TrialFailed(f"the recording has {have} of the trial's {ticks} {topic} messages")
+        recorder = TrialRecorder(self.path, self.decimation)
         for (topic, stamp), raw in sorted(unique.items(), key=lambda m: (m[0][1], list(_TOPICS).index(m[0][0]))):
             tick = (stamp - start_ns) // self.period_ns
             last_command = topic == "joint_commands" and stamp == end_ns  # the trial had ended: not part of it

@@ -26,6 +26,7 @@ from hex_sim.executor import PARENT_ENV
 NODES = {"sim": "hex_sim.sim_node", "controller": "hex_controller.controller_node",
          "listener": "hex_listener.listener_node"}
 _LIVE: list["Graph"] = []
+_STOPPING = False  # once set (a signal arrived), no graph is started again
 
 
 def _stop_all(*_):
@@ -34,9 +35,13 @@ def _stop_all(*_):
 
 
 def _on_signal(signum, frame):
+    """Stop every graph, then let the program unwind: Ctrl-C as KeyboardInterrupt, SIGTERM as exit 143."""
+    global _STOPPING
+    _STOPPING = True
     _stop_all()
-    signal.signal(signum, signal.SIG_DFL)
-    os.kill(os.getpid(), signum)
+    if signum == signal.SIGINT:
+        raise KeyboardInterrupt
+    raise SystemExit(128 + signum)
 
 
 atexit.register(_stop_all)
@@ -67,6 +72,8 @@ class Graph:
         self.stop()
 
     def start(self) -> None:
+        if _STOPPING:
+            raise RuntimeError("shutting down: no new worker graph is started")
         if self.domain_id is None:
             from domain_coordinator import domain_id
 
@@ -90,9 +97,9 @@ class Graph:
         env = {**os.environ, "ROS_DOMAIN_ID": str(self.domain_id), "PYTHONUNBUFFERED": "1",
                PARENT_ENV: str(os.getpid())}
         env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-        log = open(self.log_dir / f"{name}.log", "w")
-        return subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                start_new_session=True)
+        with open(self.log_dir / f"{name}.log", "w") as log:  # the child keeps its own descriptor
+            return subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                    start_new_session=True)
 
     def log(self, name: str) -> str:
         path = self.log_dir / f"{name}.log"

@@ -52,7 +52,9 @@ class RunConfig:
 
     def validate(self) -> tuple[np.ndarray, GaitConfig]:
         """The seed gait, after checking everything that can be checked before a run starts."""
-        load_course(self.course)
+        from hex_sim.course import build_terrain
+
+        build_terrain(load_course(self.course), self.course_seed)  # refuses a bad seed now, not per trial
         genome, gait = load_gait(self.seed_gait)
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"duration must be a positive number of seconds, got {self.duration}")
@@ -87,9 +89,12 @@ def _versions() -> dict:
 
 
 class Run:
-    def __init__(self, folder: Path, config: RunConfig):
+    def __init__(self, folder: Path, config: RunConfig, gait: GaitConfig | None = None):
+        """`gait`: the run's gait configuration as recorded when it started (a resumed run keeps it
+        even if the seed gait's file has changed since)."""
         self.folder, self.config = Path(folder), config
-        self.seed_genome, self.gait = config.validate()
+        self.seed_genome, seed_gait = config.validate() if gait is None else (None, None)
+        self.gait = gait or seed_gait
         (self.folder / "trials").mkdir(parents=True, exist_ok=True)
 
     @classmethod
@@ -98,7 +103,8 @@ class Run:
         if (folder / "config.json").exists():
             raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")
         run = cls(folder, config)
-        _write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "versions": _versions()}, indent=2))
+        _write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
+                                                          "versions": _versions()}, indent=2))
         ea = PaperEA(config.ea, run.seed_genome)
         _write_atomic(folder / "checkpoint.json", json.dumps(ea.state()))
         return run
@@ -111,7 +117,8 @@ class Run:
         except FileNotFoundError:
             raise FileNotFoundError(f"{folder} is not a run folder (no config.json)") from None
         data.pop("versions", None)
-        return cls(folder, RunConfig.from_dict(data))
+        gait = GaitConfig(**data.pop("gait"))
+        return cls(folder, RunConfig.from_dict(data), gait)
 
     def spec(self, genome) -> TrialSpec:
         return TrialSpec(genome=tuple(genome), gait=self.gait, course=self.config.course,
@@ -141,15 +148,27 @@ class Run:
             while not ea.done:
                 g = ea.generation
                 genomes = ea.ask()
-                have = {i: r for (gen, i), r in self.finished_trials().items() if gen == g}
-                jobs = [self._job(g, i, genome) for i, genome in enumerate(genomes) if i not in have]
+                finished_trials = self.finished_trials()
+                have = {i: r for (gen, i), r in finished_trials.items() if gen == g}
+                known = {tuple(r["genome"]): r for r in finished_trials.values() if "duplicate_of" not in r}
+                jobs = []
+                for i, genome in enumerate(genomes):
+                    if i in have:
+                        continue
+                    original = known.get(tuple(float(x) for x in genome))
+                    if original is None:
+                        jobs.append(self._job(g, i, genome))
+                        continue
+                    record = {**original, "generation": g, "individual": i, "wall_time": 0.0,
+                              "duplicate_of": [original["generation"], original["individual"]]}
+                    self._append(log, record)  # a deterministic trial need not run twice
+                    have[i] = record
+                    finished += 1
                 for outcome in evaluator.run(jobs):
                     if outcome.result is None:
                         raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
                     record = self._record(outcome, genomes[outcome.key[1]])
-                    log.write(json.dumps(record) + "\n")
-                    log.flush()
-                    os.fsync(log.fileno())
+                    self._append(log, record)
                     have[outcome.key[1]] = record
                     finished += 1
                     if progress:
@@ -159,6 +178,12 @@ class Run:
                 ea.tell(fitness)
                 _write_atomic(self.folder / "checkpoint.json", json.dumps(ea.state()))
         return self.best()
+
+    @staticmethod
+    def _append(log, record: dict) -> None:
+        log.write(json.dumps(record) + "\n")
+        log.flush()
+        os.fsync(log.fileno())
 
     def _drop_torn_line(self) -> None:
         """Cut a last line that a kill left half-written, so appending starts on a fresh line."""
@@ -206,7 +231,9 @@ class Run:
         _write_atomic(self.folder / "best.yaml", dump_gait(np.array(best_record["genome"]), self.gait, extra))
 
     def best(self) -> dict:
-        return max(self.finished_trials().values(), key=lambda r: r["result"]["fitness"])
+        """The fittest trial; of equal ones the earliest (so 1 or N workers name the same one)."""
+        return max(self.finished_trials().values(),
+                   key=lambda r: (r["result"]["fitness"], -r["generation"], -r["individual"]))
 
 
 def _read_csv(path: Path) -> list[dict]:

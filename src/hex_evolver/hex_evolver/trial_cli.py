@@ -79,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{result.end_reason} after {result.elapsed:.2f} s: distance {result.distance:.3f} m, "
               f"fitness {result.fitness:.4f}, stability {result.stability:.3f} "
               f"({result.detail}; {wall:.1f} s wall)")
-    return 0
+    return 1 if result.end_reason == "timeout" else 0
 
 
 if __name__ == "__main__":

@@ -88,6 +88,7 @@ class TrialClient:
     def run(self, spec: TrialSpec, result_timeout: float | None = None) -> TrialResult:
         """Run one trial; TrialFailed says which step failed and why."""
         limits = spec.limits()
+        self._results.clear()  # a restarted remote graph may hand out the same start time again
         self.set_parameters("hex_controller", genome=list(spec.genome), frequency=spec.gait.frequency,
                             coxa_amplitude=spec.gait.coxa_amplitude, trial_start=-1.0)
         self.set_parameters("hex_listener", trial_start=-1.0)

@@ -75,6 +75,9 @@ class ListenerNode(Node):
     def _validate(self, params) -> SetParametersResult:
         try:
             self._limits({p.name: p.value for p in params if p.name in _LIMIT_PARAMETERS})
+            for p in params:
+                if p.name == "control_rate":
+                    control_period_ns(float(p.value))
         except (ValueError, TypeError) as err:
             return SetParametersResult(successful=False, reason=str(err))
         return SetParametersResult(successful=True)

@@ -3,8 +3,8 @@
 A course is a sequence of segments along +x (the course axis), between two
 walls. The random parts are drawn from the course seed: the same seed gives
 the same terrain, another seed a new instance of the same course. Each
-segment draws from its own child seed, so editing one segment does not
-reshuffle the others.
+segment draws from its own child seed (by position), so changing one
+segment's fields does not reshuffle the others.
 
 The whole course becomes one concave triangle mesh on top of a ground plane
 at z = 0: measured as fast as a bare plane in PyBullet, where the same step

@@ -28,7 +28,7 @@ from trajectory_msgs.msg import JointTrajectory
 from .executor import run_nodes
 from .messages import joint_state_msg, odometry_msg, time_msg
 from .commands import CommandFilter, CommandRejected
-from .course import CourseError, load_course
+from .course import CourseError, build_terrain, load_course
 from .robot_model import urdf
 from .timebase import NS_PER_S, control_period_ns, stamp_to_ns
 from .world import PhysicsBlowUp, PhysicsConfig, World
@@ -84,8 +84,10 @@ class SimNode(Node):
 
     def _reset_world(self) -> None:
         physics = self._physics()
+        period_ns = control_period_ns(physics.control_rate)  # refuse before anything is replaced
         course = load_course(self.get_parameter("course").value)
         seed = int(self.get_parameter("seed").value)
+        build_terrain(course, seed)
         if self.world is not None:
             self.trial_start_ns = self.sim_time_ns + self.period_ns
             if self.world.physics != physics:
@@ -94,7 +96,7 @@ class SimNode(Node):
         if self.world is None:
             self.world = World(physics=physics)
         self.state = self.world.reset(course, seed)
-        self.tick, self.period_ns = 0, control_period_ns(physics.control_rate)
+        self.tick, self.period_ns = 0, period_ns
         self.commands = CommandFilter(goals=self.world.stance.copy())
         self.error, self.blown_up, self.late_commands = "", False, 0
         self._waiting_since = time.monotonic()

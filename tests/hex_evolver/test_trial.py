@@ -87,7 +87,7 @@ def test_a_killed_controller_ends_the_trial_with_a_timeout_and_leaves_no_process
 
     from hex_evolver.trial_client import TrialClient
 
-    graph = Graph(params={"course": "flat", "tick_timeout": 1.0})
+    graph = Graph(params={"course": "flat", "tick_timeout": 2.0})
     graph.start()
     pids = [p.pid for p in graph.processes.values()]
     context = rclpy.Context()

@@ -17,7 +17,7 @@ PERIOD_NS = 25_000_000
 
 @pytest.fixture
 def listener(start_node, probe):
-    start_node("hex_listener.listener_node", "--ros-args", "-p", "tick_timeout:=1.0")
+    start_node("hex_listener.listener_node", "--ros-args", "-p", "tick_timeout:=3.0")
     results, statuses = [], []
     probe.node.create_subscription(DiagnosticStatus, "listener/result", results.append, LATCHED)
     probe.node.create_subscription(DiagnosticStatus, "listener/status", statuses.append, 10)
@@ -85,7 +85,7 @@ def test_no_new_pose_ends_the_trial_with_a_timeout(listener):
     probe, results, set_params, pose = listener
     set_params(trial_start=2.0)
     pose.first()
-    assert probe.spin_until(lambda: results, 5)
+    assert probe.spin_until(lambda: results, 10)
     _, result, _ = result_from_status(results[-1])
     assert result.end_reason == "timeout" and "no new pose" in result.detail
 

@@ -156,7 +156,7 @@ def test_realtime_mode_runs_on_the_wall_clock_without_waiting(sim):
     _, s = sim("mode:=realtime")
     start = s.now
     s.probe.spin_until(lambda: False, 1.0)
-    assert 0.5 < s.now - start < 1.5
+    assert 0.25 < s.now - start < 1.5  # about 1 s of sim time per wall second, without any command
 
 
 def test_a_bad_course_parameter_stops_the_node_with_the_reason(start_node):

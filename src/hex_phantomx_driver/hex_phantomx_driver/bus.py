@@ -1,0 +1,69 @@
+"""The servo bus through dynamixel-sdk (Protocol 1.0): open, ping, sync-write goals, read, torque."""
+from __future__ import annotations
+
+from dynamixel_sdk import COMM_SUCCESS, GroupSyncWrite, PacketHandler, PortHandler
+
+from .protocol import GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE, \
+    TORQUE_ENABLE, describe_errors
+
+
+class BusError(RuntimeError):
+    """The port or a servo failed; the message names the port or the servo id."""
+
+
+class ServoBus:
+    def __init__(self, port: str, baudrate: int = 1_000_000, names: dict | None = None):
+        self.names = names or {}  # servo id -> joint name, for messages
+        self.port = PortHandler(port)
+        self.packets = PacketHandler(1.0)
+        try:
+            opened = self.port.openPort() and self.port.setBaudRate(baudrate)
+        except Exception as err:  # pyserial raises SerialException (an OSError) for a missing port
+            raise BusError(f"cannot open serial port {port}: {err}") from err
+        if not opened:
+            raise BusError(f"cannot open serial port {port} at {baudrate} baud")
+        self._goals = GroupSyncWrite(self.port, self.packets, GOAL_POSITION, 2)
+
+    def close(self) -> None:
+        if self.port.is_open:
+            self.port.closePort()
+
+    def _who(self, servo_id: int) -> str:
+        return f"servo id {servo_id}" + (f" ({self.names[servo_id]})" if servo_id in self.names else "")
+
+    def ping_all(self, ids) -> None:
+        missing = [i for i in ids if self.packets.ping(self.port, i)[1] != COMM_SUCCESS]
+        if missing:
+            raise BusError(f"{', '.join(self._who(i) for i in missing)} did not answer a ping on "
+                           f"{self.port.getPortName()}: check power, cabling and ids")
+
+    def write_goals(self, ticks: dict[int, int]) -> None:
+        """All goals in one SYNC_WRITE: every servo gets its goal in the same packet, or none does."""
+        if any(not 0 <= t <= 1023 for t in ticks.values()):
+            raise ValueError(f"goal ticks out of 0..1023: {ticks}")
+        self._goals.clearParam()
+        for servo_id, t in ticks.items():
+            self._goals.addParam(servo_id, [t & 0xFF, t >> 8])
+        result = self._goals.txPacket()
+        self._goals.clearParam()
+        if result != COMM_SUCCESS:
+            raise BusError(f"sync write failed: {self.packets.getTxRxResult(result)}")
+
+    def read_state(self, servo_id: int) -> tuple[int, int, int, int, int]:
+        """(position ticks, load, voltage [0.1 V], temperature [C], error bits) of one servo."""
+        data, result, error = self.packets.readTxRx(self.port, servo_id, PRESENT_POSITION,
+                                                    PRESENT_TEMPERATURE - PRESENT_POSITION + 1)
+        if result != COMM_SUCCESS:
+            raise BusError(f"{self._who(servo_id)} did not answer: {self.packets.getTxRxResult(result)}")
+        position = data[0] | data[1] << 8
+        load = data[PRESENT_LOAD - PRESENT_POSITION] | data[PRESENT_LOAD - PRESENT_POSITION + 1] << 8
+        return position, load, data[PRESENT_VOLTAGE - PRESENT_POSITION], data[-1], error
+
+    def set_torque(self, ids, on: bool) -> None:
+        for servo_id in ids:
+            result, error = self.packets.write1ByteTxRx(self.port, servo_id, TORQUE_ENABLE, 1 if on else 0)
+            if result != COMM_SUCCESS:
+                raise BusError(f"{self._who(servo_id)} did not take torque {'on' if on else 'off'}: "
+                               f"{self.packets.getTxRxResult(result)}")
+            if error:
+                raise BusError(f"{self._who(servo_id)} reports {describe_errors(error)}")

@@ -1,0 +1,150 @@
+"""The PhantomX driver node: the sim node's contract, spoken to 18 AX-12As.
+
+Subscribes `joint_commands` (trajectory_msgs/JointTrajectory, as the sim), publishes
+`joint_states` read back from the servos and `driver/status` (diagnostic_msgs/DiagnosticStatus:
+servo errors, stale commands, rejected commands). Real time: a wall-clock timer at
+`control_rate` reads every servo, then writes all 18 goals in one SYNC_WRITE. Torque starts
+off; `driver/torque` (std_srvs/SetBool) turns it on (goals first set to where the servos are,
+so nothing jumps) or off. On shutdown with torque on it walks the joints to the neutral stance
+at the speed limit, then turns torque off.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+from std_srvs.srv import SetBool
+from trajectory_msgs.msg import JointTrajectory
+
+from hex_sim.commands import CommandRejected
+from hex_sim.executor import run_nodes
+from hex_sim.robot_model import JOINT_NAMES, PhantomXModel
+from hex_sim.world import neutral_stance
+
+from .bus import BusError, ServoBus
+from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
+from .driver import DriverCore, DriverLimits
+from .protocol import describe_errors
+
+
+class DriverNode(Node):
+    def __init__(self, **kwargs):
+        super().__init__("hex_phantomx_driver", **kwargs)
+        self.declare_parameter("port", "/dev/ttyUSB0")
+        self.declare_parameter("baudrate", 1_000_000)
+        self.declare_parameter("calibration", str(DEFAULT_CALIBRATION))
+        self.declare_parameter("control_rate", 20.0)
+        self.declare_parameter("command_timeout", DriverLimits().command_timeout)
+        self.declare_parameter("max_speed", DriverLimits().max_speed)
+        get = lambda name: self.get_parameter(name).value  # noqa: E731
+        self.calibration = load_calibration(get("calibration"))
+        self.ids = [self.calibration.joints[n].servo_id for n in JOINT_NAMES]
+        self.bus = ServoBus(get("port"), int(get("baudrate")), self.calibration.ids)
+        self.bus.ping_all(self.ids)
+        self.core = DriverCore(self.calibration, DriverLimits(float(get("max_speed")), float(get("command_timeout"))))
+        self.torque = False
+        self.errors: dict[str, str] = {}
+        self.present = self._read_all()
+        self.core.start(self.present)
+        self.period = 1.0 / float(get("control_rate"))
+        self.joint_pub = self.create_publisher(JointState, "joint_states", 10)
+        self.status_pub = self.create_publisher(DiagnosticStatus, "driver/status", 10)
+        self.hot_subscriptions = [self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)]
+        self.create_service(SetBool, "driver/torque", self._on_torque)
+        self.create_timer(self.period, self._tick)
+
+    def _read_all(self) -> np.ndarray:
+        angles = np.zeros(len(JOINT_NAMES)) if not hasattr(self, "present") else self.present.copy()
+        for k, (name, servo_id) in enumerate(zip(JOINT_NAMES, self.ids)):
+            try:
+                ticks, load, voltage, temperature, error = self.bus.read_state(servo_id)
+            except BusError as err:
+                self.errors[name] = str(err)
+                continue
+            angles[k] = self.calibration.to_angle(name, ticks)
+            if error:
+                self.errors[name] = f"servo id {servo_id} ({name}) reports {describe_errors(error)} " \
+                                    f"(load {load}, {voltage / 10:.1f} V, {temperature} C)"
+            else:
+                self.errors.pop(name, None)
+        return angles
+
+    def _on_command(self, msg: JointTrajectory) -> None:
+        if not msg.points:
+            return
+        try:
+            self.core.command(msg.joint_names, msg.points[0].positions, time.monotonic())
+        except CommandRejected as err:
+            self.get_logger().warning(f"rejected joint command: {err} (held the previous command)")
+
+    def _tick(self) -> None:
+        self.present = self._read_all()
+        goals = self.core.step(self.period, time.monotonic(), self.present)
+        if self.torque:
+            try:
+                self.bus.write_goals(goals)
+            except BusError as err:
+                self.errors["bus"] = str(err)
+        msg = JointState(name=list(JOINT_NAMES), position=self.present.tolist())
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self.joint_pub.publish(msg)
+        self._publish_status()
+
+    def _publish_status(self) -> None:
+        level = DiagnosticStatus.ERROR if self.errors else DiagnosticStatus.OK
+        values = {"torque": str(self.torque), "stopped": str(self.core.stopped),
+                  "rejected_commands": str(self.core.commands.rejected), **self.errors}
+        message = "; ".join(self.errors.values()) or ("holding: no fresh command" if self.core.stopped else "following")
+        self.status_pub.publish(DiagnosticStatus(level=level, name="hex_phantomx_driver", message=message,
+                                                 hardware_id=self.bus.port.getPortName(),
+                                                 values=[KeyValue(key=k, value=v) for k, v in values.items()]))
+
+    def _on_torque(self, request, response):
+        try:
+            if request.data and not self.torque:
+                self.present = self._read_all()
+                self.core.start(self.present)  # hold where they are: nothing jumps
+                self.bus.write_goals(self.core.step(self.period, time.monotonic(), self.present))
+            self.bus.set_torque(self.ids, request.data)
+        except BusError as err:
+            response.success, response.message = False, str(err)
+            return response
+        self.torque = request.data
+        response.success, response.message = True, f"torque {'on' if request.data else 'off'}"
+        return response
+
+    def park(self, timeout: float = 5.0) -> None:
+        """Walk to the neutral stance at the speed limit, then torque off (shutdown)."""
+        if not self.torque:
+            return
+        stance = neutral_stance(PhantomXModel(), 0.5, 0.05)
+        self.core.command(list(JOINT_NAMES), stance.tolist(), time.monotonic())
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline and np.abs(self.core.goal - stance).max() > 1e-3:
+            self.core.last_command = time.monotonic()
+            self.bus.write_goals(self.core.step(self.period, time.monotonic(), self.present))
+            time.sleep(self.period)
+        self.bus.set_torque(self.ids, False)
+        self.torque = False
+
+    def destroy_node(self):
+        try:
+            self.park()
+        except BusError as err:
+            self.get_logger().error(f"could not park the robot: {err}")
+        finally:
+            self.bus.close()
+            super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> int:
+    return run_nodes(lambda: [DriverNode()], args, "hex-phantomx-driver", (BusError, CalibrationError, ValueError))
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())

@@ -1,0 +1,127 @@
+"""Eighteen emulated AX-12As on a pseudo-terminal: the bus the driver is tested against.
+
+The driver opens the pty's slave end like a USB2Dynamixel; a thread here reads the master
+end, answers Protocol 1.0 PING, READ, WRITE and SYNC_WRITE as AX-12As would (status
+packets with checksums, status return level 2), and moves each servo's present position
+towards its goal at the no-load speed while its torque is on. Faults can be injected: an
+error bit a servo reports, or a servo that stops answering.
+"""
+from __future__ import annotations
+
+import os
+import select
+import threading
+import time
+import tty
+
+from .protocol import (AX12A_MODEL, CENTRE_TICK, GOAL_POSITION, MODEL_NUMBER, PING, PRESENT_POSITION,
+                       PRESENT_TEMPERATURE, PRESENT_VOLTAGE, RAD_PER_TICK, READ, SYNC_WRITE, TICKS,
+                       TORQUE_ENABLE, WRITE, packet, split_packets)
+
+NO_LOAD_SPEED = 6.18  # [rad/s] AX-12A at 12 V
+
+
+class EmulatedServo:
+    def __init__(self, servo_id: int):
+        self.table = bytearray(50)
+        self.table[MODEL_NUMBER:MODEL_NUMBER + 2] = AX12A_MODEL.to_bytes(2, "little")
+        self.table[3] = servo_id
+        self.table[PRESENT_VOLTAGE], self.table[PRESENT_TEMPERATURE] = 120, 35
+        self.position = float(CENTRE_TICK)
+        self.set(GOAL_POSITION, CENTRE_TICK)
+        self.error = 0
+        self.silent = False
+        self.writes = 0  # goal positions received
+
+    def get(self, address: int, size: int = 2) -> int:
+        return int.from_bytes(self.table[address:address + size], "little")
+
+    def set(self, address: int, value: int, size: int = 2) -> None:
+        self.table[address:address + size] = int(value).to_bytes(size, "little")
+
+    def advance(self, dt: float) -> None:
+        if self.table[TORQUE_ENABLE]:
+            goal, step = self.get(GOAL_POSITION), NO_LOAD_SPEED / RAD_PER_TICK * dt
+            self.position += max(-step, min(step, goal - self.position))
+        self.set(PRESENT_POSITION, round(self.position))
+
+
+class EmulatedBus:
+    """Servos with the given ids behind a pty; `port` is the device path to open."""
+
+    def __init__(self, ids):
+        self.servos = {i: EmulatedServo(i) for i in ids}
+        self.master, slave = os.openpty()
+        tty.setraw(slave)
+        self.port = os.ttyname(slave)
+        self._slave = slave
+        self.received: list[bytes] = []  # every instruction packet, as sent
+        self._stop = threading.Event()
+        self._last = time.monotonic()
+        self._thread = threading.Thread(target=self._serve, daemon=True)
+        self._thread.start()
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(2)
+        os.close(self.master)
+        os.close(self._slave)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _serve(self) -> None:
+        buffer = bytearray()
+        while not self._stop.is_set():
+            ready, _, _ = select.select([self.master], [], [], 0.05)
+            if not ready:
+                continue
+            try:
+                buffer += os.read(self.master, 4096)
+            except OSError:
+                return
+            now = time.monotonic()
+            for servo in self.servos.values():
+                servo.advance(now - self._last)
+            self._last = now
+            for servo_id, instruction, params, ok in split_packets(buffer):
+                self.received.append(packet(servo_id, instruction, params))
+                self._execute(servo_id, instruction, params, ok)
+
+    def _reply(self, servo: EmulatedServo, params: bytes = b"", error: int = 0) -> None:
+        if not servo.silent:
+            os.write(self.master, packet(servo.table[3], servo.error | error, params))
+
+    def _execute(self, servo_id: int, instruction: int, params: bytes, ok: bool) -> None:
+        if instruction == SYNC_WRITE:
+            address, size = params[0], params[1]
+            for k in range(2, len(params), size + 1):
+                servo = self.servos.get(params[k])
+                if servo is not None and ok:
+                    self._write(servo, address, params[k + 1:k + 1 + size])
+            return
+        servo = self.servos.get(servo_id)
+        if servo is None:
+            return
+        if not ok:
+            self._reply(servo, error=0x10)
+        elif instruction == PING:
+            self._reply(servo)
+        elif instruction == READ:
+            address, size = params[0], params[1]
+            self._reply(servo, bytes(servo.table[address:address + size]))
+        elif instruction == WRITE:
+            self._write(servo, params[0], params[1:])
+            self._reply(servo)
+        else:
+            self._reply(servo, error=0x40)
+
+    @staticmethod
+    def _write(servo: EmulatedServo, address: int, data: bytes) -> None:
+        if address == GOAL_POSITION and len(data) >= 2:
+            servo.writes += 1
+            data = min(int.from_bytes(data[:2], "little"), TICKS - 1).to_bytes(2, "little") + data[2:]
+        servo.table[address:address + len(data)] = data

@@ -1,0 +1,74 @@
+import numpy as np
+import pytest
+import yaml
+
+from hex_phantomx_driver.calibration import CalibrationError, load_calibration
+from hex_phantomx_driver.driver import DriverCore, DriverLimits
+from hex_sim.robot_model import JOINT_NAMES
+
+
+def _write(tmp_path, joints):
+    path = tmp_path / "cal.yaml"
+    path.write_text(yaml.safe_dump({"joints": joints}))
+    return path
+
+
+def test_the_shipped_calibration_maps_18_joints_to_18_ids():
+    cal = load_calibration()
+    assert sorted(cal.ids) == list(range(1, 19))
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda j: j.pop("j_tibia_lm"), r"missing joint\(s\) \['j_tibia_lm'\]"),
+    (lambda j: j["j_c1_lf"].update(id=7), r"servo id\(s\) \[7\] used for more than one joint"),
+    (lambda j: j["j_c1_lf"].update(direction=2), r"joints.j_c1_lf: 'direction' must be 1 or -1"),
+    (lambda j: j["j_thigh_rm"].update(id=300), r"joints.j_thigh_rm: 'id' must be a whole number 1-253"),
+    (lambda j: j["j_thigh_rm"].update(gain=2), r"unknown field\(s\) \['gain'\]"),
+])
+def test_a_bad_calibration_names_the_joint_or_field(tmp_path, edit, message):
+    joints = yaml.safe_load(open(load_calibration.__globals__["DEFAULT_CALIBRATION"]))["joints"]
+    edit(joints)
+    with pytest.raises(CalibrationError, match=message):
+        load_calibration(_write(tmp_path, joints))
+
+
+def make_core(**kw):
+    core = DriverCore(load_calibration(), DriverLimits(**kw))
+    core.start(np.zeros(18))
+    return core
+
+
+def test_goals_respect_joint_limits_and_the_speed_limit():
+    core = make_core(max_speed=2.0, command_timeout=1.0)
+    core.command(list(JOINT_NAMES), [3.0] * 18, now=0.0)  # beyond every joint's range
+    core.step(0.05, 0.0, np.zeros(18))
+    assert np.allclose(core.goal, 2.0 * 0.05)  # 0.1 rad per 50 ms tick at 2 rad/s
+    for k in range(1, 200):
+        core.last_command = k * 0.05
+        core.step(0.05, k * 0.05, np.zeros(18))
+    assert np.allclose(core.goal, core.upper) and core.upper[0] == pytest.approx(np.pi / 2)
+
+
+def test_a_stale_command_stops_the_robot_where_it_is():
+    core = make_core(max_speed=4.0, command_timeout=0.5)
+    core.command(list(JOINT_NAMES), [0.5] * 18, now=0.0)
+    core.step(0.05, 0.1, np.zeros(18))
+    present = np.full(18, 0.13)
+    ticks = core.step(0.05, 0.7, present)  # no command for 0.7 s
+    assert core.stopped and np.allclose(core.goal, 0.13)
+    assert ticks[load_calibration().joints["j_c1_lf"].servo_id] == load_calibration().to_ticks("j_c1_lf", 0.13)
+    core.step(0.05, 0.8, np.zeros(18))
+    assert np.allclose(core.goal, 0.13)  # holds, does not drift to new readings
+    core.command(list(JOINT_NAMES), [0.5] * 18, now=0.9)
+    core.step(0.05, 0.9, present)
+    assert not core.stopped and np.allclose(core.goal, 0.13 + 0.2)
+
+
+def test_a_malformed_command_is_refused_and_the_previous_one_held():
+    from hex_sim.commands import CommandRejected
+
+    core = make_core()
+    core.command(["j_c1_lf"], [0.2], now=0.0)
+    with pytest.raises(CommandRejected):
+        core.command(["j_c1_lf"], [float("nan")], now=0.1)
+    assert core.commands.goals[0] == 0.2 and core.commands.rejected == 1

@@ -1,0 +1,96 @@
+"""The real driver node over DDS against the emulated servo bus, driven by the real controller."""
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticStatus
+from rcl_interfaces.srv import SetParameters
+from rclpy.parameter import Parameter
+from sensor_msgs.msg import JointState
+from std_srvs.srv import SetBool
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from hex_phantomx_driver.calibration import load_calibration
+from hex_phantomx_driver.emulator import EmulatedBus
+from hex_phantomx_driver.protocol import TORQUE_ENABLE
+from hex_sim.robot_model import JOINT_NAMES
+
+FEMUR = JOINT_NAMES.index("j_thigh_lf")
+
+
+@pytest.fixture
+def robot(start_node, probe, request):
+    marker = request.node.get_closest_marker("driver_params")
+    extra = [a for p in (marker.args if marker else ()) for a in ("-p", p)]
+    with EmulatedBus(range(1, 19)) as bus:
+        driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}",
+                            "-p", "control_rate:=20.0", *extra)
+        states, statuses, commands = [], [], []
+        node = probe.node
+        node.create_subscription(JointState, "joint_states", states.append, 100)
+        node.create_subscription(DiagnosticStatus, "driver/status", statuses.append, 100)
+        node.create_subscription(JointTrajectory, "joint_commands", commands.append, 100)
+        torque = node.create_client(SetBool, "driver/torque")
+        assert probe.spin_until(lambda: statuses, 20), driver.log()
+        yield bus, driver, states, statuses, commands, torque
+
+
+def test_a_controller_drives_the_emulated_servos_along_the_gait(robot, probe, start_node):
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True)).success
+    assert all(s.table[TORQUE_ENABLE] == 1 for s in bus.servos.values())
+    start_node("hex_controller.controller_node", "--ros-args", "-p", "clock_source:=wall")
+    setter = probe.node.create_client(SetParameters, "hex_controller/set_parameters")
+    request = SetParameters.Request(parameters=[Parameter("trial_start", value=0.0).to_parameter_msg()])
+    assert probe.call(setter, request, timeout=20).results[0].successful
+    assert probe.spin_until(lambda: len(commands) > 40, 20)
+    states.clear()
+    commands.clear()
+    probe.spin_until(lambda: False, 3.0)
+    commanded = np.array([c.points[0].positions[FEMUR] for c in commands])
+    measured = np.array([s.position[FEMUR] for s in states])
+    assert np.ptp(commanded) > 0.8  # the seed gait swings the femur +-0.53 rad
+    assert np.ptp(measured) > 0.8 * np.ptp(commanded)  # the servo follows, speed-limited
+    cal = load_calibration()
+    servo = bus.servos[cal.joints["j_thigh_lf"].servo_id]
+    assert abs(cal.to_angle("j_thigh_lf", servo.get(36)) - measured[-1]) < 0.2  # what the bus reports
+
+
+@pytest.mark.driver_params("max_speed:=0.5")
+def test_a_stale_command_stops_the_robot_in_place(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True)).success
+    publisher = probe.node.create_publisher(JointTrajectory, "joint_commands", 10)
+    target = np.zeros(18)
+    target[FEMUR] = 1.5  # 3 s away at 0.5 rad/s: the command goes stale on the way
+    for _ in range(10):
+        publisher.publish(JointTrajectory(joint_names=list(JOINT_NAMES), points=[JointTrajectoryPoint(positions=target.tolist())]))
+        probe.spin_until(lambda: False, 0.02)
+    assert probe.spin_until(lambda: statuses[-1].message == "holding: no fresh command", 5)
+    held = [s.position[FEMUR] for s in states[-3:]]
+    probe.spin_until(lambda: False, 0.5)
+    assert abs(states[-1].position[FEMUR] - held[-1]) < 0.01  # stopped where it was, not at 1.5
+    assert 0.1 < held[-1] < 0.8
+
+
+def test_a_servo_error_is_reported_by_id_and_joint(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    bus.servos[9].error = 0x20
+    assert probe.spin_until(lambda: statuses[-1].level == DiagnosticStatus.ERROR, 5)
+    assert "servo id 9 (j_thigh_rr) reports overload" in statuses[-1].message
+
+
+def test_shutdown_parks_the_robot_then_turns_torque_off(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True)).success
+    assert driver.stop(timeout=15) == 0
+    assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
+    cal = load_calibration()
+    femur = bus.servos[cal.joints["j_thigh_lf"].servo_id]
+    assert cal.to_angle("j_thigh_lf", femur.get(30)) == pytest.approx(0.5, abs=0.01)  # the neutral stance
+
+
+def test_a_missing_port_or_servo_stops_the_node_with_the_reason(start_node):
+    p = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", "port:=/dev/no-such-port")
+    assert p.proc.wait(30) == 2 and "cannot open serial port /dev/no-such-port" in p.log()
+    with EmulatedBus([i for i in range(1, 19) if i != 12]) as bus:
+        p = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}")
+        assert p.proc.wait(30) == 2 and "servo id 12 (j_tibia_lr) did not answer a ping" in p.log()

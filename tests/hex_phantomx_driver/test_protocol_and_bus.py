@@ -1,0 +1,95 @@
+"""Protocol 1.0 bytes and the bus through dynamixel-sdk, against the emulated AX-12As."""
+import math
+import time
+
+import pytest
+
+from hex_phantomx_driver.bus import BusError, ServoBus
+from hex_phantomx_driver.calibration import load_calibration
+from hex_phantomx_driver.emulator import EmulatedBus
+from hex_phantomx_driver.protocol import checksum, packet, split_packets, sync_write
+
+
+def test_sync_write_of_two_goals_is_exactly_the_protocol_1_packet():
+    # FF FF | FE (broadcast) | length 10 | 83 SYNC_WRITE | 1E goal address 30 | 02 bytes each
+    # | id 1: 600 = 58 02 | id 2: 1023 = FF 03 | checksum ~(FE+0A+83+1E+02+01+58+02+02+FF+03) = F5
+    expected = bytes.fromhex("ff ff fe 0a 83 1e 02 01 58 02 02 ff 03 f5")
+    assert sync_write(30, {2: 1023, 1: 600}) == expected
+
+
+def test_packets_round_trip_and_a_bad_checksum_is_detected():
+    buffer = bytearray(b"\x00\x17" + packet(5, 0x02, bytes([36, 2])) + packet(6, 0x01))
+    buffer[-1] ^= 0xFF
+    (a, b) = split_packets(buffer)
+    assert a == (5, 0x02, bytes([36, 2]), True) and b[:3] == (6, 0x01, b"") and b[3] is False
+    assert checksum(bytes([1, 2, 1])) == 0xFB  # a ping of id 1: FF FF 01 02 01 FB
+
+
+def wait_for(predicate, timeout: float) -> bool:
+    deadline = time.monotonic() + timeout
+    while not predicate() and time.monotonic() < deadline:
+        time.sleep(0.005)
+    return predicate()
+
+
+@pytest.fixture
+def bus():
+    with EmulatedBus(range(1, 19)) as emulated:
+        names = load_calibration().ids
+        b = ServoBus(emulated.port, names=names)
+        yield emulated, b
+        b.close()
+
+
+def test_the_driver_writes_all_goals_in_one_sync_write_and_the_servos_follow(bus):
+    emulated, b = bus
+    b.ping_all(range(1, 19))
+    b.set_torque(range(1, 19), True)
+    b.write_goals({i: 512 + 10 * i for i in range(1, 19)})
+    expected = sync_write(30, {i: 512 + 10 * i for i in range(1, 19)})
+    assert wait_for(lambda: expected in emulated.received, 2.0)
+    assert all(s.writes == 1 for s in emulated.servos.values())  # one packet, every servo
+    time.sleep(0.2)
+    assert [b.read_state(i)[0] for i in (1, 18)] == [522, 692]
+
+
+def test_a_goal_out_of_range_is_never_partly_written(bus):
+    emulated, b = bus
+    sent = len(emulated.received)
+    with pytest.raises(ValueError, match="out of 0..1023"):
+        b.write_goals({1: 600, 2: 1024})
+    time.sleep(0.05)
+    assert len(emulated.received) == sent and emulated.servos[1].writes == 0
+
+
+def test_a_servo_that_does_not_answer_is_named(bus):
+    emulated, b = bus
+    emulated.servos[7].silent = True
+    with pytest.raises(BusError, match=r"servo id 7 \(j_c1_rr\) did not answer a ping"):
+        b.ping_all(range(1, 19))
+    with pytest.raises(BusError, match=r"servo id 7 \(j_c1_rr\) did not answer"):
+        b.read_state(7)
+
+
+def test_a_servo_error_bit_is_reported_not_ignored(bus):
+    emulated, b = bus
+    emulated.servos[9].error = 0x20 | 0x04
+    assert b.read_state(9)[4] == 0x24
+    with pytest.raises(BusError, match=r"servo id 9 \(j_thigh_rr\) reports overheating, overload"):
+        b.set_torque([9], True)
+
+
+def test_a_missing_port_is_a_clear_error():
+    with pytest.raises(BusError, match="cannot open serial port /dev/does-not-exist"):
+        ServoBus("/dev/does-not-exist")
+
+
+def test_ticks_and_radians_at_both_ends_of_the_range():
+    cal = load_calibration()
+    assert cal.to_ticks("j_c1_lf", 0.0) == 512
+    assert cal.to_ticks("j_c1_lf", math.radians(150)) == 1023 and cal.to_ticks("j_c1_lf", -math.radians(150)) == 0
+    assert cal.to_angle("j_c1_lf", 1023) == pytest.approx(math.radians(150))
+    assert cal.to_ticks("j_c1_rf", math.radians(150)) == 0  # mirrored servo: direction -1
+    for name in ("j_thigh_lm", "j_tibia_rr"):
+        for ticks in (0, 300, 1023):
+            assert cal.to_ticks(name, cal.to_angle(name, ticks)) == ticks

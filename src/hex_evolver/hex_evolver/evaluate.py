@@ -94,9 +94,10 @@ class _GraphWorker:
     """
 
     def __init__(self, index: int, single_process: bool, decimation: int, namespace: str | None = None,
-                 wait: float = 30.0):
+                 wait: float = 30.0, robot: bool = False):
         self.name = namespace or f"worker{index}"
         self.namespace, self.single_process, self.decimation, self.wait = namespace, single_process, decimation, wait
+        self.robot = robot  # the real PhantomX: no course to set, poses from motion capture, not recorded
         self.restarts = 0
         self._start()
 
@@ -120,7 +121,7 @@ class _GraphWorker:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         ns = self.namespace or ""
-        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health)
+        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health, robot=self.robot)
         self.recording = GraphRecording(self.node, ns)
         self.client.wait_for_graph(self.wait)
 
@@ -132,6 +133,8 @@ class _GraphWorker:
 
     def run(self, job: Job) -> Outcome:
         t0 = time.perf_counter()
+        if self.robot:
+            job = Job(job.key, job.spec, None, job.metadata, job.attempts)
         if job.record_path:
             self.recording.begin(job.record_path, self.decimation, job.spec)
         try:
@@ -165,15 +168,18 @@ class GraphEvaluator:
     """Trials on worker graphs, dispatched as workers free up.
 
     `workers` local graphs are started, each on its own ROS domain; `remote` names the
-    namespaces of graphs already running on this process's ROS_DOMAIN_ID, used as well.
+    namespaces of graphs already running on this process's ROS_DOMAIN_ID, used as well;
+    `robots` the namespaces of real robots (hex_phantomx_driver in the sim's place).
     """
 
     def __init__(self, workers: int = 1, single_process: bool = False, decimation: int = 4,
-                 max_attempts: int = 3, log=print, remote: tuple[str, ...] = ()):
+                 max_attempts: int = 3, log=print, remote: tuple[str, ...] = (), robots: tuple[str, ...] = ()):
         self.max_attempts, self.log = max_attempts, log
         self.workers = [_GraphWorker(i, single_process, decimation) for i in range(workers)]
         self.workers += [_GraphWorker(len(self.workers) + i, single_process, decimation, namespace=ns)
                          for i, ns in enumerate(remote)]
+        self.workers += [_GraphWorker(len(self.workers) + i, single_process, decimation, namespace=ns, robot=True)
+                         for i, ns in enumerate(robots)]
         if not self.workers:
             raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")
 

@@ -32,6 +32,9 @@ def _parse(argv):
                    help="local worker graphs started by this run (default: one per core; 0 with --worker)")
     p.add_argument("--worker", action="append", default=[], metavar="NAMESPACE",
                    help="also use the worker graph running under NAMESPACE on this ROS_DOMAIN_ID (repeatable)")
+    p.add_argument("--robot", action="append", default=[], metavar="NAMESPACE",
+                   help="also run trials on the real PhantomX graph under NAMESPACE (driver, wall-clock "
+                        "controller, listener, motion-capture odom); repeatable")
     p.add_argument("--inproc", action="store_true", help="run trials in worker processes without ROS")
     p.add_argument("--process-per-node", action="store_true",
                    help="start each local worker as three processes (sim, controller, listener) instead of one")
@@ -91,13 +94,14 @@ def _evaluator(opts, decimation: int):
     from .evaluate import GraphEvaluator
 
     return GraphEvaluator(opts.workers, not opts.process_per_node, decimation, remote=tuple(opts.worker),
+                          robots=tuple(opts.robot),
                           log=lambda m: print(m, file=sys.stderr))
 
 
 def main(argv: list[str] | None = None) -> int:
     opts = _parse(argv)
     try:
-        if opts.workers < 0 or (opts.workers == 0 and not opts.worker) or (opts.inproc and opts.workers < 1):
+        if opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot)) or (opts.inproc and opts.workers < 1):
             raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
         run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), _config(opts), opts.name)
     except (ValueError, GenomeError, CourseError, FileNotFoundError, FileExistsError) as err:
@@ -105,7 +109,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     c = run.config
     print(f"run {run.folder}: population {c.ea.population} x {c.ea.generations} generations, {c.duration:g} s trials "
-          f"on {c.course} (seed {c.course_seed}), {opts.workers + len(opts.worker)} "
+          f"on {c.course} (seed {c.course_seed}), {opts.workers + len(opts.worker) + len(opts.robot)} "
           f"{'process' if opts.inproc else 'graph'} worker(s)"
           + (" [resumed]" if opts.resume else ""), flush=True)
     t0 = time.monotonic()

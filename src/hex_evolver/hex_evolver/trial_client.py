@@ -44,12 +44,18 @@ def _sim_physics(physics: PhysicsConfig) -> dict:
 class TrialClient:
     """Drives the worker graph in `namespace` from `node`, spinning `executor` while it waits."""
 
-    def __init__(self, node, executor, namespace: str = "", service_timeout: float = 10.0, health=None):
-        """`health()`, called while waiting, may raise TrialFailed (e.g. when a node process died)."""
+    def __init__(self, node, executor, namespace: str = "", service_timeout: float = 10.0, health=None,
+                 robot: bool = False):
+        """`health()`, called while waiting, may raise TrialFailed (e.g. when a node process died).
+
+        `robot`: the graph is the real robot (hex_phantomx_driver in the sim's place, poses from
+        motion capture): there is no course or physics to set, and poses come at their own rate."""
         self.node, self.executor, self.timeout, self.health = node, executor, service_timeout, health
+        self.robot = robot
         ns = namespace.rstrip("/")
+        nodes = ("hex_controller", "hex_listener") + (() if robot else ("hex_sim",))
         self._params = {name: node.create_client(SetParametersAtomically, f"{ns}/{name}/set_parameters_atomically")
-                        for name in ("hex_sim", "hex_controller", "hex_listener")}
+                        for name in nodes}
         self._reset = node.create_client(Trigger, f"{ns}/sim/reset")
         self._results: list[DiagnosticStatus] = []
         node.create_subscription(DiagnosticStatus, f"{ns}/listener/result", self._results.append, _LATCHED)
@@ -92,14 +98,15 @@ class TrialClient:
         self.set_parameters("hex_controller", genome=list(spec.genome), frequency=spec.gait.frequency,
                             coxa_amplitude=spec.gait.coxa_amplitude, trial_start=-1.0)
         self.set_parameters("hex_listener", trial_start=-1.0)
-        self.set_parameters("hex_sim", course=spec.course, seed=int(spec.seed), **_sim_physics(spec.physics))
+        if not self.robot:
+            self.set_parameters("hex_sim", course=spec.course, seed=int(spec.seed), **_sim_physics(spec.physics))
         reset = self._call(self._reset, Trigger.Request(), "resetting the sim")
         if not reset.success:
             raise TrialFailed(f"the sim refused the reset: {reset.message}")
         start = float(json.loads(reset.message)["trial_start"])
         self.trial_start = start
         self.set_parameters("hex_listener", duration=float(limits.duration), finish_x=float(limits.finish_x),
-                            control_rate=float(spec.physics.control_rate), trial_start=start)
+                            control_rate=0.0 if self.robot else float(spec.physics.control_rate), trial_start=start)
         self.set_parameters("hex_controller", trial_start=start)
         try:
             return self._wait_result(start, result_timeout or 60.0 + 2.0 * spec.duration)

@@ -76,7 +76,7 @@ class ListenerNode(Node):
         try:
             self._limits({p.name: p.value for p in params if p.name in _LIMIT_PARAMETERS})
             for p in params:
-                if p.name == "control_rate":
+                if p.name == "control_rate" and float(p.value) != 0:
                     control_period_ns(float(p.value))
         except (ValueError, TypeError) as err:
             return SetParametersResult(successful=False, reason=str(err))
@@ -90,7 +90,8 @@ class ListenerNode(Node):
     def _arm(self, trial_start: float) -> None:
         self.monitor = FitnessMonitor(self._limits())
         self.trial_start, self.last_tick_ns, self.missed_poses = trial_start, -1, 0
-        self.period_ns = control_period_ns(float(self.get_parameter("control_rate").value))
+        rate = float(self.get_parameter("control_rate").value)
+        self.period_ns = control_period_ns(rate) if rate > 0 else None  # None: poses at their own rate
         self.start_ns = seconds_to_ns(trial_start) if trial_start >= 0 else None
         self._last_progress = time.monotonic()
         if trial_start >= 0 and self.last_odom is not None:
@@ -106,7 +107,7 @@ class ListenerNode(Node):
         t_ns = stamp_to_ns(msg.header.stamp)
         if self.start_ns is None or self.monitor.ended or t_ns < self.start_ns or t_ns <= self.last_tick_ns:
             return
-        if self.last_tick_ns >= 0 and t_ns - self.last_tick_ns != self.period_ns:
+        if self.period_ns and self.last_tick_ns >= 0 and t_ns - self.last_tick_ns != self.period_ns:
             self.missed_poses += round((t_ns - self.last_tick_ns) / self.period_ns) - 1
         self.last_tick_ns = t_ns
         self._last_progress = time.monotonic()

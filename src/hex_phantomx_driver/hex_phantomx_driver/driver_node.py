@@ -10,13 +10,14 @@ at the speed limit, then turns torque off.
 """
 from __future__ import annotations
 
+import json
 import time
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
-from std_srvs.srv import SetBool
+from std_srvs.srv import SetBool, Trigger
 from trajectory_msgs.msg import JointTrajectory
 
 from hex_sim.commands import CommandRejected
@@ -54,6 +55,7 @@ class DriverNode(Node):
         self.status_pub = self.create_publisher(DiagnosticStatus, "driver/status", 10)
         self.hot_subscriptions = [self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)]
         self.create_service(SetBool, "driver/torque", self._on_torque)
+        self.create_service(Trigger, "sim/reset", self._on_reset)
         self.create_timer(self.period, self._tick)
 
     def _read_all(self) -> np.ndarray:
@@ -116,8 +118,25 @@ class DriverNode(Node):
         response.success, response.message = True, f"torque {'on' if request.data else 'off'}"
         return response
 
-    def park(self, timeout: float = 5.0) -> None:
-        """Walk to the neutral stance at the speed limit, then torque off (shutdown)."""
+    def _on_reset(self, request, response):
+        """The trial protocol's reset on the robot: walk to the neutral stance, start the trial now.
+
+        The robot must be put back at the start of the course by hand (or by its handler)
+        before the reset; torque must be on."""
+        if not self.torque:
+            response.success, response.message = False, "torque is off: call driver/torque first"
+            return response
+        try:
+            self.park(torque_off=False)
+        except BusError as err:
+            response.success, response.message = False, str(err)
+            return response
+        now = self.get_clock().now().nanoseconds
+        response.success, response.message = True, json.dumps({"trial_start": now / 1e9, "course": "real", "seed": 0})
+        return response
+
+    def park(self, timeout: float = 5.0, torque_off: bool = True) -> None:
+        """Walk to the neutral stance at the speed limit, then (on shutdown) torque off."""
         if not self.torque:
             return
         stance = neutral_stance(PhantomXModel(), 0.5, 0.05)
@@ -127,8 +146,10 @@ class DriverNode(Node):
             self.core.last_command = time.monotonic()
             self.bus.write_goals(self.core.step(self.period, time.monotonic(), self.present))
             time.sleep(self.period)
-        self.bus.set_torque(self.ids, False)
-        self.torque = False
+        self.core.last_command = -np.inf  # hold the stance until the gait's first command
+        if torque_off:
+            self.bus.set_torque(self.ids, False)
+            self.torque = False
 
     def destroy_node(self):
         try:

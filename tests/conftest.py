@@ -102,6 +102,21 @@ class Probe:
             raise TimeoutError(f"service {client.srv_name} did not answer in {timeout} s")
         return future.result()
 
+    def parameter_setter(self, node_name: str, timeout: float = 20.0):
+        """set(**values) -> the SetParametersResult list of `node_name`'s set_parameters service."""
+        from rcl_interfaces.srv import SetParameters
+        from rclpy.parameter import Parameter
+
+        client = self.node.create_client(SetParameters, f"{node_name}/set_parameters")
+        if not client.wait_for_service(timeout_sec=timeout):
+            raise TimeoutError(f"{node_name}/set_parameters did not appear in {timeout} s")
+
+        def set_values(**values):
+            params = [Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]
+            return self.call(client, SetParameters.Request(parameters=params)).results
+
+        return set_values
+
     def close(self):
         self.executor.remove_node(self.node)
         self.node.destroy_node()

@@ -1,8 +1,7 @@
 """The controller node over DDS: a genome parameter validated when set, commands on the clock."""
 import numpy as np
 import pytest
-from rcl_interfaces.srv import GetParameters, SetParameters
-from rclpy.parameter import Parameter
+from rcl_interfaces.srv import GetParameters
 from rclpy.qos import QoSProfile
 from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
@@ -18,14 +17,9 @@ def controller(start_node, probe):
     commands = []
     probe.node.create_subscription(JointTrajectory, "joint_commands", commands.append, 100)
     clock = probe.node.create_publisher(Clock, "/clock", QoSProfile(depth=10))
-    setter = probe.node.create_client(SetParameters, "hex_controller/set_parameters")
     getter = probe.node.create_client(GetParameters, "hex_controller/get_parameters")
-    assert setter.wait_for_service(timeout_sec=20)
+    set_params = probe.parameter_setter("hex_controller")
     probe.spin_until(lambda: clock.get_subscription_count() > 0, 10)
-
-    def set_params(**values):
-        request = SetParameters.Request(parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
-        return probe.call(setter, request).results
 
     def genome():
         response = probe.call(getter, GetParameters.Request(names=["genome"]))

@@ -4,8 +4,6 @@ import math
 import pytest
 from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import Odometry
-from rcl_interfaces.srv import SetParameters
-from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from hex_listener.messages import result_from_status
@@ -22,13 +20,8 @@ def listener(start_node, probe):
     probe.node.create_subscription(DiagnosticStatus, "listener/result", results.append, LATCHED)
     probe.node.create_subscription(DiagnosticStatus, "listener/status", statuses.append, 10)
     odom = probe.node.create_publisher(Odometry, "odom", TICK_QOS)
-    setter = probe.node.create_client(SetParameters, "hex_listener/set_parameters")
-    assert setter.wait_for_service(timeout_sec=20)
+    set_params = probe.parameter_setter("hex_listener")
     probe.spin_until(lambda: odom.get_subscription_count() > 0, 10)
-
-    def set_params(**values):
-        request = SetParameters.Request(parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
-        return probe.call(setter, request).results
 
     def pose(tick: int, x: float, start_ns: int = 2_000_000_000, roll: float = 0.0):
         msg = Odometry()

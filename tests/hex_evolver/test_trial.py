@@ -134,3 +134,21 @@ def test_nodes_shut_down_when_their_launcher_is_killed_outright(tmp_path):
     while any(_alive(p) for p in pids) and time.monotonic() < deadline:
         time.sleep(0.2)
     assert not any(_alive(p) for p in pids), "node processes outlived their killed launcher"
+
+
+def test_a_physics_blow_up_is_the_trials_outcome_not_a_crash(monkeypatch):
+    from hex_sim.world import PhysicsBlowUp, World
+
+    real_step = World.step
+    calls = {"n": 0}
+
+    def step(self, targets):
+        calls["n"] += 1
+        if calls["n"] == 30:
+            raise PhysicsBlowUp("physics diverged at t=0.750 s (test)")
+        return real_step(self, targets)
+
+    monkeypatch.setattr(World, "step", step)
+    result = run_inproc(spec("all_terrain", "flat", duration=10.0))
+    assert result.end_reason == "blow_up" and "diverged" in result.detail
+    assert result.elapsed == pytest.approx(29 / 40)  # the poses up to the last good tick

@@ -87,3 +87,25 @@ def test_bad_limits_are_refused_with_the_reason(listener):
     _, _, set_params, _ = listener
     (result,) = set_params(duration=-5.0)
     assert not result.successful and "'duration' must be a positive number" in result.reason
+
+
+def test_a_physics_blow_up_reported_by_the_sim_ends_the_trial_at_the_last_good_pose(listener):
+    from diagnostic_msgs.msg import KeyValue
+
+    probe, results, set_params, pose = listener
+    status = probe.node.create_publisher(DiagnosticStatus, "sim/status", LATCHED)
+    set_params(trial_start=2.0)
+    pose.first()
+    blow_up = DiagnosticStatus(level=DiagnosticStatus.ERROR, name="hex_sim", message="physics blew up: ...",
+                               values=[KeyValue(key="sim_time", value="2.075000000"),
+                                       KeyValue(key="trial_start", value="2.000000000"),
+                                       KeyValue(key="blow_up", value="physics diverged at t=0.100 s")])
+    status.publish(blow_up)  # before the last good pose has arrived: the listener waits for it
+    probe.spin_until(lambda: False, 0.3)
+    assert not results
+    for k in (1, 2, 3):
+        pose(k, 0.01 * k)
+    assert probe.spin_until(lambda: results, 5)
+    _, result, _ = result_from_status(results[-1])
+    assert result.end_reason == "blow_up" and result.detail == "physics diverged at t=0.100 s"
+    assert result.elapsed == pytest.approx(0.075) and result.distance == pytest.approx(0.03)

@@ -16,7 +16,7 @@ from hex_controller.gait import GaitConfig, joint_angles, validate_genome
 from hex_listener.fitness import FitnessMonitor, TrialLimits, TrialResult
 from hex_sim.course import load_course
 from hex_sim.timebase import control_period_ns, trial_time
-from hex_sim.world import PhysicsConfig, World
+from hex_sim.world import PhysicsBlowUp, PhysicsConfig, World
 
 
 class TrialFailed(RuntimeError):
@@ -68,5 +68,8 @@ def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> Tr
         command = joint_angles(genome, t, spec.gait)
         if observer is not None:
             observer(tick, state, command)
-        state = world.step(command)
+        try:
+            state = world.step(command)
+        except PhysicsBlowUp as err:  # the genome's outcome, as the graph's listener reports it too
+            return monitor.summary("blow_up", str(err))
         tick += 1

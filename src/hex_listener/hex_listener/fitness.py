@@ -18,7 +18,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "timeout")
+END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "blow_up", "timeout")
 
 
 @dataclass(frozen=True)

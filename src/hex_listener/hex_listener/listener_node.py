@@ -56,6 +56,7 @@ class ListenerNode(Node):
         self.result_pub = self.create_publisher(DiagnosticStatus, "listener/result", latched)
         self.status_pub = self.create_publisher(DiagnosticStatus, "listener/status", 10)
         self.hot_subscriptions = [self.create_subscription(Odometry, "odom", self._on_odom, TICK_QOS)]
+        self.create_subscription(DiagnosticStatus, "sim/status", self._on_sim_status, latched)
         self.create_service(Trigger, "listener/reset", self._on_reset)
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
@@ -90,6 +91,7 @@ class ListenerNode(Node):
     def _arm(self, trial_start: float) -> None:
         self.monitor = FitnessMonitor(self._limits())
         self.trial_start, self.last_tick_ns, self.missed_poses = trial_start, -1, 0
+        self.blow_up: tuple[int, str] | None = None  # (last good tick [ns], detail) from the sim
         rate = float(self.get_parameter("control_rate").value)
         self.period_ns = control_period_ns(rate) if rate > 0 else None  # None: poses at their own rate
         self.start_ns = seconds_to_ns(trial_start) if trial_start >= 0 else None
@@ -115,8 +117,26 @@ class ListenerNode(Node):
         result = self.monitor.update(trial_time(t_ns - self.start_ns), (p.x, p.y, p.z), (q.x, q.y, q.z, q.w))
         if result is not None:
             self._finish(result)
+        elif self.blow_up is not None and t_ns >= self.blow_up[0]:
+            self._end_by_blow_up()
         elif time.monotonic() - self._last_status > _STATUS_PERIOD:
             self._publish_status(self.monitor.summary("running"))
+
+    def _on_sim_status(self, status: DiagnosticStatus) -> None:
+        """A physics blow-up ends the trial with the poses up to the last good tick, as in process."""
+        values = {kv.key: kv.value for kv in status.values}
+        if not values.get("blow_up") or self.start_ns is None or self.monitor.ended:
+            return
+        if seconds_to_ns(float(values["trial_start"])) != self.start_ns:
+            return
+        self.blow_up = (seconds_to_ns(float(values["sim_time"])), values["blow_up"])
+        if self.last_tick_ns >= self.blow_up[0]:
+            self._end_by_blow_up()
+
+    def _end_by_blow_up(self) -> None:
+        result = self.monitor.summary("blow_up", self.blow_up[1])
+        self.monitor.result = result
+        self._finish(result)
 
     def _watchdog(self) -> None:
         if self.start_ns is None or self.monitor.ended:

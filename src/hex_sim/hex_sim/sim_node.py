@@ -98,7 +98,7 @@ class SimNode(Node):
         self.state = self.world.reset(course, seed)
         self.tick, self.period_ns = 0, period_ns
         self.commands = CommandFilter(goals=self.world.stance.copy())
-        self.error, self.blown_up, self.late_commands = "", False, 0
+        self.error, self.blown_up, self.blow_up_detail, self.late_commands = "", False, "", 0
         self._waiting_since = time.monotonic()
         self._publish_tick()
         self._publish_status()
@@ -146,7 +146,7 @@ class SimNode(Node):
             self.state = self.world.step(self.commands.goals if goals is None else goals)
             self.tick += 1
         except PhysicsBlowUp as err:
-            self.error, self.blown_up = f"physics blew up: {err}; reset to continue", True
+            self.error, self.blown_up, self.blow_up_detail = f"physics blew up: {err}; reset to continue", True, str(err)
             self.get_logger().error(self.error)
             self._publish_status()
             return
@@ -174,11 +174,11 @@ class SimNode(Node):
 
     def _publish_status(self) -> None:
         level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK
-        values = {"mode": self.mode, "sim_time": f"{self.sim_time:.6f}", "trial_start": f"{self.trial_start_ns / NS_PER_S:.9f}",
+        values = {"mode": self.mode, "sim_time": f"{self.sim_time:.9f}", "trial_start": f"{self.trial_start_ns / NS_PER_S:.9f}",
                   "course": self.world.course.name, "seed": str(self.world.terrain.seed),
                   "rejected_commands": str(self.commands.rejected), "late_commands": str(self.late_commands),
                   "clamped_goals": str(self.world.servos.clamped_goals),
-                  "last_rejection": self.commands.last_reason}
+                  "last_rejection": self.commands.last_reason, "blow_up": self.blow_up_detail}
         self.status_pub.publish(DiagnosticStatus(
             level=level, name="hex_sim", message=self.error or "running", hardware_id="pybullet",
             values=[KeyValue(key=k, value=v) for k, v in values.items()]))

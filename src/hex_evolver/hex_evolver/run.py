@@ -117,8 +117,8 @@ class Run:
         except FileNotFoundError:
             raise FileNotFoundError(f"{folder} is not a run folder (no config.json)") from None
         data.pop("versions", None)
-        gait = GaitConfig(**data.pop("gait"))
-        return cls(folder, RunConfig.from_dict(data), gait)
+        gait = data.pop("gait", None)  # runs started before the gait was recorded: read the seed gait again
+        return cls(folder, RunConfig.from_dict(data), GaitConfig(**gait) if gait else None)
 
     def spec(self, genome) -> TrialSpec:
         return TrialSpec(genome=tuple(genome), gait=self.gait, course=self.config.course,

@@ -32,7 +32,7 @@ from hex_sim.course import load_course
 
 from .ea import EAConfig, PaperEA
 from .evaluate import Job
-from .trial import TrialSpec
+from .trial import TrialSpec, trial_metadata
 
 PRESETS = {
     "small": {"population": 10, "generations": 3, "duration": 20.0, "course": "paper"},
@@ -197,10 +197,10 @@ class Run:
 
     def _job(self, generation: int, individual: int, genome) -> Job:
         path = self.folder / "trials" / f"g{generation:03d}_i{individual:03d}.mcap" if self.config.record else None
-        meta = {"run": self.folder.name, "generation": generation, "individual": individual,
-                "genome": [float(x) for x in genome], "gait": asdict(self.gait), "course": self.config.course,
-                "seed": self.config.course_seed, "duration": self.config.duration}
-        return Job((generation, individual), self.spec(genome), path, meta)
+        spec = self.spec(genome)
+        meta = trial_metadata(spec, run=self.folder.name, generation=generation, individual=individual,
+                              record_rate=self.config.record_rate)
+        return Job((generation, individual), spec, path, meta)
 
     def _record(self, outcome, genome) -> dict:
         g, i = outcome.key

@@ -8,15 +8,19 @@ steps the world. Trial time is the shared integer-nanosecond time base, so the g
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
 
 import numpy as np
 
 from hex_controller.gait import GaitConfig, joint_angles, validate_genome
 from hex_listener.fitness import FitnessMonitor, TrialLimits, TrialResult
-from hex_sim.course import load_course
+from hex_sim.course import COURSES_DIR, load_course
 from hex_sim.timebase import control_period_ns, trial_time
 from hex_sim.world import PhysicsBlowUp, PhysicsConfig, World
+
+
+RECORDING_FORMAT = 2  # 1: before course_yaml and physics were stored
 
 
 class TrialFailed(RuntimeError):
@@ -40,6 +44,19 @@ class TrialSpec:
 
     def limits(self) -> TrialLimits:
         return TrialLimits(duration=self.duration, finish_x=load_course(self.course).length)
+
+
+def course_text(course: str) -> str:
+    """The YAML text that defines a course name or file, stored with each recording."""
+    path = Path(course) if Path(course).suffix else COURSES_DIR / f"{course}.yaml"
+    return path.read_text()
+
+
+def trial_metadata(spec: TrialSpec, **extra) -> dict:
+    """What a recording needs to be re-run anywhere: genome, gait, course (and its YAML), seed, physics."""
+    return {**extra, "format": RECORDING_FORMAT, "genome": list(spec.genome), "gait": asdict(spec.gait),
+            "course": spec.course, "course_yaml": course_text(spec.course), "seed": spec.seed,
+            "duration": spec.duration, "physics": asdict(spec.physics)}
 
 
 def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> TrialResult:

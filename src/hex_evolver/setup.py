@@ -10,6 +10,7 @@ entry_points = {
     "evolve": "hex_evolver.evolve_cli:main", "hex-evolve": "hex_evolver.evolve_cli:main",
     "trial": "hex_evolver.trial_cli:main", "hex-trial": "hex_evolver.trial_cli:main",
     "worker": "hex_evolver.worker:main", "hex-worker": "hex_evolver.worker:main",
+    "replay": "hex_evolver.replay_cli:main", "hex-replay": "hex_evolver.replay_cli:main",
 }
 
 setup(

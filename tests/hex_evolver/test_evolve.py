@@ -76,6 +76,15 @@ def test_mcap_recordings_read_back_and_agree_with_the_run_log(graph_run):
             assert odom[-1][1].pose.pose.position.x - start == pytest.approx(record["result"]["distance"], abs=1e-12)
 
 
+def test_a_trial_recorded_through_the_graph_reproduces_when_resimulated_in_process(graph_run):
+    from hex_evolver.replay import load_recording, resimulate
+
+    record = max(records(graph_run).values(), key=lambda r: r["result"]["elapsed"])
+    outcome = resimulate(load_recording(graph_run / record["trial_file"]))
+    assert outcome.reproduced, outcome.mismatches
+    assert outcome.rerun.as_dict() == record["result"]
+
+
 def test_one_and_two_workers_and_in_process_give_the_same_run(graph_run, tmp_path):
     assert evolve([*TINY, "--workers", "1", "--out", str(tmp_path), "--name", "one", "--no-record"]) == 0
     assert evolve([*TINY, "--workers", "2", "--inproc", "--out", str(tmp_path), "--name", "inproc", "--no-record"]) == 0

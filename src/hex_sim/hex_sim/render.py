@@ -76,3 +76,31 @@ def render_course(course: Course, seed: int, out: str | Path, size=(1280, 720)) 
         border = 4
         image[border:border + inset_size[1], -inset_size[0] - border:-border] = inset
         write_png(out, image)
+
+
+class TrialCamera:
+    """A camera that follows the robot from behind and to its left, easing after it along the course."""
+
+    def __init__(self, distance: float = 1.4, yaw: float = -40.0, pitch: float = -28.0, ease: float = 0.15):
+        self.distance, self.yaw, self.pitch, self.ease = distance, yaw, pitch, ease
+        self.target: np.ndarray | None = None
+
+    def aim(self, base_position) -> list[float]:
+        goal = np.array([base_position[0], 0.3 * base_position[1], max(0.0, base_position[2] - 0.05)])
+        self.target = goal if self.target is None else self.target + self.ease * (goal - self.target)
+        return self.target.tolist()
+
+
+def render_poses(course: Course, seed: int, poses, size=(480, 270), camera: TrialCamera | None = None):
+    """Yield one RGB frame per (base_position, base_orientation xyzw, joint_positions) on the course.
+
+    The robot is placed kinematically in each recorded pose (no physics is stepped), so the
+    frames show exactly what was recorded.
+    """
+    camera = camera or TrialCamera()
+    with World() as world:
+        world.reset(course, seed)
+        add_terrain_visuals(world.client, world.terrain)
+        for position, orientation, joints in poses:
+            world.show_pose(position, orientation, joints)
+            yield camera_image(world.client, camera.aim(position), camera.distance, camera.yaw, camera.pitch, size)

@@ -182,6 +182,13 @@ class World:
             foot_contacts=contacts,
         )
 
+    def show_pose(self, position, orientation, joint_positions) -> None:
+        """Put the robot in a recorded pose without stepping the physics (for rendering a recording)."""
+        c, robot = self._client, self._robot
+        pb.resetBasePositionAndOrientation(robot, list(position), list(orientation), physicsClientId=c)
+        for i, angle in zip(self._joints, joint_positions):
+            pb.resetJointState(robot, i, float(angle), 0.0, physicsClientId=c)
+
     def _check_sane(self, state: WorldState) -> None:
         values = np.concatenate([state.base_position, state.base_linear_velocity, state.joint_positions])
         speed = float(np.linalg.norm(state.base_linear_velocity))

@@ -1,0 +1,241 @@
+"""Recorded trials read back: their messages for replay, their spec for re-running (no rclpy).
+
+A recording is the MCAP file of one trial (hex_evolver.recording). `load_recording` reads
+it whole and refuses a truncated or corrupted file with an error that says so;
+`replay_plan` spaces its messages by their recorded sim-time stamps; `resimulate` runs the
+trial again from the metadata alone and lists every figure that differs from the
+recorded result and trajectory.
+"""
+from __future__ import annotations
+
+import importlib
+import json
+import math
+import tempfile
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+import numpy as np
+
+from hex_controller.gait import GaitConfig
+from hex_listener.fitness import TrialResult
+from hex_sim.timebase import NS_PER_S
+from hex_sim.world import PhysicsConfig
+
+from .trial import TrialSpec, course_text, run_inproc
+
+RESULT_TOPIC = "/listener/result"
+ODOM_TOPIC = "/odom"
+JOINT_STATES_TOPIC = "/joint_states"
+
+
+class RecordingError(ValueError):
+    """A recording cannot be read or used; the message names the file, the problem and the fix."""
+
+
+@dataclass(frozen=True)
+class RecordedMessage:
+    topic: str
+    type_name: str  # e.g. nav_msgs/msg/Odometry
+    log_time: int  # [ns] sim time
+    data: bytes  # CDR, as published
+
+
+@dataclass
+class Recording:
+    path: Path
+    metadata: dict
+    messages: list[RecordedMessage]  # in log-time order; equal stamps keep the file's order
+
+    def topics(self) -> dict[str, str]:
+        """topic -> message type, in order of first appearance."""
+        return {m.topic: m.type_name for m in self.messages}
+
+    def decoded(self, topic: str) -> list:
+        """The messages of `topic` decoded (mcap_ros2 objects with the message's fields)."""
+        from mcap_ros2.decoder import DecoderFactory
+
+        schemas = _schemas(self.path)
+        decoders = {}
+        out = []
+        for m in self.messages:
+            if m.topic != topic:
+                continue
+            if m.type_name not in decoders:
+                decoders[m.type_name] = DecoderFactory().decoder_for("cdr", schemas[m.type_name])
+            out.append(decoders[m.type_name](m.data))
+        return out
+
+    def result(self) -> TrialResult:
+        """The listener's result as recorded at the end of the trial."""
+        from hex_listener.messages import result_from_status
+
+        statuses = self.decoded(RESULT_TOPIC)
+        if not statuses:
+            raise RecordingError(f"{self.path} has no {RESULT_TOPIC} message: it is not a finished trial recording")
+        return result_from_status(statuses[-1])[1]
+
+    def spec(self) -> TrialSpec:
+        """The trial as it was run, from the metadata (the course from its recorded YAML)."""
+        meta = self.metadata
+        missing = [k for k in ("genome", "gait", "course", "seed", "duration") if k not in meta]
+        if missing:
+            raise RecordingError(f"{self.path} has no hex_trial metadata {missing}: it was not recorded by "
+                                 f"hex-evolve, so it cannot be re-run")
+        course = meta["course"]
+        if "course_yaml" in meta:
+            course = _course_file(meta["course"], meta["course_yaml"])
+        physics = PhysicsConfig(**meta.get("physics", {}))
+        return TrialSpec(genome=tuple(meta["genome"]), gait=GaitConfig(**meta["gait"]), course=course,
+                         seed=int(meta["seed"]), duration=float(meta["duration"]), physics=physics)
+
+
+def _course_file(name: str, text: str) -> str:
+    """The recorded course: the shipped/named file if it is unchanged, else the recorded text in a temp file."""
+    try:
+        if course_text(name) == text:
+            return name
+    except OSError:
+        pass
+    folder = Path(tempfile.mkdtemp(prefix="hex-replay-"))
+    path = folder / f"{Path(name).stem or 'course'}.yaml"
+    path.write_text(text)
+    return str(path)
+
+
+def _schemas(path: Path) -> dict:
+    from mcap.reader import make_reader
+
+    with open(path, "rb") as f:
+        summary = make_reader(f).get_summary()
+    return {s.name: s for s in summary.schemas.values()}
+
+
+def load_recording(path: str | Path) -> Recording:
+    """Read a whole trial recording; RecordingError if it is missing, truncated or corrupted."""
+    from mcap.reader import make_reader
+
+    path = Path(path)
+    if not path.is_file():
+        hint = " (an unfinished trial leaves only a .part file)" if path.with_name(path.name + ".part").exists() else ""
+        raise RecordingError(f"no recording at {path}{hint}")
+    try:
+        with open(path, "rb") as f:
+            reader = make_reader(f)
+            if reader.get_header().profile != "ros2":
+                raise RecordingError(f"{path} is an MCAP file of profile {reader.get_header().profile!r}, "
+                                     f"not a ROS 2 recording")
+            metadata = {}
+            for record in reader.iter_metadata():
+                if record.name == "hex_trial":
+                    metadata = {k: _loads(v) for k, v in record.metadata.items()}
+            messages = [RecordedMessage(channel.topic, schema.name if schema else "", message.log_time, message.data)
+                        for schema, channel, message in reader.iter_messages(log_time_order=True)]
+    except RecordingError:
+        raise
+    except Exception as err:  # the mcap reader raises many kinds on damaged input: all mean the same here
+        raise RecordingError(f"{path} is truncated or corrupted ({type(err).__name__}: {err}); a recording is "
+                             f"only complete once renamed from .part, so this file was damaged afterwards: "
+                             f"copy it again, or run the trial again with hex-trial") from err
+    if not messages:
+        raise RecordingError(f"{path} holds no messages")
+    return Recording(path, metadata, messages)
+
+
+def _loads(text: str):
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError:
+        return text
+
+
+def replay_plan(messages: list[RecordedMessage], rate: float = 1.0) -> list[tuple[float, int, list[RecordedMessage]]]:
+    """[(wall seconds after the start, sim stamp ns, the messages of that stamp)], played at `rate` x real time."""
+    if not (math.isfinite(rate) and rate > 0):
+        raise ValueError(f"replay rate must be a positive factor of real time, got {rate}")
+    plan: list[tuple[float, int, list[RecordedMessage]]] = []
+    if not messages:
+        return plan
+    first = messages[0].log_time
+    for m in messages:
+        if plan and plan[-1][1] == m.log_time:
+            plan[-1][2].append(m)
+        else:
+            plan.append(((m.log_time - first) / NS_PER_S / rate, m.log_time, [m]))
+    return plan
+
+
+def message_class(type_name: str):
+    """The Python class of a ROS 2 message type name such as nav_msgs/msg/Odometry."""
+    pkg, _, name = type_name.partition("/msg/")
+    try:
+        return getattr(importlib.import_module(f"{pkg}.msg"), name)
+    except (ImportError, AttributeError) as err:
+        raise RecordingError(f"message type {type_name} is not installed here (pip install ros-jazzy-{pkg.replace('_', '-')})") from err
+
+
+@dataclass(frozen=True)
+class Resimulation:
+    recorded: TrialResult
+    rerun: TrialResult
+    mismatches: list[str]  # empty when the trial reproduced
+
+    @property
+    def reproduced(self) -> bool:
+        return not self.mismatches
+
+
+def resimulate(recording: Recording, tolerance: float = 0.0) -> Resimulation:
+    """Run the recorded trial again and compare result figures and recorded poses (|a - b| <= tolerance)."""
+    spec = recording.spec()
+    recorded = recording.result()
+    period_ns = round(NS_PER_S / spec.physics.control_rate)
+    odom = recording.decoded(ODOM_TOPIC)
+    start_ns = _stamp_ns(odom[0]) if odom else 0
+    recorded_poses = {(_stamp_ns(o) - start_ns) // period_ns: _pose(o) for o in odom}
+    poses = {}
+
+    def observe(tick, state, command):
+        if tick in recorded_poses:
+            poses[tick] = np.concatenate([state.base_position, state.base_orientation])
+
+    rerun = run_inproc(spec, observer=observe)
+    mismatches = compare_results(recorded, rerun, tolerance)
+    divergence = first_divergence(recorded_poses, poses, tolerance, spec.physics.control_rate)
+    if divergence:
+        mismatches.append(divergence)
+    return Resimulation(recorded, rerun, mismatches)
+
+
+def compare_results(recorded: TrialResult, rerun: TrialResult, tolerance: float = 0.0) -> list[str]:
+    """One line per result figure that differs: its name, both values and the difference."""
+    out = []
+    for f in fields(TrialResult):
+        a, b = getattr(recorded, f.name), getattr(rerun, f.name)
+        if isinstance(a, float):
+            if not (abs(a - b) <= tolerance or (math.isnan(a) and math.isnan(b))):
+                out.append(f"{f.name}: recorded {a!r}, re-run {b!r} (differs by {b - a:.3g})")
+        elif a != b:
+            out.append(f"{f.name}: recorded {a!r}, re-run {b!r}")
+    return out
+
+
+def first_divergence(recorded: dict, rerun: dict, tolerance: float, control_rate: float) -> str:
+    """Where the re-run's base pose first leaves the recorded one, or '' if it never does."""
+    for tick in sorted(recorded):
+        if tick not in rerun:
+            return f"trajectory: the re-run ended before the recorded tick {tick} (t = {tick / control_rate:.2f} s)"
+        error = float(np.max(np.abs(recorded[tick] - rerun[tick])))
+        if error > tolerance:
+            return (f"trajectory: the base pose first differs at t = {tick / control_rate:.2f} s "
+                    f"(largest position/quaternion difference {error:.3g})")
+    return ""
+
+
+def _stamp_ns(msg) -> int:
+    return msg.header.stamp.sec * NS_PER_S + msg.header.stamp.nanosec
+
+
+def _pose(odom) -> np.ndarray:
+    p, q = odom.pose.pose.position, odom.pose.pose.orientation
+    return np.array([p.x, p.y, p.z, q.x, q.y, q.z, q.w])

@@ -1,0 +1,195 @@
+"""hex-replay: recorded trials replayed over DDS, re-run from their metadata, rendered; damaged files refused."""
+import json
+
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+from mcap.writer import Writer
+
+from hex_evolver.replay import (RecordingError, compare_results, load_recording, message_class, replay_plan,
+                                resimulate)
+from hex_evolver.replay_cli import main as replay
+from hex_evolver.video import VideoError
+from hex_listener.fitness import TrialResult
+
+
+def first_trial(run):
+    return sorted((run / "trials").glob("*.mcap"))[0]
+
+
+def rewrite(src, dst, **metadata_changes):
+    """A copy of a recording with some hex_trial metadata values replaced."""
+    with open(src, "rb") as f, open(dst, "wb") as out:
+        reader = make_reader(f)
+        writer = Writer(out)
+        writer.start(profile="ros2", library="test")
+        schemas, channels = {}, {}
+        for schema, channel, message in reader.iter_messages():
+            if schema.id not in schemas:
+                schemas[schema.id] = writer.register_schema(schema.name, schema.encoding, schema.data)
+            if channel.id not in channels:
+                channels[channel.id] = writer.register_channel(channel.topic, channel.message_encoding,
+                                                               schemas[schema.id], channel.metadata)
+            writer.add_message(channels[channel.id], message.log_time, message.data, message.publish_time)
+        for record in reader.iter_metadata():
+            values = dict(record.metadata)
+            values.update({k: json.dumps(v) for k, v in metadata_changes.items()})
+            writer.add_metadata(record.name, values)
+        writer.finish()
+
+
+def test_a_recording_carries_everything_needed_to_run_it_again(small_run):
+    rec = load_recording(first_trial(small_run))
+    meta = rec.metadata
+    assert meta["format"] == 2 and meta["course"] == "paper" and meta["seed"] == 0
+    assert "step_field" in meta["course_yaml"] and meta["physics"]["physics_rate"] == 240.0
+    record = json.loads((small_run / "individuals.jsonl").read_text().splitlines()[0])
+    assert meta["genome"] == record["genome"]
+    assert rec.result().as_dict() == record["result"]
+    assert list(rec.topics()) == ["/joint_states", "/odom", "/joint_commands", "/listener/result"]
+
+
+def test_the_replay_plan_keeps_the_recorded_spacing_scaled_by_the_rate(small_run):
+    rec = load_recording(first_trial(small_run))
+    plan = replay_plan(rec.messages, rate=4.0)
+    stamps = [stamp for _, stamp, _ in plan]
+    assert stamps == sorted(set(m.log_time for m in rec.messages))
+    assert [offset for offset, _, _ in plan] == [(s - stamps[0]) / 1e9 / 4.0 for s in stamps]
+    assert sum(len(group) for _, _, group in plan) == len(rec.messages)
+    with pytest.raises(ValueError, match="positive factor"):
+        replay_plan(rec.messages, rate=0)
+
+
+def test_replayed_messages_arrive_with_the_recorded_count_and_order(small_run, start_node, probe):
+    from diagnostic_msgs.msg import DiagnosticStatus
+    from nav_msgs.msg import Odometry
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rosgraph_msgs.msg import Clock
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory
+
+    from rclpy.serialization import deserialize_message
+
+    from hex_sim.sim_node import TICK_QOS
+
+    rec = load_recording(first_trial(small_run))
+    received = {t: [] for t in rec.topics()}
+    clock = []
+    latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+    for topic, kind, qos in [("/joint_states", JointState, TICK_QOS), ("/odom", Odometry, TICK_QOS),
+                             ("/joint_commands", JointTrajectory, TICK_QOS),
+                             ("/listener/result", DiagnosticStatus, latched)]:
+        probe.node.create_subscription(kind, topic, lambda raw, t=topic: received[t].append(raw), qos, raw=True)
+    probe.node.create_subscription(Clock, "/clock", lambda m: clock.append(m.clock.sec * 10**9 + m.clock.nanosec),
+                                   TICK_QOS)
+    proc = start_node("hex_evolver.replay_cli", str(first_trial(small_run)), "--rate", "5",
+                      "--wait-for-subscribers", "30")
+    expected = {t: [m.data for m in rec.messages if m.topic == t] for t in rec.topics()}
+    done = probe.spin_until(lambda: all(len(received[t]) == len(expected[t]) for t in expected)
+                            and len(clock) == len(replay_plan(rec.messages)), 60)
+    assert done, (proc.log(), {t: len(v) for t, v in received.items()}, len(clock))
+    for topic, type_name in rec.topics().items():  # CDR padding bytes are undefined: compare the messages
+        kind = message_class(type_name)
+        assert [deserialize_message(r, kind) for r in received[topic]] == \
+            [deserialize_message(r, kind) for r in expected[topic]], topic
+    assert clock == sorted(set(m.log_time for m in rec.messages))
+    assert proc.proc.wait(30) == 0, proc.log()
+    assert "published" in proc.log()
+
+
+def test_resimulation_reproduces_the_recorded_result_and_poses(small_run, capsys):
+    path = first_trial(small_run)
+    outcome = resimulate(load_recording(path))
+    assert outcome.reproduced, outcome.mismatches
+    assert outcome.rerun == outcome.recorded
+    assert replay([str(path), "--resimulate"]) == 0
+    assert "reproduced" in capsys.readouterr().out
+
+
+def test_a_resimulation_that_differs_is_an_error_naming_the_figure(small_run, tmp_path, capsys):
+    src = first_trial(small_run)
+    genome = load_recording(src).metadata["genome"]
+    genome[2] = min(1.7, genome[2] + 0.2)  # front femur range
+    changed = tmp_path / "changed.mcap"
+    rewrite(src, changed, genome=genome)
+    assert replay([str(changed), "--resimulate"]) == 1
+    err = capsys.readouterr().err
+    assert "NOT reproduced" in err and "distance: recorded" in err
+    assert "trajectory: the base pose first differs at t = " in err
+
+
+def test_compare_results_names_each_differing_figure():
+    a = TrialResult(5.0, 5.2, 0.06, 0.3, 0.02, 90.0, "time_limit")
+    b = TrialResult(5.0, 5.3, 0.06, 0.3, 0.02, 80.0, "roll")
+    lines = compare_results(a, b)
+    assert [line.split(":")[0] for line in lines] == ["distance", "elapsed", "end_reason"]
+    assert compare_results(a, b, tolerance=11.0) == ["end_reason: recorded 'time_limit', re-run 'roll'"]
+
+
+@pytest.mark.parametrize("damage", ["truncate", "corrupt", "not_mcap", "empty"])
+def test_a_damaged_recording_gets_a_clear_error(small_run, tmp_path, capsys, damage):
+    data = first_trial(small_run).read_bytes()
+    bad = tmp_path / "bad.mcap"
+    if damage == "truncate":
+        bad.write_bytes(data[: len(data) // 2])
+    elif damage == "corrupt":
+        middle = len(data) // 2
+        bad.write_bytes(data[:middle] + bytes(400) + data[middle + 400:])
+    elif damage == "not_mcap":
+        bad.write_text("individual: 3\n")
+    else:
+        bad.write_bytes(b"")
+    with pytest.raises(RecordingError, match="truncated or corrupted"):
+        load_recording(bad)
+    assert replay([str(bad), "--resimulate"]) == 2
+    err = capsys.readouterr().err
+    assert str(bad) in err and "truncated or corrupted" in err
+
+
+def test_a_missing_recording_points_at_its_unfinished_part_file(tmp_path):
+    (tmp_path / "g000_i000.mcap.part").write_bytes(b"\x89MCAP")
+    with pytest.raises(RecordingError, match=r"no recording at .*\.part file"):
+        load_recording(tmp_path / "g000_i000.mcap")
+
+
+def test_render_writes_an_animated_gif_following_the_robot(small_run, tmp_path):
+    from PIL import Image
+
+    out = tmp_path / "trial.gif"
+    assert replay([str(first_trial(small_run)), "--render", "--out", str(out), "--end", "2", "--speed", "2",
+                   "--fps", "5", "--size", "160x90"]) == 0
+    with Image.open(out) as gif:
+        assert gif.size == (160, 90)
+        assert gif.n_frames == 6  # t = 0, 0.4, ..., 2.0 s: 2x real time at 5 frames per second
+        frames = []
+        for i in range(gif.n_frames):
+            gif.seek(i)
+            frames.append(np.asarray(gif.convert("RGB"), dtype=int))
+    assert np.abs(frames[0] - frames[-1]).mean() > 1.0  # the robot walked
+
+
+def test_render_refuses_what_it_cannot_write(small_run, tmp_path, monkeypatch, capsys):
+    import hex_evolver.video as video
+
+    path = str(first_trial(small_run))
+    assert replay([path, "--render", "--out", str(tmp_path / "trial.avi")]) == 2
+    assert "one of .gif, .mp4" in capsys.readouterr().err
+    monkeypatch.setattr(video, "ffmpeg_executable", lambda: None)
+    assert replay([path, "--render", "--out", str(tmp_path / "trial.mp4")]) == 2
+    assert "needs an ffmpeg executable" in capsys.readouterr().err
+    assert replay([path, "--render", "--out", str(tmp_path / "trial.gif"), "--size", "big"]) == 2
+    assert "WIDTHxHEIGHT" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())
+    with pytest.raises(VideoError, match="no frames"):
+        video.write_video(tmp_path / "x.gif", iter([]), 10)
+
+
+def test_a_recording_with_a_course_file_that_is_gone_still_runs_again(small_run, tmp_path):
+    src = first_trial(small_run)
+    text = load_recording(src).metadata["course_yaml"]
+    moved = tmp_path / "moved.mcap"
+    rewrite(src, moved, course=str(tmp_path / "deleted_course.yaml"))
+    rec = load_recording(moved)
+    spec = rec.spec()
+    assert spec.course != str(tmp_path / "deleted_course.yaml") and open(spec.course).read() == text
+    assert resimulate(rec).reproduced

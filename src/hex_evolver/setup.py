@@ -11,6 +11,7 @@ entry_points = {
     "trial": "hex_evolver.trial_cli:main", "hex-trial": "hex_evolver.trial_cli:main",
     "worker": "hex_evolver.worker:main", "hex-worker": "hex_evolver.worker:main",
     "replay": "hex_evolver.replay_cli:main", "hex-replay": "hex_evolver.replay_cli:main",
+    "report": "hex_evolver.report_cli:main", "hex-report": "hex_evolver.report_cli:main",
 }
 
 setup(

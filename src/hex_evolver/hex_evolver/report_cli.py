@@ -1,0 +1,238 @@
+"""hex-report (ros2 run hex_evolver report): the paper's analyses of a run, as PNG figures and Markdown.
+
+Writes RUN_DIR/report.md and its figures under RUN_DIR/report/. Works on an unfinished
+run too (complete generations only). The report holds nothing that changes between two
+runs of the command, so it can live in version control.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from hex_controller.gait import GENES
+
+from . import report as rp
+
+DEFAULT_GENERATIONS = "5-8"  # the paper's
+FIGURES = ("fitness_distance.png", "stability.png", "front_leg.png", "gene_values.png", "gene_correlation.png",
+           "unseen_seeds.png")
+
+
+def _parse(argv):
+    p = argparse.ArgumentParser(prog="hex-report", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("run_dir", help="a run folder written by hex-evolve")
+    p.add_argument("--generations", default=None, metavar="A-B",
+                   help="generations whose best genes are compared (default 5-8, the paper's; clipped to the run)")
+    p.add_argument("--unseen", type=int, default=10, metavar="K", help="unseen course seeds for the best gait "
+                   "(default 10; 0 skips the figure)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes for the unseen-seed trials")
+    return p.parse_args(argv)
+
+
+def parse_range(text: str) -> tuple[int, int]:
+    try:
+        a, _, b = text.partition("-")
+        first, last = int(a), int(b or a)
+    except ValueError:
+        raise ValueError(f"--generations must be A-B such as 5-8, got {text!r}") from None
+    if first < 0 or last < first:
+        raise ValueError(f"--generations {text}: need 0 <= A <= B")
+    return first, last
+
+
+def choose_generations(requested: tuple[int, int], complete: list[int], explicit: bool) -> list[int]:
+    """The requested range within the complete generations; if none is complete, the last up to four (default only)."""
+    chosen = [g for g in complete if requested[0] <= g <= requested[1]]
+    if chosen:
+        return chosen
+    if explicit:
+        raise ValueError(f"no complete generation in {requested[0]}-{requested[1]}; complete: "
+                         f"{complete[0]}-{complete[-1]}")
+    return complete[-4:]
+
+
+def main(argv: list[str] | None = None) -> int:
+    opts = _parse(sys.argv[1:] if argv is None else argv)
+    try:
+        if opts.unseen < 0 or opts.workers < 1:
+            raise ValueError("--unseen must be 0 or more and --workers at least 1")
+        requested = parse_range(opts.generations or DEFAULT_GENERATIONS)
+        path = write_report(Path(opts.run_dir), requested, opts.generations is not None, opts.unseen, opts.workers,
+                            progress=lambda text: print(text, flush=True))
+    except (ValueError, FileNotFoundError) as err:
+        print(f"hex-report: {err}", file=sys.stderr)
+        return 2
+    print(f"wrote {path} and its figures in {path.parent / 'report'}")
+    return 0
+
+
+def write_report(run_dir: Path, requested=(5, 8), explicit=False, unseen=10, workers=1, progress=print) -> Path:
+    run, records = rp.load_records(run_dir)
+    complete = rp.complete_generations(records, run.config.ea.population)
+    if not complete:
+        raise ValueError(f"{run_dir}: no generation has all its {run.config.ea.population} trials yet")
+    figures = run_dir / "report"
+    figures.mkdir(exist_ok=True)
+    for stale in FIGURES:
+        (figures / stale).unlink(missing_ok=True)
+    from . import report_figures as fig
+
+    stats = rp.generation_stats(records, complete)
+    fig.fitness_and_distance(stats, figures / "fitness_distance.png")
+    fig.stability_and_distance(stats, figures / "stability.png")
+    best, second = rp.two_best(records)
+    best_spec = run.spec(best["genome"])
+    progress("simulating the best gait's front leg over two cycles")
+    leg = rp.front_leg_trajectory(best_spec)
+    fig.front_leg(leg, figures / "front_leg.png", f"Left front leg of the best gait (generation {best['generation']}, "
+                                                  f"individual {best['individual']})")
+    chosen = choose_generations(requested, complete, explicit)
+    best_by_gen = rp.best_of_generations(records, chosen)
+    fig.gene_values(best_by_gen, figures / "gene_values.png")
+    correlations = rp.gene_distance_correlation(records)
+    top = rp.strongest(correlations)
+    fig.gene_correlation(correlations, top, figures / "gene_correlation.png")
+    seeds = []
+    if unseen:
+        seed_list = rp.unseen_seeds(run.config.course_seed, unseen)
+        progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
+        seeds = rp.evaluate_on_seeds(best_spec, seed_list, workers)
+        fig.unseen_seeds(seeds, best["result"]["distance"], run.config.course_seed, figures / "unseen_seeds.png")
+    sections = [
+        _header(run, records, complete),
+        _generation_section(stats),
+        _front_leg_section(best, leg),
+        _gene_values_section(best_by_gen, requested, chosen),
+        _correlation_section(correlations, top),
+        _two_best_section(best, second),
+        _unseen_section(seeds, best, run.config.course_seed) if seeds else "",
+    ]
+    path = run_dir / "report.md"
+    path.write_text("\n\n".join(s for s in sections if s) + "\n")
+    return path
+
+
+def _f(value: float, digits: int = 3) -> str:
+    return "n/a" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.{digits}f}"
+
+
+def _table(header: list[str], rows: list[list[str]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def _header(run, records, complete) -> str:
+    c = run.config
+    partial = len(records) - len(complete) * c.ea.population
+    best = run.best()
+    lines = [f"# Report of run `{run.folder.name}`", "",
+             f"{c.ea.population} individuals x {c.ea.generations} generations of {c.duration:g} s trials on course "
+             f"`{c.course}` (seed {c.course_seed}), EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
+             f"{len(records)} trials finished: generations {complete[0]}-{complete[-1]} complete"
+             + (f", {partial} trials of the next one (left out of the per-generation figures)." if partial else "."),
+             "",
+             f"Best: generation {best['generation']}, individual {best['individual']}: distance "
+             f"{best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, ended by "
+             f"`{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s "
+             f"(`hex-trial --genome {run.folder.name}/best.yaml` runs it again).",
+             "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
+             "generation 23, fitness about 6 for 6.2 m."]
+    return "\n".join(lines)
+
+
+def _generation_section(stats) -> str:
+    rows = [[str(s.generation), _f(s.best_fitness, 4), _f(s.best_distance), _f(s.best_stability),
+             _f(s.mean_fitness, 4), _f(s.mean_distance), _f(s.max_distance)] for s in stats]
+    return "\n".join([
+        "## Fitness and distance per generation", "",
+        "![fitness and distance per generation](report/fitness_distance.png)", "",
+        "![stability per generation](report/stability.png)", "",
+        "Stability S = 1 / (1 + I / 0.01), I the mean |dw/dt| of the base quaternion [1/s]; fitness "
+        "F = 0.95 D + 0.05 S. The fittest individual need not be the one that went furthest.", "",
+        _table(["generation", "best fitness", "its distance [m]", "its stability", "mean fitness", "mean distance [m]",
+                "furthest [m]"], rows)])
+
+
+def _front_leg_section(best, leg) -> str:
+    error = np.degrees(np.max(np.abs(leg.measured - leg.commanded), axis=0)) if len(leg.time) else [math.nan] * 3
+    span = np.degrees(np.ptp(leg.measured, axis=0)) if len(leg.time) else [math.nan] * 3
+    rows = [[joint, _f(float(s), 1), _f(float(e), 1)] for joint, s, e in zip(("coxa", "femur", "tibia"), span, error)]
+    t0, t1 = (leg.time[0], leg.time[-1]) if len(leg.time) else (math.nan, math.nan)
+    return "\n".join([
+        "## The best gait's front leg over two cycles", "",
+        "![front leg joint angles](report/front_leg.png)", "",
+        f"Generation {best['generation']}, individual {best['individual']}, trial time {_f(t0, 2)}-{_f(t1, 2)} s "
+        "(the first cycle is skipped as start-up). Commanded: the gait function; measured: the simulated AX-12A "
+        "servos (speed, torque and range limits) on the run's course.", "",
+        _table(["joint", "measured swing [deg]", "largest commanded - measured [deg]"], rows)])
+
+
+def _gene_values_section(best_by_gen, requested, chosen) -> str:
+    gens = list(best_by_gen)
+    note = "" if chosen[0] == requested[0] and chosen[-1] == requested[-1] else (
+        f" (asked for {requested[0]}-{requested[1]}; the run's complete generations in or nearest that range)")
+    rows = [[spec.name, spec.unit, *(_f(best_by_gen[g]["genome"][j]) for g in gens)] for j, spec in enumerate(GENES)]
+    return "\n".join([
+        f"## Gene values of each generation's best, generations {gens[0]}-{gens[-1]}{note}", "",
+        "![gene values](report/gene_values.png)", "",
+        _table(["gene", "unit", *(f"gen {g}" for g in gens)], rows)])
+
+
+def _correlation_section(correlations, top) -> str:
+    ranked = sorted(correlations, key=lambda c: -abs(c.value) if not math.isnan(c.value) else 1)
+    rows = [[c.gene, "circular-linear" if c.circular else "Pearson r", _f(c.value)] for c in ranked]
+    names = ", ".join(f"**{c.gene}** ({_f(c.value, 2)})" for c in top)
+    return "\n".join([
+        "## Which genes go with distance", "",
+        "![gene correlation with distance](report/gene_correlation.png)", "",
+        f"Over {correlations[0].samples} distinct genomes, the genes that go most with distance: {names}. The paper "
+        "found front femur phase, middle femur phase and rear tibia phase. A phase gets the circular-linear "
+        "correlation (unsigned, 0..1) because Pearson's r would treat 0 and 2 pi as opposite ends; n/a = the gene "
+        "never varied.", "",
+        _table(["gene", "measure", "correlation"], rows)])
+
+
+def two_best_table(best: dict, second: dict) -> str:
+    """The two genomes side by side: each gene's difference as % of its range (phases round the circle)."""
+    diffs = rp.compare_genomes(best["genome"], second["genome"])
+    rows = [[d.gene, d.unit, _f(d.a), _f(d.b), f"{d.difference:+.3f}", f"{d.percent_of_range:.1f}"] for d in diffs]
+    return _table(["gene", "unit", f"#1 (g{best['generation']} i{best['individual']})",
+                   f"#2 (g{second['generation']} i{second['individual']})", "#2 - #1", "% of range"], rows)
+
+
+def _two_best_section(best, second) -> str:
+    diffs = rp.compare_genomes(best["genome"], second["genome"])
+    mean = float(np.mean([d.percent_of_range for d in diffs]))
+    biggest = max(diffs, key=lambda d: d.percent_of_range)
+    return "\n".join([
+        "## The two best genomes", "",
+        f"#1: distance {best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}; #2: distance "
+        f"{second['result']['distance']:.3f} m, fitness {second['result']['fitness']:.4f}. They differ by "
+        f"{mean:.1f} % of a gene's range on average, most in {biggest.gene} ({biggest.percent_of_range:.1f} %). "
+        "A phase difference is taken the short way round the circle (at most pi, i.e. 50 % of its 2 pi range).", "",
+        two_best_table(best, second)])
+
+
+def _unseen_section(seeds, best, training_seed) -> str:
+    s = rp.seed_summary(seeds)
+    trained = best["result"]["distance"]
+    rows = [[str(r.seed), _f(r.distance), _f(r.fitness, 4), r.end_reason, _f(r.elapsed, 1)] for r in seeds]
+    return "\n".join([
+        f"## The best gait on {len(seeds)} unseen course seeds", "",
+        "![best gait on unseen seeds](report/unseen_seeds.png)", "",
+        f"The run trained on course seed {training_seed} only (as the paper did). On {len(seeds)} other instances of "
+        f"the same course the best gait goes {s['mean']:.2f} +- {s['std']:.2f} m (mean +- sd; median {s['median']:.2f}, "
+        f"range {s['min']:.2f}-{s['max']:.2f} m) against {trained:.2f} m on its training seed: "
+        f"{_f(100 * s['mean'] / trained if trained > 0 else math.nan, 0)} % of it. Near 100 % it learned to walk the course; far below, it learned "
+        "this one instance.", "",
+        _table(["seed", "distance [m]", "fitness", "ended by", "after [s]"], rows)])
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,173 @@
+"""hex-report: the paper's analyses on a small real run, and its numbers against hand computations."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from hex_controller.gait import GENE_NAMES, GENES
+from hex_controller.genome_io import load_gait
+from hex_evolver import report as rp
+from hex_evolver.report_cli import FIGURES, main as report, two_best_table
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def record(generation, individual, genome, distance, fitness=None, stability=0.5):
+    fitness = 0.95 * distance + 0.05 * stability if fitness is None else fitness
+    return {"generation": generation, "individual": individual, "genome": list(map(float, genome)),
+            "result": {"fitness": fitness, "distance": distance, "stability": stability}}
+
+
+def seed_genome():
+    return load_gait("all_terrain")[0].copy()
+
+
+def test_the_two_best_table_matches_a_hand_computation():
+    a = seed_genome()
+    a[GENE_NAMES.index("front_femur_phase")] = 0.1
+    a[GENE_NAMES.index("front_femur_range")] = 0.5
+    a[GENE_NAMES.index("rear_tibia_shift")] = -0.5
+    b = a.copy()
+    b[GENE_NAMES.index("front_femur_phase")] = 6.2  # 0.1 rad the other way round the circle, less 0.0832
+    b[GENE_NAMES.index("front_femur_range")] = 1.35
+    b[GENE_NAMES.index("rear_tibia_shift")] = 0.5
+    b[GENE_NAMES.index("middle_tibia_period")] = 3 - a[GENE_NAMES.index("middle_tibia_period")]
+    diffs = {d.gene: d for d in rp.compare_genomes(a, b)}
+    assert diffs["front_femur_phase"].difference == pytest.approx(6.2 - 0.1 - 2 * math.pi)
+    assert diffs["front_femur_phase"].percent_of_range == pytest.approx(100 * (2 * math.pi - 6.1) / (2 * math.pi))
+    assert diffs["front_femur_range"].difference == pytest.approx(0.85)
+    assert diffs["front_femur_range"].percent_of_range == pytest.approx(50.0)
+    assert diffs["rear_tibia_shift"].percent_of_range == pytest.approx(50.0)
+    assert diffs["middle_tibia_period"].percent_of_range == pytest.approx(100.0)
+    assert [d.percent_of_range for g, d in diffs.items()
+            if g not in ("front_femur_phase", "front_femur_range", "rear_tibia_shift", "middle_tibia_period")] \
+        == [0.0] * 20
+    table = two_best_table(record(3, 7, a, 6.0), record(8, 1, b, 5.9))
+    assert "| #1 (g3 i7) | #2 (g8 i1) |" in table
+    assert "| front_femur_range | rad | 0.500 | 1.350 | +0.850 | 50.0 |" in table
+    assert "| front_femur_phase | rad | 0.100 | 6.200 | -0.183 | 2.9 |" in table
+    assert "| rear_tibia_shift | rad | -0.500 | 0.500 | +1.000 | 50.0 |" in table
+
+
+def test_circular_differences_go_the_short_way_round():
+    assert rp.circular_difference(0.1, 6.2) == pytest.approx(-0.1832, abs=1e-4)
+    assert rp.circular_difference(6.2, 0.1) == pytest.approx(0.1832, abs=1e-4)
+    assert rp.circular_difference(0.0, math.pi) == pytest.approx(math.pi)
+    assert rp.circular_difference(math.pi, 0.0) == pytest.approx(math.pi)  # (-pi, pi]: a half turn is +pi
+
+
+def test_generation_statistics_match_a_hand_computation():
+    g = seed_genome()
+    records = [record(0, 0, g, 1.0), record(0, 1, g + 0.0, 3.0, fitness=2.0, stability=0.2),
+               record(0, 2, g, 2.0, fitness=2.0), record(1, 0, g, 4.0), record(1, 1, g, 0.0)]
+    stats = rp.generation_stats(records, [0, 1])
+    s0 = stats[0]
+    assert (s0.trials, s0.best_individual, s0.best_fitness, s0.best_distance, s0.best_stability) == (3, 1, 2.0, 3.0, 0.2)
+    assert s0.mean_distance == pytest.approx(2.0) and s0.mean_stability == pytest.approx(0.4)
+    assert s0.mean_fitness == pytest.approx((0.95 + 0.025 + 4.0) / 3)
+    assert stats[1].best_individual == 0 and stats[1].max_distance == 4.0
+    assert rp.complete_generations(records, population=3) == [0]
+    assert rp.best_of_generations(records, [0])[0]["individual"] == 1
+
+
+def test_gene_correlation_finds_the_genes_distance_depends_on():
+    rng = np.random.default_rng(3)
+    low, high = np.array([g.low for g in GENES]), np.array([g.high for g in GENES])
+    records = []
+    for i in range(60):
+        genome = low + rng.random(len(GENES)) * (high - low)
+        genome[[j for j, s in enumerate(GENES) if s.discrete]] = 1.0
+        genome[GENE_NAMES.index("rear_tibia_shift")] = -0.2
+        phase = genome[GENE_NAMES.index("middle_femur_phase")]
+        distance = 2 * genome[GENE_NAMES.index("front_femur_range")] + 3 * math.cos(phase - 1.0) + 5
+        records.append(record(i // 20, i % 20, genome, distance))
+    records.append({**records[0], "generation": 3, "individual": 0})  # a re-used duplicate counts once
+    corr = {c.gene: c for c in rp.gene_distance_correlation(records)}
+    assert corr["front_femur_range"].samples == 60
+    assert corr["middle_femur_phase"].circular and corr["middle_femur_phase"].value > 0.8
+    assert corr["front_femur_range"].value > 0.3
+    assert math.isnan(corr["rear_tibia_shift"].value) and math.isnan(corr["front_femur_period"].value)
+    top = [c.gene for c in rp.strongest(list(corr.values()), 2)]
+    assert top == ["middle_femur_phase", "front_femur_range"]
+
+
+def test_circular_linear_correlation_is_one_for_a_pure_cosine_and_blind_to_the_wrap():
+    angle = np.linspace(0, 2 * np.pi, 50, endpoint=False)
+    assert rp.circular_linear_correlation(angle, np.cos(angle + 0.7)) == pytest.approx(1.0)
+    assert rp.circular_linear_correlation((angle + 3.0) % (2 * np.pi), np.cos(angle + 0.7)) == pytest.approx(1.0)
+    assert abs(rp.pearson(angle, np.cos(angle))) < 0.5  # what a linear measure makes of it
+
+
+@pytest.fixture(scope="module")
+def written_report(small_run):
+    assert report([str(small_run), "--unseen", "2", "--workers", "1"]) == 0
+    return small_run / "report.md"
+
+
+def test_every_report_figure_is_written_and_referenced(written_report):
+    from PIL import Image
+
+    text = written_report.read_text()
+    for name in FIGURES:
+        path = written_report.parent / "report" / name
+        assert path.read_bytes()[:8] == PNG, name
+        with Image.open(path) as image:
+            assert image.size[0] >= 600 and image.size[1] >= 300
+        assert f"(report/{name})" in text
+
+
+def test_the_report_tables_agree_with_the_run_log(written_report, small_run):
+    text = written_report.read_text()
+    records = [json.loads(line) for line in (small_run / "individuals.jsonl").read_text().splitlines()]
+    best, second = rp.two_best(records)
+    assert two_best_table(best, second) in text
+    for g in range(3):
+        gen = [r for r in records if r["generation"] == g]
+        top = max(gen, key=lambda r: r["result"]["fitness"])
+        assert f"| {g} | {top['result']['fitness']:.4f} | {top['result']['distance']:.3f} |" in text
+    assert "## The best gait on 2 unseen course seeds" in text
+    assert "| 1 |" in text and "| 2 |" in text
+
+
+def test_the_unseen_seed_figures_are_real_trials_of_the_best_gait(small_run):
+    run, records = rp.load_records(small_run)
+    best = run.best()
+    results = rp.evaluate_on_seeds(run.spec(best["genome"]), [0, 5], workers=1)
+    assert results[0].distance == best["result"]["distance"]  # seed 0 is the run's own: the same trial
+    assert results[1].distance != best["result"]["distance"]
+    assert rp.seed_summary(results)["mean"] == pytest.approx((results[0].distance + results[1].distance) / 2)
+
+
+def test_the_front_leg_trajectory_spans_two_cycles_and_tracks_the_command(small_run):
+    run, _ = rp.load_records(small_run)
+    spec = run.spec(run.best()["genome"])
+    leg = rp.front_leg_trajectory(spec)
+    period = 1 / spec.gait.frequency
+    assert leg.time[0] == pytest.approx(period) and leg.time[-1] == pytest.approx(3 * period)
+    assert len(leg.time) == round(2 * period * spec.physics.control_rate) + 1
+    error = np.abs(leg.measured - leg.commanded)
+    assert np.median(error) < 0.1 and np.ptp(leg.measured[:, 0]) > 0.5  # tracks, and the coxa swings
+
+
+def test_report_errors_name_the_problem(small_run, tmp_path, capsys):
+    assert report([str(tmp_path)]) == 2
+    assert "not a run folder" in capsys.readouterr().err
+    assert report([str(small_run), "--generations", "7-9", "--unseen", "0"]) == 2
+    assert "no complete generation in 7-9" in capsys.readouterr().err
+    assert report([str(small_run), "--generations", "eight"]) == 2
+    assert "A-B such as 5-8" in capsys.readouterr().err
+
+
+def test_a_report_of_an_unfinished_run_uses_its_complete_generations(small_run, tmp_path):
+    import shutil
+
+    partial = tmp_path / "partial"
+    shutil.copytree(small_run, partial, ignore=shutil.ignore_patterns("trials", "report*"))
+    lines = (partial / "individuals.jsonl").read_text().splitlines()
+    (partial / "individuals.jsonl").write_text("\n".join(lines[:-2]) + "\n")
+    assert report([str(partial), "--unseen", "0"]) == 0
+    text = (partial / "report.md").read_text()
+    assert "generations 0-1 complete, 2 trials of the next one" in text
+    assert "| 2 |" not in text.split("## The best gait's front leg")[0]
+    assert not (partial / "report" / "unseen_seeds.png").exists()

@@ -11,6 +11,7 @@
   <exec_depend>hex_controller</exec_depend>
   <exec_depend>hex_listener</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>python3-pytest</test_depend>
   <export>
     <build_type>ament_python</build_type>

@@ -46,6 +46,7 @@ class Recording:
     path: Path
     metadata: dict
     messages: list[RecordedMessage]  # in log-time order; equal stamps keep the file's order
+    schemas: dict  # type name -> mcap Schema record, for decoding
 
     def topics(self) -> dict[str, str]:
         """topic -> message type, in order of first appearance."""
@@ -55,14 +56,13 @@ class Recording:
         """The messages of `topic` decoded (mcap_ros2 objects with the message's fields)."""
         from mcap_ros2.decoder import DecoderFactory
 
-        schemas = _schemas(self.path)
         decoders = {}
         out = []
         for m in self.messages:
             if m.topic != topic:
                 continue
             if m.type_name not in decoders:
-                decoders[m.type_name] = DecoderFactory().decoder_for("cdr", schemas[m.type_name])
+                decoders[m.type_name] = DecoderFactory().decoder_for("cdr", self.schemas[m.type_name])
             out.append(decoders[m.type_name](m.data))
         return out
 
@@ -103,14 +103,6 @@ def _course_file(name: str, text: str) -> str:
     return str(path)
 
 
-def _schemas(path: Path) -> dict:
-    from mcap.reader import make_reader
-
-    with open(path, "rb") as f:
-        summary = make_reader(f).get_summary()
-    return {s.name: s for s in summary.schemas.values()}
-
-
 def load_recording(path: str | Path) -> Recording:
     """Read a whole trial recording; RecordingError if it is missing, truncated or corrupted."""
     from mcap.reader import make_reader
@@ -129,8 +121,11 @@ def load_recording(path: str | Path) -> Recording:
             for record in reader.iter_metadata():
                 if record.name == "hex_trial":
                     metadata = {k: _loads(v) for k, v in record.metadata.items()}
-            messages = [RecordedMessage(channel.topic, schema.name if schema else "", message.log_time, message.data)
-                        for schema, channel, message in reader.iter_messages(log_time_order=True)]
+            messages, schemas = [], {}
+            for schema, channel, message in reader.iter_messages(log_time_order=True):
+                name = schema.name if schema else ""
+                schemas.setdefault(name, schema)
+                messages.append(RecordedMessage(channel.topic, name, message.log_time, message.data))
     except RecordingError:
         raise
     except Exception as err:  # the mcap reader raises many kinds on damaged input: all mean the same here
@@ -139,7 +134,7 @@ def load_recording(path: str | Path) -> Recording:
                              f"copy it again, or run the trial again with hex-trial") from err
     if not messages:
         raise RecordingError(f"{path} holds no messages")
-    return Recording(path, metadata, messages)
+    return Recording(path, metadata, messages, schemas)
 
 
 def _loads(text: str):

@@ -17,8 +17,8 @@ def first_trial(run):
     return sorted((run / "trials").glob("*.mcap"))[0]
 
 
-def rewrite(src, dst, **metadata_changes):
-    """A copy of a recording with some hex_trial metadata values replaced."""
+def rewrite(src, dst, drop=(), **metadata_changes):
+    """A copy of a recording with some hex_trial metadata values replaced or dropped."""
     with open(src, "rb") as f, open(dst, "wb") as out:
         reader = make_reader(f)
         writer = Writer(out)
@@ -34,6 +34,7 @@ def rewrite(src, dst, **metadata_changes):
         for record in reader.iter_metadata():
             values = dict(record.metadata)
             values.update({k: json.dumps(v) for k, v in metadata_changes.items()})
+            values = {k: v for k, v in values.items() if k not in drop}
             writer.add_metadata(record.name, values)
         writer.finish()
 
@@ -192,4 +193,12 @@ def test_a_recording_with_a_course_file_that_is_gone_still_runs_again(small_run,
     rec = load_recording(moved)
     spec = rec.spec()
     assert spec.course != str(tmp_path / "deleted_course.yaml") and open(spec.course).read() == text
+    assert resimulate(rec).reproduced
+
+
+def test_a_format_1_recording_runs_again_with_the_named_course_and_default_physics(small_run, tmp_path):
+    old = tmp_path / "format1.mcap"
+    rewrite(first_trial(small_run), old, drop=("format", "course_yaml", "physics", "record_rate"))
+    rec = load_recording(old)
+    assert "physics" not in rec.metadata and rec.spec().course == "paper"
     assert resimulate(rec).reproduced

@@ -131,6 +131,8 @@ def main(argv: list[str] | None = None) -> int:
     print(f"done in {_duration(time.monotonic() - t0)}. Best: generation {best['generation']} individual "
           f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
     print(f"results in {run.folder}/ (best.yaml, generations.csv, individuals.jsonl, trials/*.mcap)")
+    print(f"next: hex-report {run.folder} (figures and report.md), "
+          f"hex-replay --render {run.folder}/{best.get('trial_file') or 'trials/...'} --out best.gif")
     return 0
 
 

@@ -8,9 +8,11 @@ recorded result and trajectory.
 """
 from __future__ import annotations
 
+import atexit
 import importlib
 import json
 import math
+import shutil
 import tempfile
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -98,6 +100,7 @@ def _course_file(name: str, text: str) -> str:
     except OSError:
         pass
     folder = Path(tempfile.mkdtemp(prefix="hex-replay-"))
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
     path = folder / f"{Path(name).stem or 'course'}.yaml"
     path.write_text(text)
     return str(path)

@@ -152,3 +152,23 @@ def test_a_physics_blow_up_is_the_trials_outcome_not_a_crash(monkeypatch):
     result = run_inproc(spec("all_terrain", "flat", duration=10.0))
     assert result.end_reason == "blow_up" and "diverged" in result.detail
     assert result.elapsed == pytest.approx(29 / 40)  # the poses up to the last good tick
+
+
+def test_hex_trial_records_the_same_trial_in_process_and_through_the_graph(tmp_path, capsys):
+    from hex_evolver.replay import load_recording, resimulate
+    from hex_evolver.trial_cli import main as trial
+
+    args = ["--genome", "all_terrain", "--course", "step_field", "--seed", "2", "--duration", "3"]
+    assert trial([*args, "--inproc", "--record", str(tmp_path / "inproc.mcap")]) == 0
+    assert trial([*args, "--single-process", "--record", str(tmp_path / "graph.mcap")]) == 0
+    assert "recorded" in capsys.readouterr().err
+    inproc, graph = load_recording(tmp_path / "inproc.mcap"), load_recording(tmp_path / "graph.mcap")
+    assert inproc.result() == graph.result()
+    assert [m.topic for m in inproc.messages] == [m.topic for m in graph.messages]
+    offsets = [[m.log_time - r.messages[0].log_time for m in r.messages] for r in (inproc, graph)]
+    assert offsets[0] == offsets[1]
+    poses = [[(o.pose.pose.position.x, o.pose.pose.orientation.w) for o in r.decoded("/odom")] for r in (inproc, graph)]
+    assert poses[0] == poses[1] and len(poses[0]) == 31  # 3 s at 10 Hz, both ends included
+    assert resimulate(graph).reproduced
+    assert trial([*args, "--inproc", "--record", str(tmp_path / "trial.bag")]) == 2
+    assert "must be a .mcap file" in capsys.readouterr().err

@@ -5,13 +5,14 @@ import argparse
 import json
 import sys
 import time
+from pathlib import Path
 
 from hex_controller.gait import GenomeError
 from hex_controller.genome_io import load_gait
 from hex_listener.fitness import TrialResult
 from hex_sim.course import CourseError, load_course
 
-from .trial import TrialFailed, TrialSpec, run_inproc
+from .trial import TrialFailed, TrialSpec, run_inproc, trial_metadata
 
 
 def _parse(argv):
@@ -24,14 +25,40 @@ def _parse(argv):
     parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
     parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
     parser.add_argument("--timeout", type=float, default=None, help="wall seconds to wait for the result")
+    parser.add_argument("--record", metavar="FILE.mcap", help="record the trial to MCAP (10 Hz), for hex-replay")
     return parser.parse_args(argv)
 
 
-def run_graph(spec: TrialSpec, single_process: bool = False, timeout: float | None = None) -> TrialResult:
-    """Start a worker graph, run the trial over ROS 2, stop the graph."""
+RECORD_DECIMATION = 4  # 10 Hz of the 40 Hz control rate, as hex-evolve records
+
+
+def _metadata(spec: TrialSpec) -> dict:
+    return trial_metadata(spec, run="hex-trial", generation=-1, individual=-1,
+                          record_rate=spec.physics.control_rate / RECORD_DECIMATION)
+
+
+def run_recorded_inproc(spec: TrialSpec, record: Path | None) -> TrialResult:
+    if record is None:
+        return run_inproc(spec)
+    from .inproc_recording import InprocRecording
+
+    recording = InprocRecording(record, RECORD_DECIMATION, spec)
+    try:
+        result = run_inproc(spec, observer=recording.observe)
+    except BaseException:
+        recording.abort()
+        raise
+    recording.finish(result, _metadata(spec))
+    return result
+
+
+def run_graph(spec: TrialSpec, single_process: bool = False, timeout: float | None = None,
+              record: Path | None = None) -> TrialResult:
+    """Start a worker graph, run the trial over ROS 2 (recording it if `record` is a path), stop the graph."""
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
 
+    from .graph_recording import GraphRecording
     from .launcher import Graph
     from .trial_client import TrialClient
 
@@ -50,12 +77,34 @@ def run_graph(spec: TrialSpec, single_process: bool = False, timeout: float | No
 
         try:
             client = TrialClient(node, executor, health=health)
+            recording = GraphRecording(node) if record else None
             client.wait_for_graph()
-            return client.run(spec, timeout)
+            if recording:
+                recording.begin(record, RECORD_DECIMATION, spec)
+            try:
+                result = client.run(spec, timeout)
+            except BaseException:
+                if recording:
+                    recording.abort()
+                raise
+            if recording:
+                recording.finish(client, result, _metadata(spec))
+            return result
         finally:
             executor.shutdown()
             node.destroy_node()
             context.try_shutdown()
+
+
+def _record_path(text: str | None) -> Path | None:
+    if text is None:
+        return None
+    path = Path(text)
+    if path.suffix != ".mcap":
+        raise ValueError(f"--record {text}: the recording must be a .mcap file")
+    if not path.parent.is_dir():
+        raise ValueError(f"--record {text}: the folder {path.parent} does not exist")
+    return path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -64,8 +113,10 @@ def main(argv: list[str] | None = None) -> int:
         genome, gait = load_gait(opts.genome)
         load_course(opts.course)
         spec = TrialSpec(genome=tuple(genome), gait=gait, course=opts.course, seed=opts.seed, duration=opts.duration)
+        record = _record_path(opts.record)
         wall = time.perf_counter()
-        result = run_inproc(spec) if opts.inproc else run_graph(spec, opts.single_process, opts.timeout)
+        result = (run_recorded_inproc(spec, record) if opts.inproc
+                  else run_graph(spec, opts.single_process, opts.timeout, record))
         wall = time.perf_counter() - wall
     except (GenomeError, CourseError, ValueError) as err:
         print(f"hex-trial: {err}", file=sys.stderr)
@@ -73,6 +124,8 @@ def main(argv: list[str] | None = None) -> int:
     except TrialFailed as err:
         print(f"hex-trial: trial failed: {err}", file=sys.stderr)
         return 1
+    if record:
+        print(f"recorded {record}", file=sys.stderr)
     if opts.json:
         print(json.dumps({**result.as_dict(), "wall_time": wall, "mode": "inproc" if opts.inproc else "graph"}))
     else:

@@ -1,5 +1,6 @@
 """hex-replay: recorded trials replayed over DDS, re-run from their metadata, rendered; damaged files refused."""
 import json
+import os
 
 import numpy as np
 import pytest
@@ -110,7 +111,7 @@ def test_resimulation_reproduces_the_recorded_result_and_poses(small_run, capsys
 def test_a_resimulation_that_differs_is_an_error_naming_the_figure(small_run, tmp_path, capsys):
     src = first_trial(small_run)
     genome = load_recording(src).metadata["genome"]
-    genome[2] = min(1.7, genome[2] + 0.2)  # front femur range
+    genome[2] += 0.2 if genome[2] < 1.5 else -0.2  # front femur range, away from its bound
     changed = tmp_path / "changed.mcap"
     rewrite(src, changed, genome=genome)
     assert replay([str(changed), "--resimulate"]) == 1
@@ -140,11 +141,29 @@ def test_a_damaged_recording_gets_a_clear_error(small_run, tmp_path, capsys, dam
         bad.write_text("individual: 3\n")
     else:
         bad.write_bytes(b"")
-    with pytest.raises(RecordingError, match="truncated or corrupted"):
+    expected = {"not_mcap": "is not an MCAP file", "empty": "is empty"}.get(damage, "truncated or corrupted")
+    with pytest.raises(RecordingError, match=expected):
         load_recording(bad)
     assert replay([str(bad), "--resimulate"]) == 2
     err = capsys.readouterr().err
-    assert str(bad) in err and "truncated or corrupted" in err
+    assert str(bad) in err and expected in err
+
+
+def test_a_single_flipped_bit_in_a_chunk_is_caught_by_its_crc(small_run, tmp_path):
+    path = first_trial(small_run)
+    with open(path, "rb") as f:
+        chunks = make_reader(f).get_summary().chunk_indexes
+    assert chunks
+    data = bytearray(path.read_bytes())
+    for n, chunk in enumerate(chunks[:3]):
+        header = 1 + 8 + 8 + 8 + 8 + 4 + 4 + len(chunk.compression) + 8  # opcode ... records length
+        offset = chunk.chunk_start_offset + header + min(50, chunk.compressed_size // 2)
+        damaged = bytearray(data)
+        damaged[offset] ^= 0x10
+        bad = tmp_path / f"flip{n}.mcap"
+        bad.write_bytes(bytes(damaged))
+        with pytest.raises(RecordingError, match="truncated or corrupted"):
+            load_recording(bad)
 
 
 def test_a_missing_recording_points_at_its_unfinished_part_file(tmp_path):
@@ -169,6 +188,33 @@ def test_render_writes_an_animated_gif_following_the_robot(small_run, tmp_path):
     assert np.abs(frames[0] - frames[-1]).mean() > 1.0  # the robot walked
 
 
+def test_render_keeps_real_time_when_frames_are_finer_than_the_recording(small_run, tmp_path):
+    from PIL import Image
+
+    out = tmp_path / "fine.gif"
+    assert replay([str(first_trial(small_run)), "--render", "--out", str(out), "--end", "1", "--fps", "20",
+                   "--size", "64x36"]) == 0
+    with Image.open(out) as gif:
+        durations = []
+        for i in range(gif.n_frames):  # Pillow merges identical neighbours into one longer frame
+            gif.seek(i)
+            durations.append(gif.info["duration"])
+    assert sum(durations) == 21 * 50  # 0, 0.05, ..., 1.0 s from 10 Hz poses: 1.05 s of video for 1 s of trial
+
+
+def test_an_ffmpeg_failure_reaches_the_user_with_its_message(small_run, tmp_path, monkeypatch, capsys):
+    fake = tmp_path / "bin" / "ffmpeg"
+    fake.parent.mkdir()
+    fake.write_text("#!/bin/sh\nhead -c 1000 > /dev/null\necho 'Unknown encoder libx264' >&2\nexit 1\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("PATH", f"{fake.parent}:{os.environ['PATH']}")
+    out = tmp_path / "trial.mp4"
+    assert replay([str(first_trial(small_run)), "--render", "--out", str(out), "--end", "1", "--size", "64x36"]) == 2
+    err = capsys.readouterr().err
+    assert "ffmpeg failed writing" in err and "Unknown encoder libx264" in err
+    assert not out.exists()
+
+
 def test_render_refuses_what_it_cannot_write(small_run, tmp_path, monkeypatch, capsys):
     import hex_evolver.video as video
 
@@ -180,6 +226,8 @@ def test_render_refuses_what_it_cannot_write(small_run, tmp_path, monkeypatch, c
     assert "needs an ffmpeg executable" in capsys.readouterr().err
     assert replay([path, "--render", "--out", str(tmp_path / "trial.gif"), "--size", "big"]) == 2
     assert "WIDTHxHEIGHT" in capsys.readouterr().err
+    assert replay([path, "--render", "--out", str(tmp_path / "trial.gif"), "--fps", "8"]) == 2
+    assert "must be 100/n" in capsys.readouterr().err
     assert not list(tmp_path.iterdir())
     with pytest.raises(VideoError, match="no frames"):
         video.write_video(tmp_path / "x.gif", iter([]), 10)

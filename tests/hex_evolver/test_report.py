@@ -92,6 +92,25 @@ def test_gene_correlation_finds_the_genes_distance_depends_on():
     assert top == ["middle_femur_phase", "front_femur_range"]
 
 
+def test_circular_linear_correlation_is_the_multiple_correlation_on_cos_and_sin():
+    rng = np.random.default_rng(7)
+    angle = rng.vonmises(1.0, 2.0, 200) % (2 * np.pi)  # clustered: cos and sin correlate, the cross term matters
+    y = 0.8 * np.cos(angle) - 0.5 * np.sin(angle) + rng.normal(0, 0.4, angle.size)
+    design = np.column_stack([np.ones_like(angle), np.cos(angle), np.sin(angle)])
+    fitted = design @ np.linalg.lstsq(design, y, rcond=None)[0]
+    least_squares_r = math.sqrt(1 - np.sum((y - fitted) ** 2) / np.sum((y - y.mean()) ** 2))
+    assert abs(rp.pearson(np.cos(angle), np.sin(angle))) > 0.2
+    assert rp.circular_linear_correlation(angle, y) == pytest.approx(least_squares_r, rel=1e-9)
+
+
+def test_ranking_adjusts_for_the_two_regressors_of_a_phase():
+    phase = rp.GeneCorrelation("front_femur_phase", 0.30, True, 51)
+    linear = rp.GeneCorrelation("front_femur_range", 0.29, False, 51)
+    assert phase.adjusted_r2 == pytest.approx(1 - (1 - 0.09) * 50 / 48)
+    assert linear.adjusted_r2 == pytest.approx(1 - (1 - 0.29 ** 2) * 50 / 49)
+    assert [c.gene for c in rp.strongest([phase, linear], 2)] == ["front_femur_range", "front_femur_phase"]
+
+
 def test_circular_linear_correlation_is_one_for_a_pure_cosine_and_blind_to_the_wrap():
     angle = np.linspace(0, 2 * np.pi, 50, endpoint=False)
     assert rp.circular_linear_correlation(angle, np.cos(angle + 0.7)) == pytest.approx(1.0)
@@ -146,7 +165,8 @@ def test_the_front_leg_trajectory_spans_two_cycles_and_tracks_the_command(small_
     period = 1 / spec.gait.frequency
     assert leg.time[0] == pytest.approx(period) and leg.time[-1] == pytest.approx(3 * period)
     assert len(leg.time) == round(2 * period * spec.physics.control_rate) + 1
-    error = np.abs(leg.measured - leg.commanded)
+    assert np.allclose(leg.held[1:], leg.commanded[:-1])  # each goal is held for the next control period
+    error = np.abs(leg.measured - leg.held)
     assert np.median(error) < 0.1 and np.ptp(leg.measured[:, 0]) > 0.5  # tracks, and the coxa swings
 
 
@@ -168,6 +188,25 @@ def test_a_report_of_an_unfinished_run_uses_its_complete_generations(small_run, 
     (partial / "individuals.jsonl").write_text("\n".join(lines[:-2]) + "\n")
     assert report([str(partial), "--unseen", "0"]) == 0
     text = (partial / "report.md").read_text()
-    assert "generations 0-1 complete, 2 trials of the next one" in text
+    assert "generations 0-1 complete, 2 trials of the next one (left out of this report)" in text
     assert "| 2 |" not in text.split("## The best gait's front leg")[0]
     assert not (partial / "report" / "unseen_seeds.png").exists()
+
+
+def test_a_report_that_fails_leaves_the_previous_one_whole(small_run, tmp_path, monkeypatch, capsys):
+    import shutil
+
+    run_dir = tmp_path / "run"
+    shutil.copytree(small_run, run_dir, ignore=shutil.ignore_patterns("trials", "report*"))
+    assert report([str(run_dir), "--unseen", "0"]) == 0
+    before = (run_dir / "report.md").read_text()
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("the best gait could not be run on course seed 1: worker died")
+
+    monkeypatch.setattr(rp, "evaluate_on_seeds", broken)
+    assert report([str(run_dir), "--unseen", "2"]) == 1
+    assert "worker died" in capsys.readouterr().err
+    assert (run_dir / "report.md").read_text() == before
+    assert sorted(p.name for p in (run_dir / "report").iterdir()) == sorted(set(FIGURES) - {"unseen_seeds.png"})
+    assert not list(run_dir.glob(".report-*"))

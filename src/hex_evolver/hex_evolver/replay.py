@@ -24,7 +24,7 @@ from hex_listener.fitness import TrialResult
 from hex_sim.timebase import NS_PER_S
 from hex_sim.world import PhysicsConfig
 
-from .trial import TrialSpec, course_text, run_inproc
+from .trial import RECORDING_FORMAT, TrialSpec, course_text, run_inproc
 
 RESULT_TOPIC = "/listener/result"
 ODOM_TOPIC = "/odom"
@@ -84,12 +84,19 @@ class Recording:
         if missing:
             raise RecordingError(f"{self.path} has no hex_trial metadata {missing}: it was not recorded by "
                                  f"hex-evolve, so it cannot be re-run")
+        if int(meta.get("format", 1)) > RECORDING_FORMAT:
+            raise RecordingError(f"{self.path} is recording format {meta['format']}, newer than this hex-evolver's "
+                                 f"{RECORDING_FORMAT}: update hex-evolver to re-run it")
         course = meta["course"]
         if "course_yaml" in meta:
             course = _course_file(meta["course"], meta["course_yaml"])
-        physics = PhysicsConfig(**meta.get("physics", {}))
-        return TrialSpec(genome=tuple(meta["genome"]), gait=GaitConfig(**meta["gait"]), course=course,
-                         seed=int(meta["seed"]), duration=float(meta["duration"]), physics=physics)
+        try:
+            physics = PhysicsConfig(**meta.get("physics", {}))
+            return TrialSpec(genome=tuple(meta["genome"]), gait=GaitConfig(**meta["gait"]), course=course,
+                             seed=int(meta["seed"]), duration=float(meta["duration"]), physics=physics)
+        except (TypeError, ValueError) as err:
+            raise RecordingError(f"{self.path}: its hex_trial metadata does not describe a trial this hex-evolver "
+                                 f"can run: {err}") from err
 
 
 def _course_file(name: str, text: str) -> str:
@@ -114,9 +121,14 @@ def load_recording(path: str | Path) -> Recording:
     if not path.is_file():
         hint = " (an unfinished trial leaves only a .part file)" if path.with_name(path.name + ".part").exists() else ""
         raise RecordingError(f"no recording at {path}{hint}")
+    from mcap.exceptions import InvalidMagic
+
+    if path.is_file() and path.stat().st_size == 0:
+        raise RecordingError(f"{path} is empty (0 bytes): not a recording; run the trial again with hex-trial --record")
+
     try:
         with open(path, "rb") as f:
-            reader = make_reader(f)
+            reader = make_reader(f, validate_crcs=True)
             if reader.get_header().profile != "ros2":
                 raise RecordingError(f"{path} is an MCAP file of profile {reader.get_header().profile!r}, "
                                      f"not a ROS 2 recording")
@@ -131,6 +143,8 @@ def load_recording(path: str | Path) -> Recording:
                 messages.append(RecordedMessage(channel.topic, name, message.log_time, message.data))
     except RecordingError:
         raise
+    except InvalidMagic as err:
+        raise RecordingError(f"{path} is not an MCAP file (it does not start with the MCAP magic bytes): {err}") from err
     except Exception as err:  # the mcap reader raises many kinds on damaged input: all mean the same here
         raise RecordingError(f"{path} is truncated or corrupted ({type(err).__name__}: {err}); a recording is "
                              f"only complete once renamed from .part, so this file was damaged afterwards: "
@@ -177,6 +191,7 @@ class Resimulation:
     recorded: TrialResult
     rerun: TrialResult
     mismatches: list[str]  # empty when the trial reproduced
+    poses_compared: int  # recorded base poses checked against the re-run
 
     @property
     def reproduced(self) -> bool:
@@ -202,7 +217,7 @@ def resimulate(recording: Recording, tolerance: float = 0.0) -> Resimulation:
     divergence = first_divergence(recorded_poses, poses, tolerance, spec.physics.control_rate)
     if divergence:
         mismatches.append(divergence)
-    return Resimulation(recorded, rerun, mismatches)
+    return Resimulation(recorded, rerun, mismatches, len(recorded_poses))
 
 
 def compare_results(recorded: TrialResult, rerun: TrialResult, tolerance: float = 0.0) -> list[str]:

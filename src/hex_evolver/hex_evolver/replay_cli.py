@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import argparse
+import bisect
 import sys
 import time
 
@@ -24,6 +25,9 @@ def _parse(argv):
     mode.add_argument("--render", action="store_true", help="render the trial to --out (.gif or .mp4)")
     parser.add_argument("--rate", type=float, default=1.0, help="replay speed, x real time (default 1)")
     parser.add_argument("--namespace", default="", help="publish under this namespace (/clock stays global)")
+    parser.add_argument("--exclude", action="append", default=[], metavar="TOPIC",
+                        help="do not publish this recorded topic (repeatable); e.g. --exclude /joint_commands when a "
+                             "sim runs on the same domain, which would otherwise obey the replayed commands")
     parser.add_argument("--wait-for-subscribers", type=float, default=0.0, metavar="S",
                         help="wait up to S s until every topic has a subscriber before playing")
     parser.add_argument("--linger", type=float, default=1.0, metavar="S",
@@ -61,8 +65,10 @@ def _resimulate(recording, tolerance: float) -> int:
     r = outcome.rerun
     print(f"re-run: {r.end_reason} after {r.elapsed:.2f} s, distance {r.distance:.4f} m, fitness {r.fitness:.6f}")
     if outcome.reproduced:
-        print(f"reproduced: every result figure and every recorded pose of {recording.path} "
-              f"{'is identical' if tolerance == 0 else f'is within {tolerance:g}'}")
+        same = "identical" if tolerance == 0 else f"within {tolerance:g}"
+        poses = (f", and so are all {outcome.poses_compared} recorded base poses" if outcome.poses_compared
+                 else "; the recording has no poses to compare")
+        print(f"reproduced: the result figures of {recording.path} are {same}{poses}")
         return 0
     print(f"NOT reproduced: {recording.path} differs in", file=sys.stderr)
     for line in outcome.mismatches:
@@ -82,6 +88,9 @@ def _render(recording, opts) -> int:
     size = _size(opts.size)
     if not (opts.speed > 0 and opts.fps > 0):
         raise ValueError("--speed and --fps must be positive")
+    if out.suffix.lower() == ".gif" and abs(100 / opts.fps - round(100 / opts.fps)) > 1e-9:
+        raise ValueError(f"--fps {opts.fps:g}: a GIF's frame delay is a whole number of centiseconds, so its frame "
+                         f"rate must be 100/n: 50, 25, 20, 10, 5, ... (or write an .mp4)")
     spec = recording.spec()
     poses = recorded_poses(recording)
     t0 = poses[0][0]
@@ -91,7 +100,7 @@ def _render(recording, opts) -> int:
         raise ValueError(f"no recorded frames between --start {opts.start} and --end {opts.end}")
     meta = recording.metadata
     label = f"g{meta.get('generation', '?')} i{meta.get('individual', '?')}"
-    x0 = frames_wanted[0][1][0]
+    x0 = poses[0][1][0]  # distance from where the trial started, whatever --start says
     images = render_poses(load_course(spec.course), spec.seed, [p[1:] for p in frames_wanted], size)
     frames = (caption(img, f"{label}  t = {t - t0:5.1f} s  x = {pose[0] - x0:+.2f} m  ({opts.speed:g}x)")
               for img, (t, pose, _, _) in zip(images, frames_wanted))
@@ -127,14 +136,19 @@ def _stamp(msg) -> float:
 
 
 def _pick(poses, start: float, end: float, spacing: float) -> list:
-    """The recorded poses nearest to start, start + spacing, ... up to end."""
-    picked, next_t = [], start
-    for pose in poses:
-        if pose[0] > end + 1e-9:
-            break
-        if pose[0] + 1e-9 >= next_t:
-            picked.append(pose)
-            next_t = max(next_t + spacing, pose[0] + 1e-9)
+    """For each frame time start, start + spacing, ... <= end (and within the recording), the nearest recorded pose.
+
+    A frame spacing finer than the recording's repeats poses, so the video keeps its speed.
+    """
+    times = [p[0] for p in poses]
+    end = min(end, times[-1])
+    picked, k = [], 0
+    while (t := start + k * spacing) <= end + 1e-9:
+        i = bisect.bisect_left(times, t)
+        if i == len(times) or (i > 0 and t - times[i - 1] <= times[i] - t):
+            i -= 1
+        picked.append(poses[i])
+        k += 1
     return picked
 
 
@@ -156,6 +170,11 @@ def _replay(recording, opts) -> int:
     rclpy.init()
     node = None
     try:
+        unknown = set(opts.exclude) - set(recording.topics())
+        if unknown:
+            raise ValueError(f"--exclude {', '.join(sorted(unknown))}: not in the recording, whose topics are "
+                             f"{', '.join(recording.topics())}")
+        recording.messages = [m for m in recording.messages if m.topic not in opts.exclude]
         node = ReplayNode(recording, opts.rate, opts.namespace)
         plan = node.plan
         duration = (plan[-1][0] - plan[0][0]) if plan else 0.0

@@ -94,6 +94,20 @@ class GeneCorrelation:
     circular: bool
     samples: int
 
+    @property
+    def adjusted_r2(self) -> float:
+        """Share of distance variance explained, adjusted for the regressors (1 linear, 2 for cos and sin).
+
+        A phase's R uses two regressors, so even without any relation it comes out larger than
+        a linear gene's |r|; ranking by this adjusted share compares the two kinds fairly.
+        """
+        if math.isnan(self.value):
+            return math.nan
+        k, n = (2 if self.circular else 1), self.samples
+        if n - k - 1 <= 0:
+            return math.nan
+        return 1 - (1 - self.value ** 2) * (n - 1) / (n - k - 1)
+
 
 def gene_distance_correlation(records: list[dict]) -> list[GeneCorrelation]:
     """How each gene goes with distance over every distinct genome of the run.
@@ -136,9 +150,9 @@ def circular_linear_correlation(angle: np.ndarray, y: np.ndarray) -> float:
 
 
 def strongest(correlations: list[GeneCorrelation], n: int = 3) -> list[GeneCorrelation]:
-    """The n genes with the largest |correlation| (constant genes excluded)."""
-    ranked = [c for c in correlations if not math.isnan(c.value)]
-    return sorted(ranked, key=lambda c: -abs(c.value))[:n]
+    """The n genes explaining most of the distance (by adjusted R^2; constant genes excluded)."""
+    ranked = [c for c in correlations if not math.isnan(c.adjusted_r2)]
+    return sorted(ranked, key=lambda c: -c.adjusted_r2)[:n]
 
 
 @dataclass(frozen=True)
@@ -179,33 +193,43 @@ def two_best(records: list[dict]) -> tuple[dict, dict]:
 @dataclass(frozen=True)
 class LegTrajectory:
     time: np.ndarray  # [s] trial time
-    commanded: np.ndarray  # [rad] len(time) x 3: coxa, femur, tibia of the left front leg
-    measured: np.ndarray  # [rad] the same joints in the simulator
+    commanded: np.ndarray  # [rad] len(time) x 3: the gait function at `time` for coxa, femur, tibia of the left front leg
+    held: np.ndarray  # [rad] the goal the servos held over the control period that ended at `time`
+    measured: np.ndarray  # [rad] the same joints in the simulator at `time`
 
 
 def front_leg_trajectory(spec: TrialSpec, cycles: float = 2.0, skip_cycles: float = 1.0) -> LegTrajectory:
     """The front leg's joint angles over `cycles` gait cycles after `skip_cycles` (the start-up).
 
-    Commanded = the gait function; measured = the simulated servos on the run's course, so a
-    gap between the two is the servo limits (speed, torque) or the ground at work.
+    Commanded = the gait function; measured = the simulated servos on the run's course. Each
+    goal is held for a control period, so the measured angle at t answers the goal computed
+    at t - 1/control_rate (`held`): the gap between held and measured is the servo limits
+    (speed, torque, range) or the ground at work, the gap to `commanded` adds that period.
     """
     period = 1.0 / spec.gait.frequency
     start, end = skip_cycles * period, (skip_cycles + cycles) * period
     index = [JOINT_NAMES.index(n) for n in FRONT_LEG_JOINTS]
     genome = np.array(spec.genome)
-    times, commanded, measured = [], [], []
+    times, commanded, held, measured = [], [], [], []
+    previous = {}
 
     def observe(tick, state, command):
         t = state.time
-        if start - 1e-9 <= t <= end + 1e-9:
+        if start - 1e-9 <= t <= end + 1e-9 and "goal" in previous:
             times.append(t)
             commanded.append(joint_angles(genome, t, spec.gait)[index])
+            held.append(previous["goal"])
             measured.append(state.joint_positions[index])
+        if command is not None:
+            previous["goal"] = np.asarray(command)[index]
 
     short = TrialSpec(genome=spec.genome, gait=spec.gait, course=spec.course, seed=spec.seed,
                       duration=end + 2.0 / spec.physics.control_rate, physics=spec.physics)
     run_inproc(short, observer=observe)
-    return LegTrajectory(np.array(times), np.array(commanded).reshape(-1, 3), np.array(measured).reshape(-1, 3))
+    def per_joint(values):
+        return np.array(values).reshape(-1, 3)
+
+    return LegTrajectory(np.array(times), per_joint(commanded), per_joint(held), per_joint(measured))
 
 
 @dataclass(frozen=True)

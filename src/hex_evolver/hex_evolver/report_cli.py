@@ -9,7 +9,9 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import shutil
 import sys
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -68,19 +70,42 @@ def main(argv: list[str] | None = None) -> int:
     except (ValueError, FileNotFoundError) as err:
         print(f"hex-report: {err}", file=sys.stderr)
         return 2
+    except RuntimeError as err:  # a trial of the report could not run; the previous report is untouched
+        print(f"hex-report: {err}", file=sys.stderr)
+        return 1
     print(f"wrote {path} and its figures in {path.parent / 'report'}")
     return 0
 
 
 def write_report(run_dir: Path, requested=(5, 8), explicit=False, unseen=10, workers=1, progress=print) -> Path:
-    run, records = rp.load_records(run_dir)
-    complete = rp.complete_generations(records, run.config.ea.population)
+    run, all_records = rp.load_records(run_dir)
+    complete = rp.complete_generations(all_records, run.config.ea.population)
     if not complete:
         raise ValueError(f"{run_dir}: no generation has all its {run.config.ea.population} trials yet")
-    figures = run_dir / "report"
-    figures.mkdir(exist_ok=True)
-    for stale in FIGURES:
-        (figures / stale).unlink(missing_ok=True)
+    records = [r for r in all_records if r["generation"] in complete]  # what best.yaml and generations.csv cover
+    staging = Path(tempfile.mkdtemp(prefix=".report-", dir=run_dir))
+    try:
+        text = _write_into(staging, run, records, len(all_records) - len(records), complete, requested, explicit,
+                           unseen, workers, progress)
+        (staging / "report.md").write_text(text)
+        _swap_in(staging, run_dir)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return run_dir / "report.md"
+
+
+def _swap_in(staging: Path, run_dir: Path) -> None:
+    """Replace the run's report and figures by the new ones only once all of them are written."""
+    old = run_dir / "report"
+    if old.exists():
+        shutil.rmtree(old)
+    (staging / "report").rename(old)
+    os.replace(staging / "report.md", run_dir / "report.md")
+
+
+def _write_into(staging: Path, run, records, partial, complete, requested, explicit, unseen, workers, progress) -> str:
+    figures = staging / "report"
+    figures.mkdir()
     from . import report_figures as fig
 
     stats = rp.generation_stats(records, complete)
@@ -105,7 +130,7 @@ def write_report(run_dir: Path, requested=(5, 8), explicit=False, unseen=10, wor
         seeds = rp.evaluate_on_seeds(best_spec, seed_list, workers)
         fig.unseen_seeds(seeds, best["result"]["distance"], run.config.course_seed, figures / "unseen_seeds.png")
     sections = [
-        _header(run, records, complete),
+        _header(run, records, complete, partial),
         _generation_section(stats),
         _front_leg_section(best, leg),
         _gene_values_section(best_by_gen, requested, chosen),
@@ -113,9 +138,7 @@ def write_report(run_dir: Path, requested=(5, 8), explicit=False, unseen=10, wor
         _two_best_section(best, second),
         _unseen_section(seeds, best, run.config.course_seed) if seeds else "",
     ]
-    path = run_dir / "report.md"
-    path.write_text("\n\n".join(s for s in sections if s) + "\n")
-    return path
+    return "\n\n".join(s for s in sections if s) + "\n"
 
 
 def _f(value: float, digits: int = 3) -> str:
@@ -127,15 +150,14 @@ def _table(header: list[str], rows: list[list[str]]) -> str:
     return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
 
 
-def _header(run, records, complete) -> str:
+def _header(run, records, complete, partial) -> str:
     c = run.config
-    partial = len(records) - len(complete) * c.ea.population
-    best = run.best()
+    best = rp.two_best(records)[0]
     lines = [f"# Report of run `{run.folder.name}`", "",
              f"{c.ea.population} individuals x {c.ea.generations} generations of {c.duration:g} s trials on course "
              f"`{c.course}` (seed {c.course_seed}), EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
-             f"{len(records)} trials finished: generations {complete[0]}-{complete[-1]} complete"
-             + (f", {partial} trials of the next one (left out of the per-generation figures)." if partial else "."),
+             f"{len(records) + partial} trials finished: generations {complete[0]}-{complete[-1]} complete"
+             + (f", {partial} trials of the next one (left out of this report)." if partial else "."),
              "",
              f"Best: generation {best['generation']}, individual {best['individual']}: distance "
              f"{best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, ended by "
@@ -160,17 +182,25 @@ def _generation_section(stats) -> str:
 
 
 def _front_leg_section(best, leg) -> str:
-    error = np.degrees(np.max(np.abs(leg.measured - leg.commanded), axis=0)) if len(leg.time) else [math.nan] * 3
-    span = np.degrees(np.ptp(leg.measured, axis=0)) if len(leg.time) else [math.nan] * 3
-    rows = [[joint, _f(float(s), 1), _f(float(e), 1)] for joint, s, e in zip(("coxa", "femur", "tibia"), span, error)]
+    if len(leg.time):
+        span = np.degrees(np.ptp(leg.measured, axis=0))
+        error = np.degrees(np.max(np.abs(leg.measured - leg.held), axis=0))
+        lag = np.degrees(np.max(np.abs(leg.measured - leg.commanded), axis=0))
+    else:  # the trial ended before the second cycle
+        span = error = lag = [math.nan] * 3
+    rows = [[joint, _f(float(s), 1), _f(float(e), 1), _f(float(g), 1)]
+            for joint, s, e, g in zip(("coxa", "femur", "tibia"), span, error, lag)]
     t0, t1 = (leg.time[0], leg.time[-1]) if len(leg.time) else (math.nan, math.nan)
     return "\n".join([
         "## The best gait's front leg over two cycles", "",
         "![front leg joint angles](report/front_leg.png)", "",
         f"Generation {best['generation']}, individual {best['individual']}, trial time {_f(t0, 2)}-{_f(t1, 2)} s "
         "(the first cycle is skipped as start-up). Commanded: the gait function; measured: the simulated AX-12A "
-        "servos (speed, torque and range limits) on the run's course.", "",
-        _table(["joint", "measured swing [deg]", "largest commanded - measured [deg]"], rows)])
+        "servos (speed, torque and range limits) on the run's course. Each goal is held for one control period "
+        "(25 ms), so the measured angle at t answers the goal of t - 25 ms: the gap to that held goal is what the "
+        "servos and the ground did, the gap to the curve adds the period's lag.", "",
+        _table(["joint", "measured swing [deg]", "largest \\|held goal - measured\\| [deg]",
+                "largest \\|gait curve - measured\\| [deg]"], rows)])
 
 
 def _gene_values_section(best_by_gen, requested, chosen) -> str:
@@ -185,17 +215,20 @@ def _gene_values_section(best_by_gen, requested, chosen) -> str:
 
 
 def _correlation_section(correlations, top) -> str:
-    ranked = sorted(correlations, key=lambda c: -abs(c.value) if not math.isnan(c.value) else 1)
-    rows = [[c.gene, "circular-linear" if c.circular else "Pearson r", _f(c.value)] for c in ranked]
-    names = ", ".join(f"**{c.gene}** ({_f(c.value, 2)})" for c in top)
+    ranked = sorted(correlations, key=lambda c: -c.adjusted_r2 if not math.isnan(c.adjusted_r2) else 2)
+    rows = [[c.gene, "circular-linear R" if c.circular else "Pearson r", _f(c.value), _f(c.adjusted_r2)]
+            for c in ranked]
+    names = ", ".join(f"**{c.gene}** ({_f(c.value, 2)})" for c in top) or "none (no gene varied)"
     return "\n".join([
         "## Which genes go with distance", "",
         "![gene correlation with distance](report/gene_correlation.png)", "",
         f"Over {correlations[0].samples} distinct genomes, the genes that go most with distance: {names}. The paper "
         "found front femur phase, middle femur phase and rear tibia phase. A phase gets the circular-linear "
-        "correlation (unsigned, 0..1) because Pearson's r would treat 0 and 2 pi as opposite ends; n/a = the gene "
-        "never varied.", "",
-        _table(["gene", "measure", "correlation"], rows)])
+        "correlation (unsigned, 0..1) because Pearson's r would treat 0 and 2 pi as opposite ends. Genes are ranked "
+        "by the share of distance variance they explain, adjusted for the number of regressors (a phase's R uses "
+        "two, cos and sin, so without any relation it would still come out larger than a linear |r|); n/a = the "
+        "gene never varied.", "",
+        _table(["gene", "measure", "correlation", "adjusted R^2"], rows)])
 
 
 def two_best_table(best: dict, second: dict) -> str:

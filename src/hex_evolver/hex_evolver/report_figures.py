@@ -63,6 +63,8 @@ def front_leg(trajectory: LegTrajectory, path: Path, title: str) -> Path:
     fig, axes = plt.subplots(3, 1, figsize=(8, 6.5), sharex=True)
     for j, (ax, joint) in enumerate(zip(axes, ("coxa", "femur", "tibia"))):
         ax.plot(trajectory.time, np.degrees(trajectory.commanded[:, j]), "--", color=_MEAN, label="commanded (gait)")
+        ax.step(trajectory.time, np.degrees(trajectory.held[:, j]), where="pre", color=_MEAN, lw=0.7, alpha=0.8,
+                label="goal held by the servo")
         ax.plot(trajectory.time, np.degrees(trajectory.measured[:, j]), "-", color=_BEST, label="measured (sim servo)")
         ax.set_ylabel(f"{joint} [deg]")
         ax.grid(alpha=0.3)
@@ -98,6 +100,8 @@ def gene_correlation(correlations: list[GeneCorrelation], top: list[GeneCorrelat
         if c.circular:
             bar.set_hatch("//")
             bar.set_edgecolor("white")
+        if math.isnan(c.value):
+            ax.text(bar.get_x() + bar.get_width() / 2, 0.03, "n/a", ha="center", va="bottom", fontsize=6, rotation=90)
     ax.axhline(0, color="black", lw=0.8)
     ax.set_xticks(x, [c.gene.replace("_", " ") for c in correlations], rotation=60, ha="right", fontsize=7)
     ax.set(ylabel="correlation with distance", ylim=(-1, 1),

@@ -4,6 +4,7 @@ from __future__ import annotations
 import itertools
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -87,15 +88,23 @@ def _write_mp4(path: Path, frames, fps: float) -> int:
     command = [ffmpeg_executable(), "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24",
                "-s", f"{w}x{h}", "-r", f"{fps:g}", "-i", "-", "-an", "-vcodec", "libx264", "-pix_fmt", "yuv420p",
                "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", str(path)]
-    proc = subprocess.Popen(command, stdin=subprocess.PIPE, stderr=subprocess.PIPE)
-    count = 0
-    try:
-        for frame in itertools.chain([first], iterator):
-            proc.stdin.write(np.ascontiguousarray(frame).tobytes())
-            count += 1
-    finally:
-        proc.stdin.close()
-        err = proc.stderr.read().decode(errors="replace")
-        if proc.wait() != 0:
-            raise VideoError(f"ffmpeg failed writing {path}: {err.strip()}")
+    with tempfile.TemporaryFile() as log:
+        proc = subprocess.Popen(command, stdin=subprocess.PIPE, stderr=log)
+        count = 0
+        try:
+            for frame in itertools.chain([first], iterator):
+                proc.stdin.write(np.ascontiguousarray(frame).tobytes())
+                count += 1
+        except BrokenPipeError:
+            pass  # ffmpeg stopped reading: its exit code and message say why
+        finally:
+            try:
+                proc.stdin.close()
+            except BrokenPipeError:
+                pass
+            code = proc.wait()
+        if code != 0:
+            log.seek(0)
+            raise VideoError(f"ffmpeg failed writing {path} (exit code {code}): "
+                             f"{log.read().decode(errors='replace').strip()}")
     return count

@@ -25,38 +25,33 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
-def fitness_and_distance(stats: list[GenerationStats], path: Path) -> Path:
+def _per_generation(stats: list[GenerationStats], left: dict, path: Path) -> Path:
+    """Two panels over the generations: `left` (best and mean of one figure) and distance beside it."""
     g = [s.generation for s in stats]
-    fig, (ax_f, ax_d) = plt.subplots(1, 2, figsize=(10, 3.8))
-    ax_f.plot(g, [s.best_fitness for s in stats], "o-", color=_BEST, label="best")
-    ax_f.plot(g, [s.mean_fitness for s in stats], "s--", color=_MEAN, label="population mean")
-    ax_f.set(xlabel="generation", ylabel="fitness F = 0.95 D + 0.05 S", title="Fitness per generation")
+    fig, (ax_l, ax_d) = plt.subplots(1, 2, figsize=(10, 3.8))
+    ax_l.plot(g, [getattr(s, f"best_{left['field']}") for s in stats], "o-", color=_BEST, label="fittest individual")
+    ax_l.plot(g, [getattr(s, f"mean_{left['field']}") for s in stats], "s--", color=_MEAN, label="population mean")
+    ax_l.set(xlabel="generation", **left["axes"])
     ax_d.plot(g, [s.best_distance for s in stats], "o-", color=_BEST, label="fittest individual")
     ax_d.plot(g, [s.max_distance for s in stats], "^:", color=_ACCENT, label="furthest individual")
     ax_d.plot(g, [s.mean_distance for s in stats], "s--", color=_MEAN, label="population mean")
     ax_d.set(xlabel="generation", ylabel="distance along the course [m]", title="Distance per generation")
-    for ax in (ax_f, ax_d):
+    for ax in (ax_l, ax_d):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
         ax.xaxis.get_major_locator().set_params(integer=True)
     return _save(fig, path)
+
+
+def fitness_and_distance(stats: list[GenerationStats], path: Path) -> Path:
+    return _per_generation(stats, {"field": "fitness", "axes": {
+        "ylabel": "fitness F = 0.95 D + 0.05 S", "title": "Fitness per generation"}}, path)
 
 
 def stability_and_distance(stats: list[GenerationStats], path: Path) -> Path:
-    g = [s.generation for s in stats]
-    fig, (ax_s, ax_d) = plt.subplots(1, 2, figsize=(10, 3.8))
-    ax_s.plot(g, [s.best_stability for s in stats], "o-", color=_BEST, label="fittest individual")
-    ax_s.plot(g, [s.mean_stability for s in stats], "s--", color=_MEAN, label="population mean")
-    ax_s.set(xlabel="generation", ylabel="stability S = 1 / (1 + I / 0.01)", ylim=(0, 1),
-             title="Orientation stability per generation")
-    ax_d.plot(g, [s.best_distance for s in stats], "o-", color=_BEST, label="fittest individual")
-    ax_d.plot(g, [s.mean_distance for s in stats], "s--", color=_MEAN, label="population mean")
-    ax_d.set(xlabel="generation", ylabel="distance [m]", title="Distance per generation")
-    for ax in (ax_s, ax_d):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        ax.xaxis.get_major_locator().set_params(integer=True)
-    return _save(fig, path)
+    return _per_generation(stats, {"field": "stability", "axes": {
+        "ylabel": "stability S = 1 / (1 + I / 0.01)", "ylim": (0, 1),
+        "title": "Orientation stability per generation"}}, path)
 
 
 def front_leg(trajectory: LegTrajectory, path: Path, title: str) -> Path:

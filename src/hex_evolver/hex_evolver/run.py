@@ -150,7 +150,7 @@ class Run:
                 genomes = ea.ask()
                 finished_trials = self.finished_trials()
                 have = {i: r for (gen, i), r in finished_trials.items() if gen == g}
-                known = {tuple(r["genome"]): r for r in finished_trials.values() if "duplicate_of" not in r}
+                known = _first_runs(finished_trials)
                 jobs = []
                 for i, genome in enumerate(genomes):
                     if i in have:
@@ -234,6 +234,16 @@ class Run:
         """The fittest trial; of equal ones the earliest (so 1 or N workers name the same one)."""
         return max(self.finished_trials().values(),
                    key=lambda r: (r["result"]["fitness"], -r["generation"], -r["individual"]))
+
+
+def _first_runs(records: dict[tuple, dict]) -> dict[tuple, dict]:
+    """genome -> the earliest trial that ran it (a duplicate names that one)."""
+    first: dict[tuple, dict] = {}
+    for key in sorted(records):
+        r = records[key]
+        if "duplicate_of" not in r:
+            first.setdefault(tuple(r["genome"]), r)
+    return first
 
 
 def _read_csv(path: Path) -> list[dict]:

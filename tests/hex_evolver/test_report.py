@@ -210,3 +210,19 @@ def test_a_report_that_fails_leaves_the_previous_one_whole(small_run, tmp_path, 
     assert (run_dir / "report.md").read_text() == before
     assert sorted(p.name for p in (run_dir / "report").iterdir()) == sorted(set(FIGURES) - {"unseen_seeds.png"})
     assert not list(run_dir.glob(".report-*"))
+
+
+def test_the_committed_paper_preset_report_agrees_with_its_committed_run_log():
+    from pathlib import Path
+
+    folder = Path(__file__).resolve().parents[2] / "docs" / "runs" / "paper-preset"
+    text = (folder / "report.md").read_text()
+    run, records = rp.load_records(folder)
+    assert not (folder / "trials").exists()  # reading a run creates nothing in it
+    complete = rp.complete_generations(records, run.config.ea.population)
+    assert complete == list(range(run.config.ea.generations))
+    for s in rp.generation_stats(records, complete):
+        assert f"| {s.generation} | {s.best_fitness:.4f} | {s.best_distance:.3f} | {s.best_stability:.3f} |" in text
+    assert two_best_table(*rp.two_best(records)) in text
+    for c in rp.strongest(rp.gene_distance_correlation(records)):
+        assert f"**{c.gene}**" in text

@@ -162,7 +162,8 @@ def _header(run, records, complete, partial) -> str:
              f"Best: generation {best['generation']}, individual {best['individual']}: distance "
              f"{best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, ended by "
              f"`{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s "
-             f"(`hex-trial --genome {run.folder.name}/best.yaml` runs it again).",
+             f"(`hex-trial --genome best.yaml --course {c.course} --seed {c.course_seed} --duration {c.duration:g}` "
+             f"in the run folder runs it again).",
              "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
              "generation 23, fitness about 6 for 6.2 m."]
     return "\n".join(lines)

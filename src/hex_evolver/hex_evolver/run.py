@@ -95,7 +95,6 @@ class Run:
         self.folder, self.config = Path(folder), config
         self.seed_genome, seed_gait = config.validate() if gait is None else (None, None)
         self.gait = gait or seed_gait
-        (self.folder / "trials").mkdir(parents=True, exist_ok=True)
 
     @classmethod
     def create(cls, parent: Path, config: RunConfig, name: str | None = None) -> "Run":
@@ -103,6 +102,7 @@ class Run:
         if (folder / "config.json").exists():
             raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")
         run = cls(folder, config)
+        folder.mkdir(parents=True, exist_ok=True)
         _write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
                                                           "versions": _versions()}, indent=2))
         ea = PaperEA(config.ea, run.seed_genome)
@@ -140,6 +140,7 @@ class Run:
     def execute(self, evaluator, progress=None) -> dict:
         """Run (or continue) to the last generation; returns the best record."""
         ea = PaperEA.from_state(json.loads((self.folder / "checkpoint.json").read_text()))
+        (self.folder / "trials").mkdir(exist_ok=True)
         total = self.config.ea.population * self.config.ea.generations
         started = time.monotonic()
         self._drop_torn_line()

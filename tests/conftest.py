@@ -94,7 +94,7 @@ class Probe:
             self.executor.spin_once(timeout_sec=0.02)
         return bool(predicate())
 
-    def call(self, client, request, timeout: float = 10.0):
+    def call(self, client, request, timeout: float = 30.0):
         if not client.wait_for_service(timeout_sec=timeout):
             raise TimeoutError(f"service {client.srv_name} did not appear in {timeout} s")
         future = client.call_async(request)

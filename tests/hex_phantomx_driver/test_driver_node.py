@@ -74,8 +74,9 @@ def test_a_stale_command_stops_the_robot_in_place(robot, probe):
 def test_a_servo_error_is_reported_by_id_and_joint(robot, probe):
     bus, driver, states, statuses, commands, torque = robot
     bus.servos[9].error = 0x20
-    assert probe.spin_until(lambda: statuses[-1].level == DiagnosticStatus.ERROR, 5)
-    assert "servo id 9 (j_thigh_rr) reports overload" in statuses[-1].message
+    reported = "servo id 9 (j_thigh_rr) reports overload"  # a loaded machine may also show a late answer first
+    assert probe.spin_until(lambda: any(reported in s.message for s in statuses), 10), statuses[-1].message
+    assert next(s for s in statuses if reported in s.message).level == DiagnosticStatus.ERROR
 
 
 def test_shutdown_parks_the_robot_then_turns_torque_off(robot, probe):

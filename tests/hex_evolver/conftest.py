@@ -6,7 +6,7 @@ import pytest
 from hex_evolver.evolve_cli import main as evolve
 
 SMALL_RUN = ["--inproc", "--workers", "1", "--population", "4", "--generations", "3", "--duration", "4",
-             "--course", "paper"]
+             "--course", "paper", "--no-report"]
 
 
 @pytest.fixture(scope="session")

@@ -47,6 +47,8 @@ def test_a_tiny_run_through_real_nodes_writes_every_file(graph_run):
         assert float(r["mean_distance"]) == pytest.approx(np.mean([v["result"]["distance"] for v in gen]))
     assert len(list((graph_run / "trials").glob("*.mcap"))) == 12
     assert not list((graph_run / "trials").glob("*.part"))
+    assert "## The best gait on 10 unseen course seeds" in (graph_run / "report.md").read_text()  # by default
+    assert len(list((graph_run / "report").glob("*.png"))) == 6
 
 
 def test_best_yaml_is_loadable_by_hex_trial_and_reproduces_its_result(graph_run):
@@ -86,8 +88,9 @@ def test_a_trial_recorded_through_the_graph_reproduces_when_resimulated_in_proce
 
 
 def test_one_and_two_workers_and_in_process_give_the_same_run(graph_run, tmp_path):
-    assert evolve([*TINY, "--workers", "1", "--out", str(tmp_path), "--name", "one", "--no-record"]) == 0
-    assert evolve([*TINY, "--workers", "2", "--inproc", "--out", str(tmp_path), "--name", "inproc", "--no-record"]) == 0
+    assert evolve([*TINY, "--workers", "1", "--out", str(tmp_path), "--name", "one", "--no-record", "--no-report"]) == 0
+    assert evolve([*TINY, "--workers", "2", "--inproc", "--out", str(tmp_path), "--name", "inproc", "--no-record",
+                   "--no-report"]) == 0
     two = {k: (r["genome"], r["result"]) for k, r in records(graph_run).items()}
     for name in ("one", "inproc"):
         assert {k: (r["genome"], r["result"]) for k, r in records(tmp_path / name).items()} == two
@@ -143,7 +146,7 @@ def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path):
     done = records(tmp_path / "k")
     assert 3 <= len(done) < 12
     assert all(read_trial(tmp_path / "k" / r["trial_file"]) for r in done.values())  # every finished MCAP reads
-    assert evolve(["--resume", str(tmp_path / "k"), "--inproc", "--workers", "1"]) == 0
+    assert evolve(["--resume", str(tmp_path / "k"), "--inproc", "--workers", "1", "--no-report"]) == 0
     assert len(records(tmp_path / "k")) == 12
     assert not list((tmp_path / "k" / "trials").glob("*.part"))  # the trial in flight was run again
     assert len(list((tmp_path / "k" / "trials").glob("*.mcap"))) == 12
@@ -194,7 +197,8 @@ def test_a_worker_already_running_elsewhere_is_found_by_namespace(tmp_path, ros_
 
     with Graph(namespace="/robot1", domain_id=ros_domain) as remote:
         monkeypatch.setenv("ROS_DOMAIN_ID", str(ros_domain))
-        assert evolve([*TINY, "--workers", "0", "--worker", "/robot1", "--out", str(tmp_path), "--name", "remote"]) == 0
+        assert evolve([*TINY, "--workers", "0", "--worker", "/robot1", "--out", str(tmp_path), "--name", "remote",
+                       "--no-report"]) == 0
         assert not remote.dead()
     reference = Run.create(tmp_path, RunConfig(ea=EAConfig(population=6, generations=2), course="step_field",
                                                duration=3.0, record=False), "reference")

@@ -42,6 +42,8 @@ def _parse(argv):
     p.add_argument("--record-rate", type=float, default=10.0, help="MCAP ticks per second (default 10 of 40)")
     p.add_argument("--out", default="runs", help="parent folder of the run folder (default runs/)")
     p.add_argument("--name", help="run folder name (default evolve-<time>)")
+    p.add_argument("--no-report", action="store_true",
+                   help="do not write the report (hex-report: figures, report.md) when the run completes")
     p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run (other options are ignored)")
     return p.parse_args(argv)
 
@@ -130,9 +132,24 @@ def main(argv: list[str] | None = None) -> int:
     r = best["result"]
     print(f"done in {_duration(time.monotonic() - t0)}. Best: generation {best['generation']} individual "
           f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
-    print(f"results in {run.folder}/ (best.yaml, generations.csv, individuals.jsonl, trials/*.mcap)")
-    print(f"next: hex-report {run.folder} (figures and report.md), "
-          f"hex-replay --render {run.folder}/{best.get('trial_file') or 'trials/...'} --out best.gif")
+    code = 0 if opts.no_report else _report(run.folder, max(1, opts.workers))
+    print(f"results in {run.folder}/ (best.yaml, generations.csv, individuals.jsonl, trials/*.mcap"
+          + (", report.md)" if (run.folder / "report.md").exists() else ")"))
+    if best.get("trial_file"):
+        print(f"watch the best: hex-replay --render {run.folder}/{best['trial_file']} --out best.gif")
+    return code
+
+
+def _report(folder: Path, workers: int) -> int:
+    """The run's hex-report; a failure is reported, and the finished run stays as it is."""
+    from .report_cli import write_report
+
+    try:
+        write_report(folder, workers=workers, progress=lambda text: print(f"report: {text}", flush=True))
+    except (ValueError, RuntimeError) as err:
+        print(f"hex-evolve: the run is complete but its report failed: {err}; retry with hex-report {folder}",
+              file=sys.stderr)
+        return 1
     return 0
 
 

@@ -212,10 +212,11 @@ def test_a_report_that_fails_leaves_the_previous_one_whole(small_run, tmp_path, 
     assert not list(run_dir.glob(".report-*"))
 
 
-def test_the_committed_paper_preset_report_agrees_with_its_committed_run_log():
+@pytest.mark.parametrize("name", ["paper-preset", "paper-preset-2"])
+def test_the_committed_paper_preset_reports_agree_with_their_committed_run_logs(name):
     from pathlib import Path
 
-    folder = Path(__file__).resolve().parents[2] / "docs" / "runs" / "paper-preset"
+    folder = Path(__file__).resolve().parents[2] / "docs" / "runs" / name
     text = (folder / "report.md").read_text()
     run, records = rp.load_records(folder)
     assert not (folder / "trials").exists()  # reading a run creates nothing in it

@@ -22,8 +22,7 @@ from mcap.reader import make_reader
 
 from hex_controller.genome_io import load_gait
 from hex_evolver.inproc_recording import InprocRecording
-from hex_evolver.replay import load_recording, resimulate
-from hex_evolver.replay_cli import recorded_poses
+from hex_evolver.replay import load_recording, recorded_poses, resimulate
 from hex_evolver.trial import TrialSpec, run_inproc, trial_metadata
 from hex_evolver.video import caption, write_video
 from hex_sim.course import load_course

@@ -245,6 +245,26 @@ def first_divergence(recorded: dict, rerun: dict, tolerance: float, control_rate
     return ""
 
 
+def recorded_poses(recording: Recording) -> list[tuple[float, tuple, tuple, tuple]]:
+    """[(sim time s, base position, orientation xyzw, joint positions in JOINT_NAMES order)] at the stamps
+    where both /odom and /joint_states were recorded."""
+    from hex_sim.robot_model import JOINT_NAMES
+
+    joints = {_stamp_ns(m): m for m in recording.decoded(JOINT_STATES_TOPIC)}
+    out = []
+    for odom in recording.decoded(ODOM_TOPIC):
+        js = joints.get(_stamp_ns(odom))
+        if js is None:
+            continue
+        by_name = dict(zip(js.name, js.position))
+        p, q = odom.pose.pose.position, odom.pose.pose.orientation
+        out.append((_stamp_ns(odom) / NS_PER_S, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w),
+                    tuple(by_name[n] for n in JOINT_NAMES)))
+    if not out:
+        raise RecordingError(f"{recording.path} has no {ODOM_TOPIC} and {JOINT_STATES_TOPIC} messages of the same stamp")
+    return out
+
+
 def _stamp_ns(msg) -> int:
     return msg.header.stamp.sec * NS_PER_S + msg.header.stamp.nanosec
 

@@ -11,8 +11,7 @@ import bisect
 import sys
 import time
 
-from .replay import JOINT_STATES_TOPIC, ODOM_TOPIC, RecordingError, load_recording, resimulate
-from .video import VideoError
+from .replay import load_recording, recorded_poses, resimulate
 
 
 def _parse(argv):
@@ -55,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         if opts.render:
             return _render(recording, opts)
         return _replay(recording, opts)
-    except (RecordingError, VideoError, ValueError) as err:
+    except ValueError as err:  # RecordingError and VideoError are ValueErrors
         print(f"hex-replay: {err}", file=sys.stderr)
         return 2
 
@@ -107,32 +106,6 @@ def _render(recording, opts) -> int:
     count = write_video(out, frames, opts.fps)
     print(f"wrote {out}: {count} frames at {opts.fps:g} fps, {opts.speed:g}x real time")
     return 0
-
-
-def recorded_poses(recording) -> list[tuple[float, tuple, tuple, tuple]]:
-    """[(sim time s, base position, orientation xyzw, joint positions)] where odom and joint states share a stamp."""
-    joints = {_stamp(m): m for m in recording.decoded(JOINT_STATES_TOPIC)}
-    out = []
-    for odom in recording.decoded(ODOM_TOPIC):
-        js = joints.get(_stamp(odom))
-        if js is None:
-            continue
-        p, q = odom.pose.pose.position, odom.pose.pose.orientation
-        out.append((_stamp(odom), (p.x, p.y, p.z), (q.x, q.y, q.z, q.w), _joint_positions(js)))
-    if not out:
-        raise RecordingError(f"{recording.path} has no {ODOM_TOPIC} and {JOINT_STATES_TOPIC} messages of the same stamp")
-    return out
-
-
-def _joint_positions(js) -> tuple:
-    from hex_sim.robot_model import JOINT_NAMES
-
-    by_name = dict(zip(js.name, js.position))
-    return tuple(by_name[n] for n in JOINT_NAMES)
-
-
-def _stamp(msg) -> float:
-    return msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
 
 
 def _pick(poses, start: float, end: float, spacing: float) -> list:

@@ -26,8 +26,9 @@ from pathlib import Path
 import numpy as np
 
 from hex_controller.genome_io import load_gait
-from hex_evolver.evaluate import InprocEvaluator, Job
-from hex_evolver.trial import TrialSpec
+from hex_evolver.trials.evaluator import Job
+from hex_evolver.trials.inproc import InprocEvaluator
+from hex_evolver.spec import TrialSpec
 from hex_sim.world import PhysicsConfig
 
 ROOT = Path(__file__).resolve().parents[1]

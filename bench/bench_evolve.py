@@ -16,11 +16,13 @@ import tempfile
 import time
 from pathlib import Path
 
-from hex_evolver.ea import EAConfig, PaperEA
-from hex_evolver.evaluate import GraphEvaluator, InprocEvaluator, Job
-from hex_evolver.run import RunConfig
+from hex_evolver.evolution.paper_ea import EAConfig, PaperEA
+from hex_evolver.evolution.run import RunConfig
+from hex_evolver.trials.evaluator import Job
+from hex_evolver.trials.graph import GraphEvaluator
+from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
-from hex_evolver.trial import TrialSpec
+from hex_evolver.spec import TrialSpec
 
 PAPER_TRIALS = 200 * 23
 

@@ -21,13 +21,16 @@ from pathlib import Path
 from mcap.reader import make_reader
 
 from hex_controller.genome_io import load_gait
-from hex_evolver.inproc_recording import InprocRecording
-from hex_evolver.replay import load_recording, recorded_poses, resimulate
-from hex_evolver.trial import TrialSpec, run_inproc, trial_metadata
-from hex_evolver.video import caption, write_video
+from hex_evolver.recording.inproc import InprocRecording
+from hex_evolver.recording.metadata import trial_metadata
+from hex_evolver.recording.replay import load_recording, recorded_poses
+from hex_evolver.trials.rerun import resimulate
+from hex_evolver.recording.video import caption, write_video
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.spec import TrialSpec
 from hex_sim.course import load_course
 from hex_sim.render import TrialCamera, add_terrain_visuals, camera_image, render_poses
-from hex_sim.world import World
+from hex_sim.pybullet_world import PyBulletWorld
 
 SIZE = (480, 270)
 
@@ -52,7 +55,7 @@ def best_of(repeats: int, fn) -> float:
 
 
 def bare_frames(spec: TrialSpec, poses, frames: int) -> None:
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course(spec.course), spec.seed)
         add_terrain_visuals(world.client, world.terrain)
         camera = TrialCamera()

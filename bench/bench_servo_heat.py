@@ -23,9 +23,10 @@ from pathlib import Path
 import numpy as np
 
 from hex_controller.genome_io import load_gait
-from hex_evolver.trial import TrialSpec, run_inproc
-from hex_sim.robot_model import PhantomXModel, ServoSpec
-from hex_sim.world import World
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.spec import TrialSpec
+from hex_common.robot_model import PhantomXModel, ServoSpec
+from hex_sim.pybullet_world import PyBulletWorld
 
 VARIANTS = {"as shipped": {}}
 for _field in ("thermal_resistance", "thermal_time_constant", "overload_time"):
@@ -51,7 +52,7 @@ def _trial(job):
     genome, config = load_gait(gait)
     servo = dataclasses.replace(ServoSpec(), **VARIANTS[variant])
     spec = TrialSpec(genome=tuple(genome), gait=config, course=course, seed=seed)
-    with World(model=PhantomXModel(servo=servo), physics=spec.physics) as world:
+    with PyBulletWorld(model=PhantomXModel(servo=servo), physics=spec.physics) as world:
         r = run_inproc(spec, world)
     return job, {"distance": r.distance, "end_reason": r.end_reason, "detail": r.detail,
                  "peak_temperature": r.peak_servo_temperature, "elapsed": r.elapsed}

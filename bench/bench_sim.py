@@ -24,9 +24,11 @@ import pybullet as pb
 
 from hex_controller.gait import joint_angles
 from hex_controller.genome_io import load_gait
-from hex_evolver.trial import TrialSpec, run_inproc
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.spec import TrialSpec
 from hex_sim.course import load_course
-from hex_sim.world import PhysicsConfig, World
+from hex_sim.world import PhysicsConfig
+from hex_sim.pybullet_world import PyBulletWorld
 
 TRIAL = 90.0  # [s] sim time, the paper's trial length
 
@@ -54,7 +56,7 @@ class RecordingServos:
 
 def project_trial(course: str, seed: int, physics: PhysicsConfig, targets: np.ndarray, log_commands=False):
     """(wall seconds of the stepping, distance walked [m], motor commands per physics step) through World."""
-    with World(physics=physics) as world:
+    with PyBulletWorld(physics=physics) as world:
         start = world.reset(load_course(course), seed).base_position[0]
         recorder = RecordingServos(world.servos) if log_commands else None
         if recorder:
@@ -75,7 +77,7 @@ def bare_trial(course: str, seed: int, physics: PhysicsConfig, commands: list) -
     then the loop is only setJointMotorControlArray (where the servo model issued a command)
     and stepSimulation.
     """
-    with World(physics=physics) as world:
+    with PyBulletWorld(physics=physics) as world:
         world.reset(load_course(course), seed)
         c, robot, joints = world.client, world.robot, world._joints
         kp, kd = [physics.servo_position_gain] * 18, [physics.servo_velocity_gain] * 18

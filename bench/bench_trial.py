@@ -22,9 +22,10 @@ from trajectory_msgs.msg import JointTrajectory
 from diagnostic_msgs.msg import DiagnosticStatus
 
 from hex_controller.genome_io import load_gait
-from hex_evolver.launcher import Graph
-from hex_evolver.trial import TrialSpec, run_inproc
-from hex_evolver.trial_client import TrialClient
+from hex_evolver.trials.client import TrialClient
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.trials.launcher import Graph
+from hex_evolver.spec import TrialSpec
 
 TOPICS = {"/clock": Clock, "joint_states": JointState, "odom": Odometry, "joint_commands": JointTrajectory,
           "listener/status": DiagnosticStatus, "sim/status": DiagnosticStatus}

@@ -17,7 +17,8 @@ import numpy as np
 
 from hex_controller.feasibility import feasibility
 from hex_controller.gait import GaitConfig
-from hex_evolver.trial import TrialSpec, run_inproc
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.spec import TrialSpec
 
 TASKS = {"flat": ("flat", (0,), 34.8), "step_field": ("step_field", (0, 1), 45.0)}
 

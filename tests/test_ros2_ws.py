@@ -34,7 +34,7 @@ def installed(tmp_path_factory):
 
 
 def test_the_packages_of_the_design_are_in_the_workspace():
-    assert PACKAGES == ["hex_controller", "hex_evolver", "hex_listener", "hex_phantomx_driver", "hex_sim"]
+    assert PACKAGES == ["hex_common", "hex_controller", "hex_evolver", "hex_listener", "hex_phantomx_driver", "hex_sim"]
     assert (ROOT / "ros2_ws" / "src").resolve() == ROOT / "src"
 
 

@@ -7,11 +7,11 @@ from setuptools import find_packages, setup
 
 package_name = "hex_evolver"
 entry_points = {
-    "evolve": "hex_evolver.evolve_cli:main", "hex-evolve": "hex_evolver.evolve_cli:main",
-    "trial": "hex_evolver.trial_cli:main", "hex-trial": "hex_evolver.trial_cli:main",
-    "worker": "hex_evolver.worker:main", "hex-worker": "hex_evolver.worker:main",
-    "replay": "hex_evolver.replay_cli:main", "hex-replay": "hex_evolver.replay_cli:main",
-    "report": "hex_evolver.report_cli:main", "hex-report": "hex_evolver.report_cli:main",
+    "evolve": "hex_evolver.cli.evolve:main", "hex-evolve": "hex_evolver.cli.evolve:main",
+    "trial": "hex_evolver.cli.trial:main", "hex-trial": "hex_evolver.cli.trial:main",
+    "worker": "hex_evolver.trials.worker:main", "hex-worker": "hex_evolver.trials.worker:main",
+    "replay": "hex_evolver.cli.replay:main", "hex-replay": "hex_evolver.cli.replay:main",
+    "report": "hex_evolver.cli.report:main", "hex-report": "hex_evolver.cli.report:main",
 }
 
 setup(

@@ -8,7 +8,7 @@ from trajectory_msgs.msg import JointTrajectory
 
 from hex_controller.gait import joint_angles
 from hex_controller.genome_io import load_gait
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.robot_model import JOINT_NAMES
 
 
 @pytest.fixture

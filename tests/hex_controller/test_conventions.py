@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 
 from hex_controller.conventions import PAPER_SIGN, PAPER_ZERO, convert, from_paper, to_paper
-from hex_controller.gait import GENE_NAMES, GaitConfig, GenomeError, joint_angles
+from hex_controller.gait import GENE_NAMES, GenomeError, joint_angles
 from hex_controller.genome_io import load_gait
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.robot_model import JOINT_NAMES
 
 
 def _paper_angles(paper_genome, t, config):
@@ -53,7 +53,7 @@ def test_hex_trial_takes_a_genome_in_the_paper_convention(tmp_path, capsys):
 
     import yaml
 
-    from hex_evolver.trial_cli import main
+    from hex_evolver.cli.trial import main
 
     here, config = load_gait("all_terrain")
     path = tmp_path / "paper.yaml"

@@ -5,7 +5,7 @@ import pytest
 
 from hex_controller.gait import GENE_HIGH, GENE_LOW, GENE_NAMES, GENES, GaitConfig, GenomeError, joint_angles, joint_speeds, validate_genome
 from hex_controller.genome_io import load_gait
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.robot_model import JOINT_NAMES
 
 GENOME, CONFIG = load_gait("all_terrain")
 

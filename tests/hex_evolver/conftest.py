@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-from hex_evolver.evolve_cli import main as evolve
+from hex_evolver.cli.evolve import main as evolve
 
 SMALL_RUN = ["--inproc", "--workers", "1", "--population", "4", "--generations", "3", "--duration", "4",
              "--course", "paper", "--no-report"]

@@ -13,12 +13,14 @@ import pytest
 import yaml
 
 from hex_controller.genome_io import load_gait
-from hex_evolver.ea import EAConfig
-from hex_evolver.evaluate import GraphEvaluator, InprocEvaluator
-from hex_evolver.evolve_cli import main as evolve
-from hex_evolver.recording import read_trial
-from hex_evolver.run import Run, RunConfig
-from hex_evolver.trial import TrialSpec, run_inproc
+from hex_evolver.cli.evolve import main as evolve
+from hex_evolver.evolution.paper_ea import EAConfig
+from hex_evolver.evolution.run import Run, RunConfig
+from hex_evolver.recording.replay import load_recording
+from hex_evolver.trials.graph import GraphEvaluator
+from hex_evolver.trials.inproc import InprocEvaluator
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.spec import TrialSpec
 
 TINY = ["--population", "6", "--generations", "2", "--duration", "3", "--course", "step_field"]
 
@@ -59,6 +61,13 @@ def test_best_yaml_is_loadable_by_hex_trial_and_reproduces_its_result(graph_run)
     assert best["result"]["fitness"] == max(r["result"]["fitness"] for r in records(graph_run).values())
 
 
+def read_trial(path):
+    """(metadata, {topic: [(log time [ns], decoded message), ...]}) of a recorded trial."""
+    recording = load_recording(path)
+    return recording.metadata, {topic: list(zip([m.log_time for m in recording.messages if m.topic == topic],
+                                                recording.decoded(topic))) for topic in recording.topics()}
+
+
 def test_mcap_recordings_read_back_and_agree_with_the_run_log(graph_run):
     for (g, i), record in records(graph_run).items():
         metadata, messages = read_trial(graph_run / record["trial_file"])
@@ -79,7 +88,8 @@ def test_mcap_recordings_read_back_and_agree_with_the_run_log(graph_run):
 
 
 def test_a_trial_recorded_through_the_graph_reproduces_when_resimulated_in_process(graph_run):
-    from hex_evolver.replay import load_recording, resimulate
+    from hex_evolver.recording.replay import load_recording
+    from hex_evolver.trials.rerun import resimulate
 
     record = max(records(graph_run).values(), key=lambda r: r["result"]["elapsed"])
     outcome = resimulate(load_recording(graph_run / record["trial_file"]))
@@ -132,7 +142,7 @@ def test_an_interrupted_run_resumes_to_the_same_result(tmp_path):
 
 def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path):
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    args = [sys.executable, "-m", "hex_evolver.evolve_cli", "--population", "6", "--generations", "2", "--duration", "4",
+    args = [sys.executable, "-m", "hex_evolver.cli.evolve", "--population", "6", "--generations", "2", "--duration", "4",
             "--course", "step_field", "--inproc", "--workers", "1", "--out", str(tmp_path), "--name", "k"]
     proc = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
@@ -193,7 +203,7 @@ def test_resume_of_a_folder_that_is_not_a_run_says_so(tmp_path, capsys):
 
 def test_a_worker_already_running_elsewhere_is_found_by_namespace(tmp_path, ros_domain, monkeypatch):
     """A graph started on its own (here: another process group, namespace /robot1) serves the run."""
-    from hex_evolver.launcher import Graph
+    from hex_evolver.trials.launcher import Graph
 
     with Graph(namespace="/robot1", domain_id=ros_domain) as remote:
         monkeypatch.setenv("ROS_DOMAIN_ID", str(ros_domain))

@@ -7,12 +7,12 @@ import pytest
 from mcap.reader import make_reader
 from mcap.writer import Writer
 
-from hex_evolver.replay import (RecordingError, compare_results, load_recording, message_class, replay_plan,
-                                resimulate)
-from hex_evolver.replay_cli import main as replay
-from hex_evolver.video import VideoError
+from hex_evolver.recording.replay import RecordingError, load_recording, message_class, replay_plan
+from hex_evolver.trials.rerun import compare_results, resimulate
+from hex_evolver.cli.replay import main as replay
+from hex_evolver.recording.video import VideoError
 from hex_listener.fitness import TrialResult
-from hex_sim.robot_model import MODEL_VERSION
+from hex_common.robot_model import MODEL_VERSION
 
 
 def first_trial(run):
@@ -73,7 +73,7 @@ def test_replayed_messages_arrive_with_the_recorded_count_and_order(small_run, s
 
     from rclpy.serialization import deserialize_message
 
-    from hex_sim.sim_node import TICK_QOS
+    from hex_common.contract import TICK_QOS
 
     rec = load_recording(first_trial(small_run))
     received = {t: [] for t in rec.topics()}
@@ -85,7 +85,7 @@ def test_replayed_messages_arrive_with_the_recorded_count_and_order(small_run, s
         probe.node.create_subscription(kind, topic, lambda raw, t=topic: received[t].append(raw), qos, raw=True)
     probe.node.create_subscription(Clock, "/clock", lambda m: clock.append(m.clock.sec * 10**9 + m.clock.nanosec),
                                    TICK_QOS)
-    proc = start_node("hex_evolver.replay_cli", str(first_trial(small_run)), "--rate", "5",
+    proc = start_node("hex_evolver.cli.replay", str(first_trial(small_run)), "--rate", "5",
                       "--wait-for-subscribers", "30")
     expected = {t: [m.data for m in rec.messages if m.topic == t] for t in rec.topics()}
     done = probe.spin_until(lambda: all(len(received[t]) == len(expected[t]) for t in expected)
@@ -217,7 +217,7 @@ def test_an_ffmpeg_failure_reaches_the_user_with_its_message(small_run, tmp_path
 
 
 def test_render_refuses_what_it_cannot_write(small_run, tmp_path, monkeypatch, capsys):
-    import hex_evolver.video as video
+    import hex_evolver.recording.video as video
 
     path = str(first_trial(small_run))
     assert replay([path, "--render", "--out", str(tmp_path / "trial.avi")]) == 2

@@ -7,8 +7,9 @@ import pytest
 
 from hex_controller.gait import GENE_NAMES, GENES
 from hex_controller.genome_io import load_gait
-from hex_evolver import report as rp
-from hex_evolver.report_cli import FIGURES, main as report, two_best_table
+from hex_evolver.report import analysis as rp
+from hex_evolver.cli.report import main as report
+from hex_evolver.report.document import FIGURES, two_best_table
 
 PNG = b"\x89PNG\r\n\x1a\n"
 
@@ -150,9 +151,9 @@ def test_the_report_tables_agree_with_the_run_log(written_report, small_run):
 
 
 def test_the_report_shows_the_best_gaits_servo_load_from_a_real_trial(written_report, small_run):
-    from hex_evolver.servo_load import servo_load
-    from hex_evolver.run import Run
-    from hex_sim.robot_model import JOINT_NAMES
+    from hex_evolver.report.servo_load import servo_load
+    from hex_evolver.evolution.run import Run
+    from hex_common.robot_model import JOINT_NAMES
 
     text = written_report.read_text()
     section = text.split("## What the best gait asks of the servos")[1].split("\n## ")[0]

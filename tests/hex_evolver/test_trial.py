@@ -7,9 +7,10 @@ from pathlib import Path
 import pytest
 
 from hex_controller.genome_io import load_gait
-from hex_evolver.launcher import Graph
-from hex_evolver.trial import TrialFailed, TrialSpec, run_inproc
-from hex_evolver.trial_cli import run_graph
+from hex_evolver.cli.trial import run_graph
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.trials.launcher import Graph
+from hex_evolver.spec import TrialFailed, TrialSpec
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 
@@ -79,7 +80,7 @@ def test_a_genome_the_controller_refuses_fails_the_trial_with_the_reason(rclpy_c
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
 
-    from hex_evolver.trial_client import TrialClient
+    from hex_evolver.trials.client import TrialClient
 
     with Graph(params={"course": "flat"}) as graph:
         context = rclpy.Context()
@@ -99,7 +100,7 @@ def test_a_killed_controller_ends_the_trial_with_a_timeout_and_leaves_no_process
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
 
-    from hex_evolver.trial_client import TrialClient
+    from hex_evolver.trials.client import TrialClient
 
     graph = Graph(params={"course": "flat", "tick_timeout": 2.0})
     graph.start()
@@ -136,7 +137,7 @@ def test_nodes_shut_down_when_their_launcher_is_killed_outright(tmp_path):
     import subprocess
     import sys
 
-    script = ("from hex_evolver.launcher import Graph; import time, sys\n"
+    script = ("from hex_evolver.trials.launcher import Graph; import time, sys\n"
               "g = Graph(); g.start(); print(' '.join(str(p.pid) for p in g.processes.values()), flush=True)\n"
               "time.sleep(120)\n")
     launcher = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
@@ -151,9 +152,10 @@ def test_nodes_shut_down_when_their_launcher_is_killed_outright(tmp_path):
 
 
 def test_a_physics_blow_up_is_the_trials_outcome_not_a_crash(monkeypatch):
-    from hex_sim.world import PhysicsBlowUp, World
+    from hex_sim.world import PhysicsBlowUp
+    from hex_sim.pybullet_world import PyBulletWorld
 
-    real_step = World.step
+    real_step = PyBulletWorld.step
     calls = {"n": 0}
 
     def step(self, targets):
@@ -162,15 +164,16 @@ def test_a_physics_blow_up_is_the_trials_outcome_not_a_crash(monkeypatch):
             raise PhysicsBlowUp("physics diverged at t=0.750 s (test)")
         return real_step(self, targets)
 
-    monkeypatch.setattr(World, "step", step)
+    monkeypatch.setattr(PyBulletWorld, "step", step)
     result = run_inproc(spec("all_terrain", "flat", duration=10.0))
     assert result.end_reason == "blow_up" and "diverged" in result.detail
     assert result.elapsed == pytest.approx(29 / 40)  # the poses up to the last good tick
 
 
 def test_hex_trial_records_the_same_trial_in_process_and_through_the_graph(tmp_path, capsys):
-    from hex_evolver.replay import load_recording, resimulate
-    from hex_evolver.trial_cli import main as trial
+    from hex_evolver.recording.replay import load_recording
+    from hex_evolver.trials.rerun import resimulate
+    from hex_evolver.cli.trial import main as trial
 
     args = ["--genome", "all_terrain", "--course", "step_field", "--seed", "2", "--duration", "3"]
     assert trial([*args, "--inproc", "--record", str(tmp_path / "inproc.mcap")]) == 0

@@ -7,7 +7,7 @@ from nav_msgs.msg import Odometry
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from hex_listener.messages import result_from_status
-from hex_sim.sim_node import TICK_QOS
+from hex_common.contract import TICK_QOS
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 PERIOD_NS = 25_000_000
@@ -130,8 +130,8 @@ def reporting_listener(start_node, probe):
 def _tick(k: int, x: float, thorax: float = 0.0, shutdown: str = "", hot: float = 30.0):
     import numpy as np
 
-    from hex_sim.contacts import ContactSample, TickReport
-    from hex_sim.messages import odometry_msg, tick_report_msg, time_msg
+    from hex_common.contacts import ContactSample, TickReport
+    from hex_common.messages import odometry_msg, tick_report_msg, time_msg
     from hex_sim.world import WorldState
 
     ns = 2_000_000_000 + k * PERIOD_NS

@@ -4,7 +4,7 @@ import yaml
 
 from hex_phantomx_driver.calibration import CalibrationError, load_calibration
 from hex_phantomx_driver.driver import DriverCore, DriverLimits
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.robot_model import JOINT_NAMES
 
 
 def _write(tmp_path, joints):
@@ -65,10 +65,37 @@ def test_a_stale_command_stops_the_robot_where_it_is():
 
 
 def test_a_malformed_command_is_refused_and_the_previous_one_held():
-    from hex_sim.commands import CommandRejected
+    from hex_common.commands import CommandRejected
 
     core = make_core()
     core.command(["j_c1_lf"], [0.2], now=0.0)
     with pytest.raises(CommandRejected):
         core.command(["j_c1_lf"], [float("nan")], now=0.1)
     assert core.commands.goals[0] == 0.2 and core.commands.rejected == 1
+
+
+def test_parking_walks_to_the_pose_at_the_speed_limit_tick_by_tick_and_ignores_commands():
+    from hex_common.robot_model import STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel, neutral_stance
+
+    core = make_core(max_speed=2.0, command_timeout=0.5)
+    stance = neutral_stance(PhantomXModel(), STANCE_FEMUR, STANCE_CLEARANCE)
+    core.park(stance, now=0.0, timeout=5.0)
+    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=0.0) is False  # not while parking
+    goals, t = [core.goal.copy()], 0.0
+    while core.parking is not None:
+        t += 0.05
+        core.step(0.05, t, goals[-1])  # present = last goal: servos that follow
+        goals.append(core.goal.copy())
+    steps = np.abs(np.diff(goals, axis=0)).max(axis=1)
+    assert steps.max() <= 2.0 * 0.05 + 1e-12  # never faster than the limit, though no command came
+    assert core.park_outcome == "parked" and np.abs(goals[-2] - stance).max() <= 1e-3
+    assert t == pytest.approx(0.05 * (np.ceil(np.abs(stance).max() / 0.1) + 1))
+    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=t) is True  # commands count again
+
+
+def test_parking_that_cannot_finish_in_time_ends_as_timed_out():
+    core = make_core(max_speed=0.1)
+    core.park(np.full(18, 1.0), now=0.0, timeout=0.2)
+    for k in range(1, 10):
+        core.step(0.05, 0.05 * k, core.goal)
+    assert core.parking is None and core.park_outcome == "timed out"

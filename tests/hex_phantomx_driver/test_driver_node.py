@@ -11,7 +11,7 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
 from hex_phantomx_driver.protocol import TORQUE_ENABLE
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.robot_model import JOINT_NAMES
 
 FEMUR = JOINT_NAMES.index("j_thigh_lf")
 
@@ -95,3 +95,27 @@ def test_a_missing_port_or_servo_stops_the_node_with_the_reason(start_node):
     with EmulatedBus([i for i in range(1, 19) if i != 12]) as bus:
         p = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}")
         assert p.proc.wait(30) == 2 and "servo id 12 (j_tibia_lr) did not answer a ping" in p.log()
+
+
+@pytest.mark.driver_params("max_speed:=1.0")  # 0.5 s to lift the femurs to the stance
+def test_reset_parks_on_the_control_timer_without_blocking_the_node_then_answers(robot, probe):
+    import json
+
+    from std_srvs.srv import Trigger
+
+    bus, driver, states, statuses, commands, torque = robot
+    reset = probe.node.create_client(Trigger, "sim/reset")
+    assert not probe.call(reset, Trigger.Request()).success  # torque off: refused with the reason
+    assert probe.call(torque, SetBool.Request(data=True)).success
+    assert reset.wait_for_service(timeout_sec=10)
+    states.clear()
+    future = reset.call_async(Trigger.Request())
+    published_while_parking = []
+    assert probe.spin_until(lambda: (published_while_parking.append(len(states)) if not future.done() else None,
+                                     future.done())[1], 20)
+    response = future.result()
+    assert response.success and "trial_start" in json.loads(response.message), response.message
+    assert max(published_while_parking) >= 5  # joint_states went on at 20 Hz while the robot walked
+    cal = load_calibration()
+    femur = bus.servos[cal.joints["j_thigh_lf"].servo_id]
+    assert cal.to_angle("j_thigh_lf", femur.get(30)) == pytest.approx(0.5, abs=0.01)  # the neutral stance

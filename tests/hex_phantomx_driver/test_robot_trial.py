@@ -4,8 +4,8 @@ from nav_msgs.msg import Odometry
 from std_srvs.srv import SetBool
 
 from hex_controller.genome_io import load_gait
-from hex_evolver.trial import TrialSpec
-from hex_evolver.trial_client import TrialClient
+from hex_evolver.trials.client import TrialClient
+from hex_evolver.spec import TrialSpec
 from hex_phantomx_driver.emulator import EmulatedBus
 from hex_phantomx_driver.protocol import TORQUE_ENABLE
 

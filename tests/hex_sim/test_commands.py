@@ -3,8 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from hex_sim.commands import CommandFilter, CommandRejected
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.commands import CommandFilter, CommandRejected
+from hex_common.robot_model import JOINT_NAMES
 
 
 @pytest.fixture

@@ -7,11 +7,11 @@ import pytest
 
 from hex_controller.gait import joint_angles
 from hex_controller.genome_io import load_gait
-from hex_sim.contacts import LINK_KINDS, ContactLedger, ContactTotals
+from hex_common.contacts import LINK_KINDS, ContactLedger, ContactTotals
 from hex_sim.course import load_course
 from hex_sim.materials import PAIRS, engine_coefficients
-from hex_sim.robot_model import JOINT_NAMES, PhantomXModel
-from hex_sim.world import World
+from hex_common.robot_model import JOINT_NAMES, PhantomXModel
+from hex_sim.pybullet_world import PyBulletWorld
 
 
 def _walk(world, gait: str | None, seconds: float) -> ContactTotals:
@@ -28,7 +28,7 @@ def _walk(world, gait: str | None, seconds: float) -> ContactTotals:
 @pytest.mark.parametrize("gait", [None, "all_terrain", "flat_tripod"])
 def test_the_stance_and_the_shipped_gaits_stand_on_their_feet_alone(gait):
     """The issue's bar: <= 2 % of the normal force on flat ground through links other than the feet."""
-    with World() as world:
+    with PyBulletWorld() as world:
         totals = _walk(world, gait, 20.0)
     assert totals.non_foot_load_share <= 0.02, totals.by_kind()
     assert totals.body_contact_time < 0.25  # [s] of 20: at most a brush of the thorax
@@ -55,7 +55,7 @@ def test_a_leg_told_to_press_into_its_neighbour_stops_at_it_and_its_servo_cuts_o
     its servo works at the torque limit and Overload's Alarm Shutdown cuts it (the factory setting)."""
     model = PhantomXModel()
     lf_coxa, lm_coxa = JOINT_NAMES.index("j_c1_lf"), JOINT_NAMES.index("j_c1_lm")
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("flat"), 0)
         targets = world.stance.copy()
         targets[lm_coxa] = 0.6  # lm swung forward, into lf's way
@@ -105,7 +105,7 @@ def test_a_block_slips_at_the_angle_its_pair_coefficient_says(material):
 
 
 def test_the_robot_links_get_their_materials_coefficients_in_the_engine():
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("flat"), 0)
         c, r = world.client, world.robot
         (ground,) = {pb.getDynamicsInfo(body, -1, physicsClientId=c)[1] for body in world.ground_bodies}
@@ -118,7 +118,7 @@ def test_a_course_friction_overrides_every_pair(tmp_path):
     text = load_course("flat").source
     course = tmp_path / "icy.yaml"
     course.write_text(open(text).read().replace("surface: wood", "friction: 0.1"))
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course(course), 0)
         assert {pb.getDynamicsInfo(world.robot, link, physicsClientId=world.client)[1]
                 for link in world.link_kinds()} == {0.1}

@@ -5,7 +5,7 @@ import pybullet as pb
 import pytest
 
 from hex_sim.course import CourseError, available_courses, build_terrain, load_course, parse_course, terrain_mesh
-from hex_sim.world import World
+from hex_sim.pybullet_world import PyBulletWorld
 
 MINIMAL = {"name": "t", "length": 2.0, "width": 1.0, "start_x": 0.0,
            "segments": [{"kind": "step_field", "start": -0.5, "end": 3.0, "max_height": 0.05}]}
@@ -47,7 +47,7 @@ def test_step_cells_are_uniform_up_to_7_6_cm_on_a_grid_of_cell_size():
 def test_the_physics_sees_the_drawn_terrain():
     """A ray onto a cell's centre hits its top; onto the incline, the slope's height plus its cell."""
     course = load_course("paper")
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(course, 5)
         cells = [b for b in world.terrain.boxes if b.role == "cell" and b.pitch == 0 and b.centre[0] > 1][:20]
         hits = pb.rayTestBatch([(b.centre[0], b.centre[1], 3) for b in cells],

@@ -6,8 +6,9 @@ import pybullet as pb
 import pytest
 
 from hex_sim.course import load_course
-from hex_sim.robot_model import JOINT_NAMES, LEG_NAMES, PhantomXModel, ServoSpec, box_inertia, foot_position, urdf
-from hex_sim.world import World
+from hex_common.robot_model import JOINT_NAMES, LEG_NAMES, PhantomXModel, ServoSpec, foot_position
+from hex_common.urdf import box_inertia, urdf
+from hex_sim.pybullet_world import PyBulletWorld
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +24,7 @@ def test_total_mass_is_the_papers_2_5_kg_with_eighteen_ax12a(robot_xml):
 
 
 def test_total_mass_as_pybullet_loads_it():
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("flat"), 0)
         c, r = world.client, world.robot
         total = sum(pb.getDynamicsInfo(r, i, physicsClientId=c)[0] for i in range(-1, pb.getNumJoints(r, physicsClientId=c)))
@@ -77,7 +78,7 @@ def test_forward_kinematics_agrees_with_pybullet_and_signs_are_the_documented_on
     """coxa + moves the foot forward, femur + lifts it, tibia + moves it outwards, on every leg."""
     model = PhantomXModel()
     angles = {"coxa": 0.3, "femur": 0.4, "tibia": -0.2}
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("flat"), 0)
         c, r = world.client, world.robot
         by_name = {pb.getJointInfo(r, i, physicsClientId=c)[1].decode(): i for i in range(pb.getNumJoints(r, physicsClientId=c))}

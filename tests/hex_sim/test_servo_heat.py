@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from hex_sim.robot_model import SERVO_ALARMS, ServoSpec
+from hex_common.robot_model import SERVO_ALARMS, ServoSpec
 from hex_sim.servo import ServoBank
 
 DT = 1 / 240

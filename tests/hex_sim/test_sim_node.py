@@ -14,8 +14,8 @@ from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from hex_sim.course import load_course
-from hex_sim.robot_model import JOINT_NAMES
-from hex_sim.world import World
+from hex_common.robot_model import JOINT_NAMES
+from hex_sim.pybullet_world import PyBulletWorld
 
 LATCHED = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 
@@ -110,7 +110,7 @@ def test_lockstep_advances_one_control_period_per_command_and_waits_otherwise(si
 
 def test_a_trajectory_through_the_node_equals_the_same_steps_in_process(sim):
     _, s = sim("seed:=4", "course:=step_field")
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("step_field"), 4)
         targets = [world.stance + 0.3 * np.sin(2 * math.pi * k / 40 + np.arange(18)) for k in range(60)]
         expected = [world.step(t) for t in targets][-1]
@@ -163,3 +163,19 @@ def test_a_bad_course_parameter_stops_the_node_with_the_reason(start_node):
     p = start_node("hex_sim.sim_node", "--ros-args", "-p", "course:=moon")
     assert p.proc.wait(30) == 2
     assert "unknown course 'moon'" in p.log()
+
+
+def test_a_course_sent_as_text_needs_no_file_on_the_sims_machine_and_a_name_set_later_wins(sim):
+    import json
+
+    from hex_sim.course import course_text
+
+    _, s = sim()
+    setter = s.probe.parameter_setter("hex_sim")
+    text = course_text("step_field").replace("name: step_field", "name: sent_as_text")
+    assert all(r.successful for r in setter(course="/nowhere/on/this/machine.yaml", course_yaml=text))
+    reset = s.probe.call(s.reset_client, Trigger.Request())
+    assert reset.success and json.loads(reset.message)["course"] == "sent_as_text"
+    assert all(r.successful for r in setter(course="paper"))  # a name alone: the name, not the old text
+    reset = s.probe.call(s.reset_client, Trigger.Request())
+    assert reset.success and json.loads(reset.message)["course"] == "paper"

@@ -3,13 +3,13 @@ import numpy as np
 import pytest
 
 from hex_sim.course import load_course
-from hex_sim.world import World
+from hex_sim.pybullet_world import PyBulletWorld
 
 
 @pytest.fixture(scope="module")
 def standing():
     """30 s of sim time holding the neutral stance on flat ground, sampled every control tick."""
-    with World() as world:
+    with PyBulletWorld() as world:
         first = world.reset(load_course("flat"), 0)
         states = [world.step(world.stance) for _ in range(round(30 * world.physics.control_rate))]
         yield world, first, states

@@ -9,16 +9,17 @@ import pytest
 
 from hex_sim.course import load_course
 from hex_sim.servo import ServoBank
-from hex_sim.robot_model import ServoSpec
-from hex_sim.world import PhysicsBlowUp, PhysicsConfig, World
+from hex_common.robot_model import ServoSpec
+from hex_sim.world import PhysicsBlowUp, PhysicsConfig
+from hex_sim.pybullet_world import PyBulletWorld
 
 _WALK = """
 import hashlib, json, math, sys
 import numpy as np
 from hex_sim.course import load_course
-from hex_sim.world import World
+from hex_sim.pybullet_world import PyBulletWorld
 digest = hashlib.sha256()
-with World() as world:
+with PyBulletWorld() as world:
     world.reset(load_course(sys.argv[1]), int(sys.argv[2]))
     for k in range(int(sys.argv[3])):
         t = k / world.physics.control_rate
@@ -48,7 +49,7 @@ def test_reset_restores_the_same_trajectory_in_one_process():
         world.reset(load_course("step_field"), 3)
         return [world.step(world.stance + 0.2 * math.sin(k / 5)).base_position for k in range(80)]
 
-    with World() as world:
+    with PyBulletWorld() as world:
         first, second = run(world), run(world)
         world.reset(load_course("flat"), 0)
         third = run(world)
@@ -56,7 +57,7 @@ def test_reset_restores_the_same_trajectory_in_one_process():
 
 
 def test_step_returns_time_and_every_state_field():
-    with World() as world:
+    with PyBulletWorld() as world:
         s0 = world.reset(load_course("flat"), 0)
         s1 = world.step(world.stance)
     assert s0.time == 0.0 and s1.time == pytest.approx(1 / world.physics.control_rate)
@@ -71,7 +72,7 @@ def test_reported_velocity_equals_the_rate_of_change_of_position():
     Sampled every physics step: at the control rate the servos' stair-step goals make the motion
     pulse within a tick, as a real AX-12A's does.
     """
-    with World(physics=PhysicsConfig(control_rate=240.0)) as world:
+    with PyBulletWorld(physics=PhysicsConfig(control_rate=240.0)) as world:
         world.reset(load_course("flat"), 0)
         rate = world.physics.control_rate
         bob = np.zeros(18)
@@ -88,7 +89,7 @@ def test_servos_never_drive_faster_or_harder_than_an_ax12a():
     """A leg in the air told to jump 1.2 rad moves at the no-load speed at most, within 10 %: near the goal
     the compliance slope limits the braking torque, as on the real servo, so an arriving leg overshoots a little."""
     spec = ServoSpec()
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("flat"), 0)
         c, r = world.client, world.robot
         pb.resetBasePositionAndOrientation(r, [0, 0, 0.5], [0, 0, 0, 1], physicsClientId=c)
@@ -140,7 +141,7 @@ def test_goals_beyond_the_joint_range_are_clamped_and_counted():
 
 
 def test_non_finite_targets_never_reach_the_physics():
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("flat"), 0)
         bad = world.stance.copy()
         bad[4] = math.nan
@@ -152,7 +153,7 @@ def test_non_finite_targets_never_reach_the_physics():
 
 
 def test_a_physics_blow_up_is_reported_not_returned():
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(load_course("flat"), 0)
         pb.resetBaseVelocity(world.robot, [500, 0, 0], [0, 0, 0], physicsClientId=world.client)
         with pytest.raises(PhysicsBlowUp, match="physics diverged at t=.*raise physics_rate"):

@@ -17,9 +17,10 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
 
-from hex_sim.messages import command_msg
-from hex_sim.executor import run_nodes
-from hex_sim.timebase import seconds_to_ns, stamp_to_ns, trial_time
+from hex_common import contract as c
+from hex_common.executor import run_nodes
+from hex_common.messages import command_msg
+from hex_common.timebase import seconds_to_ns, stamp_to_ns, trial_time
 
 from .gait import GaitConfig, GenomeError, joint_angles, validate_genome
 from .genome_io import load_gait
@@ -30,27 +31,27 @@ _GAIT_PARAMETERS = ("genome", "frequency", "coxa_amplitude")
 
 class ControllerNode(Node):
     def __init__(self, **kwargs):
-        super().__init__("hex_controller", **kwargs)
+        super().__init__(c.CONTROLLER_NODE, **kwargs)
         genome, config = load_gait(_DEFAULT_GAIT)
         self.declare_parameter("genome", genome.tolist(), ParameterDescriptor(
             description="24 genes: front/middle/rear x femur/tibia x period, phase, range, shift"))
         self.declare_parameter("frequency", config.frequency, ParameterDescriptor(description="[Hz] coxa cycles"))
         self.declare_parameter("coxa_amplitude", config.coxa_amplitude, ParameterDescriptor(description="[rad]"))
-        self.declare_parameter("trial_start", -1.0, ParameterDescriptor(
+        self.declare_parameter(c.TRIAL_START, c.DISARMED, ParameterDescriptor(
             description="[s sim time] gait time zero; negative = disarmed"))
         self.declare_parameter("clock_source", "sim", ParameterDescriptor(description="sim | wall"))
-        self.declare_parameter("control_rate", 40.0, ParameterDescriptor(description="[Hz] wall mode only"))
+        self.declare_parameter("control_rate", c.CONTROL_RATE, ParameterDescriptor(description="[Hz] wall mode only"))
         self.genome, self.config = genome, config
         self.start_ns: int | None = None  # None = disarmed
         self._load_gait_parameters()
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
-        self.publisher = self.create_publisher(JointTrajectory, "joint_commands", 10)
+        self.publisher = self.create_publisher(JointTrajectory, c.JOINT_COMMANDS, c.COMMAND_DEPTH)
         self.last_clock: Clock | None = None
         source = self.get_parameter("clock_source").value
         self.hot_subscriptions = []
         if source == "sim":
-            self.hot_subscriptions.append(self.create_subscription(Clock, "/clock", self._on_clock, 100))
+            self.hot_subscriptions.append(self.create_subscription(Clock, c.CLOCK, self._on_clock, 100))
         elif source == "wall":
             self._armed_at = time.monotonic()
             self.create_timer(1.0 / float(self.get_parameter("control_rate").value), self._on_wall_tick)
@@ -66,7 +67,7 @@ class ControllerNode(Node):
         for p in params:
             if p.name in values:
                 values[p.name] = p.value
-            if p.name == "trial_start" and not (isinstance(p.value, float) and math.isfinite(p.value)):
+            if p.name == c.TRIAL_START and not (isinstance(p.value, float) and math.isfinite(p.value)):
                 return SetParametersResult(successful=False, reason="trial_start must be a finite number [s]")
         try:
             _gait_from(values)
@@ -78,8 +79,8 @@ class ControllerNode(Node):
         names = {p.name for p in params}
         if names & set(_GAIT_PARAMETERS):
             self._load_gait_parameters()
-        if "trial_start" in names:
-            start = float(self.get_parameter("trial_start").value)
+        if c.TRIAL_START in names:
+            start = float(self.get_parameter(c.TRIAL_START).value)
             self.start_ns = seconds_to_ns(start) if start >= 0 else None
             self._armed_at = time.monotonic()
             if self.last_clock is not None:
@@ -110,6 +111,7 @@ def _gait_from(values: dict):
 
 def main(args: list[str] | None = None) -> int:
     return run_nodes(lambda: [ControllerNode()], args, "hex-controller", (GenomeError, ValueError))
+
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hex_sim.robot_model import JOINT_NAMES, PhantomXModel
+from hex_common.robot_model import JOINT_NAMES, PhantomXModel
 
 from .gait import GaitConfig, joint_angles, joint_speeds, validate_genome
 

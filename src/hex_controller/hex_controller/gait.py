@@ -10,7 +10,7 @@ so three feet are always down.
 
 Only the front, middle and rear legs are evolved; the right side runs the
 left side's genes half a cycle later (PAPER.md). Angles follow the sign
-conventions of hex_sim.robot_model: coxa + forward, femur + up, tibia + out.
+conventions of hex_common.robot_model: coxa + forward, femur + up, tibia + out.
 """
 from __future__ import annotations
 
@@ -85,7 +85,7 @@ class GaitConfig:
             raise ValueError(f"coxa_amplitude must be in [0, pi/2] rad, got {self.coxa_amplitude}")
 
 
-_LEGS = ("lf", "lm", "lr", "rf", "rm", "rr")  # hex_sim.robot_model.LEG_NAMES order
+_LEGS = ("lf", "lm", "lr", "rf", "rm", "rr")  # hex_common.robot_model.LEG_NAMES order
 _LEG_PHASE = np.array([0.0, math.pi, 0.0, math.pi, 0.0, math.pi])  # tripod
 _LEG_POSITION_INDEX = np.array([0, 1, 2, 0, 1, 2])
 

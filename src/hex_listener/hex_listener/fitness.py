@@ -11,7 +11,7 @@ tipping keeps what it walked and gains nothing for speed it could not sustain, a
 the paper's scale (fitness ~6 for a 6.2 m trial, 5.7 for 5.9 m: D weighted 0.95 plus a
 bounded 5 % stability bonus).
 
-Beside the pose, the monitor takes the sim's per-tick report (hex_sim.contacts.TickReport) where
+Beside the pose, the monitor takes the sim's per-tick report (hex_common.contacts.TickReport) where
 there is one: the trial's ground contacts give `non_foot_load_share` and `body_contact_time`,
 and the servos' heat `peak_servo_temperature`; a servo's Alarm Shutdown ends the trial
 (`servo_shutdown`), and so, if `max_body_contact` is set, does a thorax dragging that long.
@@ -24,8 +24,9 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from hex_sim.contacts import ContactTotals, TickReport
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.contacts import ContactTotals, TickReport
+from hex_common.contract import TRIAL_DURATION
+from hex_common.robot_model import JOINT_NAMES
 
 END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "body_contact", "servo_shutdown",
                "blow_up", "timeout")
@@ -33,7 +34,7 @@ END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", 
 
 @dataclass(frozen=True)
 class TrialLimits:
-    duration: float = 90.0  # [s] trial time limit
+    duration: float = TRIAL_DURATION  # [s] trial time limit
     finish_x: float = math.inf  # [m] the trial ends when the base passes this x (course length)
     max_roll: float = math.radians(45.0)  # [rad]
     max_pitch: float = math.radians(70.0)  # [rad]
@@ -153,8 +154,14 @@ class FitnessMonitor:
             return "time_limit", f"{lim.duration:g} s"
         return "", ""
 
+    def end(self, reason: str, detail: str = "") -> TrialResult:
+        """End the trial from outside (a timeout, a physics blow-up) with the result as of now."""
+        if self.result is None:
+            self.result = self.summary(reason, detail)
+        return self.result
+
     def summary(self, reason: str, detail: str = "") -> TrialResult:
-        """The result as of now, ended for `reason` (also used for a timeout from outside)."""
+        """The result as of now, as if ended for `reason` (the running status uses it too)."""
         lim = self.limits
         distance = self._x - self._start_x if self._start_x is not None else 0.0
         instability = self._dw_sum / self._ticks if self._ticks else 0.0

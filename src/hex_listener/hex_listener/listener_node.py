@@ -2,9 +2,9 @@
 
 Armed by setting `trial_start` (sim time of the trial's first tick) with the trial's
 limits; it then feeds every new odometry tick at or after trial_start to the
-FitnessMonitor and publishes the result (latched) once the trial ends: by the monitor's
-rules, or with end reason `timeout` when no new pose arrives for `tick_timeout` wall
-seconds (a stalled sim or a dead controller).
+FitnessMonitor (through the TrialGate, gate.py) and publishes the result (latched) once the
+trial ends: by the monitor's rules, or with end reason `timeout` when no new pose arrives
+for `tick_timeout` wall seconds (a stalled sim or a dead controller).
 """
 from __future__ import annotations
 
@@ -18,17 +18,16 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
-from hex_sim.executor import run_nodes
-from hex_sim.messages import tick_report_from_msg
-from hex_sim.sim_node import TICK_QOS
-from hex_sim.timebase import control_period_ns, seconds_to_ns, stamp_to_ns, trial_time
+from hex_common import contract as c
+from hex_common.executor import run_nodes
+from hex_common.messages import tick_report_from_msg
+from hex_common.timebase import control_period_ns, seconds_to_ns, stamp_to_ns
 
-from .fitness import FitnessMonitor, TrialLimits, TrialResult
+from .fitness import TrialLimits, TrialResult
+from .gate import TrialGate
 from .messages import result_status
-from .ticks import TickJoiner
 
 _LIMIT_PARAMETERS = {  # parameter -> (TrialLimits field, scale to SI)
     "duration": ("duration", 1.0),
@@ -46,35 +45,35 @@ _STATUS_PERIOD = 0.5  # [s wall]
 
 class ListenerNode(Node):
     def __init__(self, **kwargs):
-        super().__init__("hex_listener", **kwargs)
+        super().__init__(c.LISTENER_NODE, **kwargs)
         defaults = TrialLimits()
         for name, (field_name, scale) in _LIMIT_PARAMETERS.items():
             value = getattr(defaults, field_name) / scale
             self.declare_parameter(name, 1e9 if math.isinf(value) else value)
-        self.declare_parameter("trial_start", -1.0)
+        self.declare_parameter(c.TRIAL_START, c.DISARMED)
         self.declare_parameter("tick_timeout", 5.0)
-        self.declare_parameter("control_rate", 40.0)
+        self.declare_parameter("control_rate", c.CONTROL_RATE)  # 0: poses at their own rate (a real robot)
         self.declare_parameter("tick_reports", True)  # pair each pose with sim/tick_report (False: a real robot)
-        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                             reliability=ReliabilityPolicy.RELIABLE)
-        self.result_pub = self.create_publisher(DiagnosticStatus, "listener/result", latched)
-        self.status_pub = self.create_publisher(DiagnosticStatus, "listener/status", 10)
-        self.hot_subscriptions = [self.create_subscription(Odometry, "odom", self._on_odom, TICK_QOS),
-                                  self.create_subscription(DiagnosticArray, "sim/tick_report", self._on_report,
-                                                           TICK_QOS)]
-        self.create_subscription(DiagnosticStatus, "sim/status", self._on_sim_status, latched)
-        self.create_service(Trigger, "listener/reset", self._on_reset)
+        self.result_pub = self.create_publisher(DiagnosticStatus, c.LISTENER_RESULT, c.LATCHED_QOS)
+        self.status_pub = self.create_publisher(DiagnosticStatus, c.LISTENER_STATUS, 10)
+        self.hot_subscriptions = [self.create_subscription(Odometry, c.ODOM, self._on_odom, c.TICK_QOS),
+                                  self.create_subscription(DiagnosticArray, c.TICK_REPORT, self._on_report,
+                                                           c.TICK_QOS)]
+        self.create_subscription(DiagnosticStatus, c.SIM_STATUS, self._on_sim_status, c.LATCHED_QOS)
+        self.create_service(Trigger, c.LISTENER_RESET, self._on_reset)
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
-        self.monitor = FitnessMonitor(self._limits())
-        self.trial_start, self.start_ns = -1.0, None
+        self.trial_start = c.DISARMED
+        self.gate = TrialGate(self._limits())
         self.last_odom: Odometry | None = None
         self.last_report: DiagnosticArray | None = None
-        self.joiner = TickJoiner()
-        self.last_tick_ns = -1
         self._last_progress = time.monotonic()
         self._last_status = 0.0
         self.create_timer(0.1, self._watchdog)
+
+    @property
+    def monitor(self):
+        return self.gate.monitor
 
     def _limits(self, overrides: dict | None = None) -> TrialLimits:
         values = {name: self.get_parameter(name).value for name in _LIMIT_PARAMETERS}
@@ -93,34 +92,30 @@ class ListenerNode(Node):
 
     def _apply(self, params) -> None:
         names = {p.name for p in params}
-        if names & set(_LIMIT_PARAMETERS) or "trial_start" in names:
-            self._arm(float(self.get_parameter("trial_start").value))
+        if names & set(_LIMIT_PARAMETERS) or c.TRIAL_START in names:
+            self._arm(float(self.get_parameter(c.TRIAL_START).value))
 
     def _arm(self, trial_start: float) -> None:
-        self.monitor = FitnessMonitor(self._limits())
-        self.trial_start, self.last_tick_ns, self.missed_poses = trial_start, -1, 0
-        self.blow_up: tuple[int, str] | None = None  # (last good tick [ns], detail) from the sim
         rate = float(self.get_parameter("control_rate").value)
-        self.period_ns = control_period_ns(rate) if rate > 0 else None  # None: poses at their own rate
-        self.start_ns = seconds_to_ns(trial_start) if trial_start >= 0 else None
-        self.joiner = TickJoiner(bool(self.get_parameter("tick_reports").value))
+        self.trial_start = trial_start
+        self.gate = TrialGate(self._limits(), seconds_to_ns(trial_start) if trial_start >= 0 else None,
+                              control_period_ns(rate) if rate > 0 else None,
+                              bool(self.get_parameter("tick_reports").value))
         self._last_progress = time.monotonic()
-        if trial_start >= 0:
+        if self.gate.armed:  # the tick the sim published before the trial was armed
             for msg, handler in ((self.last_report, self._on_report), (self.last_odom, self._on_odom)):
                 if msg is not None:
                     handler(msg)
 
     def _on_reset(self, request, response):
-        self.set_parameters([rclpy.parameter.Parameter("trial_start", value=-1.0)])
+        self.set_parameters([rclpy.parameter.Parameter(c.TRIAL_START, value=c.DISARMED)])
         response.success, response.message = True, "disarmed"
         return response
 
     def _on_odom(self, msg: Odometry) -> None:
         self.last_odom = msg
-        t_ns = stamp_to_ns(msg.header.stamp)
-        if self._wanted(t_ns):
-            for tick in self.joiner.add_pose(t_ns, msg):
-                self._on_tick(*tick)
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        self._took(self.gate.pose(stamp_to_ns(msg.header.stamp), (p.x, p.y, p.z), (q.x, q.y, q.z, q.w)))
 
     def _on_report(self, msg: DiagnosticArray) -> None:
         self.last_report = msg
@@ -129,71 +124,52 @@ class ListenerNode(Node):
         except ValueError as err:
             self.get_logger().error(str(err))
             return
-        if self._wanted(t_ns):
-            for tick in self.joiner.add_report(t_ns, report):
-                self._on_tick(*tick)
+        self._took(self.gate.report(t_ns, report))
 
-    def _wanted(self, t_ns: int) -> bool:
-        return not (self.start_ns is None or self.monitor.ended or t_ns < self.start_ns or t_ns <= self.last_tick_ns)
-
-    def _on_tick(self, t_ns: int, msg: Odometry, report) -> None:
-        if self.monitor.ended:
+    def _took(self, outcomes: list[TrialResult | None]) -> None:
+        if not outcomes:
             return
-        if self.period_ns and self.last_tick_ns >= 0 and t_ns - self.last_tick_ns != self.period_ns:
-            self.missed_poses += round((t_ns - self.last_tick_ns) / self.period_ns) - 1
-        self.last_tick_ns = t_ns
         self._last_progress = time.monotonic()
-        p, q = msg.pose.pose.position, msg.pose.pose.orientation
-        result = self.monitor.update(trial_time(t_ns - self.start_ns), (p.x, p.y, p.z), (q.x, q.y, q.z, q.w), report)
-        if result is not None:
-            self._finish(result)
-        elif self.blow_up is not None and t_ns >= self.blow_up[0]:
-            self._end_by_blow_up()
+        if ended := [r for r in outcomes if r is not None]:
+            self._finish(ended[0])
         elif time.monotonic() - self._last_status > _STATUS_PERIOD:
             self._publish_status(self.monitor.summary("running"))
 
     def _on_sim_status(self, status: DiagnosticStatus) -> None:
         """A physics blow-up ends the trial with the poses up to the last good tick, as in process."""
         values = {kv.key: kv.value for kv in status.values}
-        if not values.get("blow_up") or self.start_ns is None or self.monitor.ended:
+        if not values.get("blow_up") or not self.gate.running:
             return
-        if seconds_to_ns(float(values["trial_start"])) != self.start_ns:
-            return
-        self.blow_up = (seconds_to_ns(float(values["sim_time"])), values["blow_up"])
-        if self.last_tick_ns >= self.blow_up[0]:
-            self._end_by_blow_up()
-
-    def _end_by_blow_up(self) -> None:
-        result = self.monitor.summary("blow_up", self.blow_up[1])
-        self.monitor.result = result
-        self._finish(result)
+        result = self.gate.sim_blew_up(seconds_to_ns(float(values["trial_start"])),
+                                       seconds_to_ns(float(values["sim_time"])), values["blow_up"])
+        if result is not None:
+            self._finish(result)
 
     def _watchdog(self) -> None:
-        if self.start_ns is None or self.monitor.ended:
+        if not self.gate.running:
             return
         waited = time.monotonic() - self._last_progress
         if waited > float(self.get_parameter("tick_timeout").value):
-            result = self.monitor.summary(
-                "timeout", f"no new pose for {waited:.1f} s (sim stalled or controller not commanding)")
-            self.monitor.result = result
+            result = self.gate.stalled(f"no new pose for {waited:.1f} s (sim stalled or controller not commanding)")
             self._finish(result, DiagnosticStatus.ERROR)
 
     def _finish(self, result: TrialResult, level=DiagnosticStatus.OK) -> None:
-        if self.missed_poses:
+        if self.gate.missed_poses:
             level = DiagnosticStatus.ERROR
-        self.result_pub.publish(result_status(result, self.trial_start, self.missed_poses, level))
+        self.result_pub.publish(result_status(result, self.trial_start, self.gate.missed_poses, level))
         self._publish_status(result)
         self.get_logger().info(f"trial at {self.trial_start:.3f} ended: {json.dumps(result.as_dict())}")
 
     def _publish_status(self, result: TrialResult) -> None:
         self._last_status = time.monotonic()
-        status = result_status(result, self.trial_start, self.missed_poses)
+        status = result_status(result, self.trial_start, self.gate.missed_poses)
         status.name = "hex_listener/status"
         self.status_pub.publish(status)
 
 
 def main(args: list[str] | None = None) -> int:
     return run_nodes(lambda: [ListenerNode()], args, "hex-listener")
+
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import yaml
 
-from hex_sim.robot_model import JOINT_NAMES
+from hex_common.robot_model import JOINT_NAMES
 
 from .protocol import RAD_PER_TICK, TICKS
 

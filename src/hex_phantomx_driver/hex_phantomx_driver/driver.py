@@ -1,12 +1,17 @@
-"""What the driver sends to the servos each tick: limits, speed limit, stale-command stop (pure)."""
+"""What the driver sends to the servos each tick: limits, speed limit, stale-command stop, parking (pure).
+
+Parking walks the joints to a pose (the neutral stance) at the speed limit, one control tick at
+a time, as a state of the core: the node's timer steps it like any other tick, so nothing ever
+sleeps in a callback. Commands that arrive while parking are ignored (the trial is not armed).
+"""
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
 
-from hex_sim.commands import CommandFilter
-from hex_sim.robot_model import JOINT_NAMES, PhantomXModel
+from hex_common.commands import CommandFilter
+from hex_common.robot_model import JOINT_NAMES, PhantomXModel
 
 from .calibration import Calibration
 
@@ -31,19 +36,45 @@ class DriverCore:
         self.goal: np.ndarray | None = None  # [rad] last goal sent
         self.last_command = -np.inf
         self.stopped = True  # holding in place (no fresh command)
+        self.parking: np.ndarray | None = None  # [rad] the pose being walked to, None when not parking
+        self.park_deadline = 0.0
+        self.park_outcome = ""  # "parked" or "timed out", once the last parking ended
 
     def start(self, present: np.ndarray) -> None:
         """Begin from where the servos are: nothing moves until a command arrives."""
         self.goal = np.clip(present, self.lower, self.upper)
         self.commands = CommandFilter(goals=self.goal.copy())
 
-    def command(self, names, positions, now: float) -> None:
-        """Take a joint command (CommandRejected if malformed; the previous one stays)."""
+    def command(self, names, positions, now: float) -> bool:
+        """Take a joint command (CommandRejected if malformed; the previous one stays); False if
+        ignored because the robot is parking."""
+        if self.parking is not None:
+            return False
         self.commands.apply(names, positions)
         self.last_command = now
+        return True
+
+    def park(self, pose: np.ndarray, now: float, timeout: float = 5.0) -> None:
+        """Start walking to `pose` (clipped to the limits); `step` moves it, `parking` is None when done."""
+        self.parking = np.clip(np.asarray(pose, dtype=float), self.lower, self.upper)
+        self.commands.goals = self.parking.copy()
+        self.park_deadline, self.park_outcome = now + timeout, ""
+        self.last_command = now
+
+    def _parking_step(self, now: float) -> None:
+        if np.abs(self.goal - self.parking).max() <= 1e-3 or now > self.park_deadline:
+            self.park_outcome = "parked" if now <= self.park_deadline else "timed out"
+            self.parking = None
+            self.last_command = -np.inf  # hold the last goal (not the lagging reading) until the gait's first command
+            self.stopped = True
+            self.commands.goals = self.goal.copy()
+        else:
+            self.last_command = now  # parking is its own fresh command
 
     def step(self, dt: float, now: float, present: np.ndarray) -> dict[int, int]:
         """The goal ticks {servo id: tick} for this tick."""
+        if self.parking is not None:
+            self._parking_step(now)
         stale = now - self.last_command > self.limits.command_timeout
         if stale and not self.stopped:
             self.goal = np.clip(present, self.lower, self.upper)  # stop in place

@@ -5,8 +5,9 @@ Subscribes `joint_commands` (trajectory_msgs/JointTrajectory, as the sim), publi
 servo errors, stale commands, rejected commands). Real time: a wall-clock timer at
 `control_rate` reads every servo, then writes all 18 goals in one SYNC_WRITE. Torque starts
 off; `driver/torque` (std_srvs/SetBool) turns it on (goals first set to where the servos are,
-so nothing jumps) or off. On shutdown with torque on it walks the joints to the neutral stance
-at the speed limit, then turns torque off.
+so nothing jumps) or off. `sim/reset` walks to the neutral stance (a parking state of the core,
+stepped by the timer) and answers once there. On shutdown with torque on it walks the joints to the
+neutral stance at the speed limit, then turns torque off.
 """
 from __future__ import annotations
 
@@ -15,25 +16,30 @@ import time
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
+from rclpy.task import Future
 from sensor_msgs.msg import JointState
 from std_srvs.srv import SetBool, Trigger
 from trajectory_msgs.msg import JointTrajectory
 
-from hex_sim.commands import CommandRejected
-from hex_sim.executor import run_nodes
-from hex_sim.robot_model import JOINT_NAMES, PhantomXModel
-from hex_sim.world import neutral_stance
+from hex_common.commands import CommandRejected
+from hex_common.executor import run_nodes
+from hex_common.contract import COMMAND_DEPTH, DRIVER_NODE, DRIVER_STATUS, DRIVER_TORQUE, JOINT_COMMANDS, JOINT_STATES, \
+    SIM_RESET
+from hex_common.robot_model import JOINT_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel, neutral_stance
 
 from .bus import BusError, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from .driver import DriverCore, DriverLimits
 from .protocol import describe_errors
 
+PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
+
 
 class DriverNode(Node):
     def __init__(self, **kwargs):
-        super().__init__("hex_phantomx_driver", **kwargs)
+        super().__init__(DRIVER_NODE, **kwargs)
         self.declare_parameter("port", "/dev/ttyUSB0")
         self.declare_parameter("baudrate", 1_000_000)
         self.declare_parameter("calibration", str(DEFAULT_CALIBRATION))
@@ -51,11 +57,15 @@ class DriverNode(Node):
         self.present = self._read_all()
         self.core.start(self.present)
         self.period = 1.0 / float(get("control_rate"))
-        self.joint_pub = self.create_publisher(JointState, "joint_states", 10)
-        self.status_pub = self.create_publisher(DiagnosticStatus, "driver/status", 10)
-        self.hot_subscriptions = [self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)]
-        self.create_service(SetBool, "driver/torque", self._on_torque)
-        self.create_service(Trigger, "sim/reset", self._on_reset)
+        self._stance = neutral_stance(PhantomXModel(), STANCE_FEMUR, STANCE_CLEARANCE)
+        self._parked: Future | None = None
+        self.joint_pub = self.create_publisher(JointState, JOINT_STATES, 10)
+        self.status_pub = self.create_publisher(DiagnosticStatus, DRIVER_STATUS, 10)
+        self.hot_subscriptions = [self.create_subscription(JointTrajectory, JOINT_COMMANDS, self._on_command, COMMAND_DEPTH)]
+        self.create_service(SetBool, DRIVER_TORQUE, self._on_torque)
+        # The reset waits (as a coroutine) for the parking the control timer steps; in a callback group of its
+        # own, so the waiting reset does not hold the group of the timer and the other callbacks.
+        self.create_service(Trigger, SIM_RESET, self._on_reset, callback_group=MutuallyExclusiveCallbackGroup())
         self.create_timer(self.period, self._tick)
 
     def _read_all(self) -> np.ndarray:
@@ -78,18 +88,25 @@ class DriverNode(Node):
         if not msg.points:
             return
         try:
-            self.core.command(msg.joint_names, msg.points[0].positions, time.monotonic())
+            if not self.core.command(msg.joint_names, msg.points[0].positions, time.monotonic()):
+                self.get_logger().warning("ignored a joint command: the robot is parking for a reset")
         except CommandRejected as err:
             self.get_logger().warning(f"rejected joint command: {err} (held the previous command)")
 
     def _tick(self) -> None:
         self.present = self._read_all()
+        parking = self.core.parking is not None
         goals = self.core.step(self.period, time.monotonic(), self.present)
         if self.torque:
             try:
                 self.bus.write_goals(goals)
             except BusError as err:
                 self.errors["bus"] = str(err)
+                self.core.parking = None
+                self._parking_done(f"parking stopped: {err}")
+        if parking and self.core.parking is None:
+            self._parking_done("" if self.core.park_outcome == "parked" else
+                               f"the neutral stance was not reached within {PARK_TIMEOUT:g} s")
         msg = JointState(name=list(JOINT_NAMES), position=self.present.tolist())
         msg.header.stamp = self.get_clock().now().to_msg()
         self.joint_pub.publish(msg)
@@ -118,38 +135,40 @@ class DriverNode(Node):
         response.success, response.message = True, f"torque {'on' if request.data else 'off'}"
         return response
 
-    def _on_reset(self, request, response):
-        """The trial protocol's reset on the robot: walk to the neutral stance, start the trial now.
+    async def _on_reset(self, request, response):
+        """The trial protocol's reset on the robot: walk to the neutral stance, start the trial then.
 
         The robot must be put back at the start of the course by hand (or by its handler)
-        before the reset; torque must be on."""
+        before the reset; torque must be on. The walk is the core's parking state, stepped by
+        the control timer; this callback waits for it without blocking the executor."""
         if not self.torque:
             response.success, response.message = False, "torque is off: call driver/torque first"
             return response
-        try:
-            self.park(torque_off=False)
-        except BusError as err:
-            response.success, response.message = False, str(err)
+        self._parking_done("a newer sim/reset took over the parking")
+        self._parked = Future()
+        self.core.park(self._stance, time.monotonic(), PARK_TIMEOUT)
+        await self._parked
+        if self._parked.result():
+            response.success, response.message = False, self._parked.result()
             return response
         now = self.get_clock().now().nanoseconds
         response.success, response.message = True, json.dumps({"trial_start": now / 1e9, "course": "real", "seed": 0})
         return response
 
-    def park(self, timeout: float = 5.0, torque_off: bool = True) -> None:
-        """Walk to the neutral stance at the speed limit, then (on shutdown) torque off."""
+    def _parking_done(self, error: str = "") -> None:
+        if self._parked is not None and not self._parked.done():
+            self._parked.set_result(error)
+
+    def park(self, timeout: float = PARK_TIMEOUT) -> None:
+        """On shutdown (outside any callback): walk to the neutral stance, then torque off."""
         if not self.torque:
             return
-        stance = neutral_stance(PhantomXModel(), 0.5, 0.05)
-        self.core.command(list(JOINT_NAMES), stance.tolist(), time.monotonic())
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline and np.abs(self.core.goal - stance).max() > 1e-3:
-            self.core.last_command = time.monotonic()
+        self.core.park(self._stance, time.monotonic(), timeout)
+        while self.core.parking is not None:
             self.bus.write_goals(self.core.step(self.period, time.monotonic(), self.present))
             time.sleep(self.period)
-        self.core.last_command = -np.inf  # hold the stance until the gait's first command
-        if torque_off:
-            self.bus.set_torque(self.ids, False)
-            self.torque = False
+        self.bus.set_torque(self.ids, False)
+        self.torque = False
 
     def destroy_node(self):
         try:

@@ -54,14 +54,6 @@ class Course:
     description: str = ""
     source: str = ""
 
-    def ground_height(self, x: float) -> float:
-        """Height of the incline slab at x, without step cells [m]."""
-        z = 0.0
-        for s in self.segments:
-            if s.kind == "incline" and x >= s.start:
-                z = (min(x, s.end) - s.start) * math.tan(math.radians(s.angle_deg))
-        return z
-
 
 _COMMON = {"name": str, "description": str, "length": float, "width": float, "wall_height": float,
            "start_x": float, "cell_size": float, "surface": str, "friction": float, "segments": list}
@@ -165,23 +157,38 @@ def available_courses() -> list[str]:
     return sorted(p.stem for p in COURSES_DIR.glob("*.yaml"))
 
 
-def load_course(name_or_path: str | Path) -> Course:
-    """A shipped course by name (paper, flat, step_field) or a YAML file by path."""
+def course_path(name_or_path: str | Path) -> Path:
+    """The YAML file of a shipped course name (paper, flat, step_field, ...) or of a path."""
     path = Path(name_or_path)
     if not path.suffix:
         path = COURSES_DIR / f"{name_or_path}.yaml"
         if not path.exists():
             raise CourseError(f"unknown course {str(name_or_path)!r}; shipped courses: "
                               f"{', '.join(available_courses())}, or give a path to a YAML file")
+    return path
+
+
+def course_text(name_or_path: str | Path) -> str:
+    """The YAML text that defines a course: what recordings store and remote workers are sent."""
+    path = course_path(name_or_path)
     try:
-        text = path.read_text()
+        return path.read_text()
     except OSError as err:
         raise CourseError(f"cannot read course file {path}: {err.strerror}") from err
+
+
+def parse_course_text(text: str, source: str = "<text>") -> Course:
+    """A course from its YAML text (`source` names it in errors)."""
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as err:
-        raise CourseError(f"course file {path} is not valid YAML: {err}") from err
-    return parse_course(data, source=str(path))
+        raise CourseError(f"course file {source} is not valid YAML: {err}") from err
+    return parse_course(data, source=source)
+
+
+def load_course(name_or_path: str | Path) -> Course:
+    """A shipped course by name or a YAML file by path."""
+    return parse_course_text(course_text(name_or_path), source=str(course_path(name_or_path)))
 
 
 @dataclass(frozen=True)

@@ -9,7 +9,7 @@ import numpy as np
 import pybullet as pb
 
 from .course import Course, Terrain, TerrainBox, solid_mesh
-from .world import World
+from .pybullet_world import PyBulletWorld
 
 _HEIGHT_COLOURS = np.array([[0.80, 0.72, 0.52], [0.70, 0.55, 0.35], [0.55, 0.40, 0.25], [0.40, 0.28, 0.18]])
 _ROLE_COLOURS = {"beam": (0.85, 0.55, 0.1), "wall": (0.6, 0.65, 0.7), "slab": (0.5, 0.5, 0.55)}
@@ -65,7 +65,7 @@ def camera_image(client: int, target, distance: float, yaw: float, pitch: float,
 
 def render_course(course: Course, seed: int, out: str | Path, size=(1280, 720)) -> None:
     """The course from behind and above its start, with a close-up of the robot at the start inset."""
-    with World() as world:
+    with PyBulletWorld() as world:
         state = world.reset(course, seed)
         add_terrain_visuals(world.client, world.terrain)
         middle = (course.start_x + course.length) / 2
@@ -98,7 +98,7 @@ def render_poses(course: Course, seed: int, poses, size=(480, 270), camera: Tria
     frames show exactly what was recorded.
     """
     camera = camera or TrialCamera()
-    with World() as world:
+    with PyBulletWorld() as world:
         world.reset(course, seed)
         add_terrain_visuals(world.client, world.terrain)
         for position, orientation, joints in poses:

@@ -26,7 +26,7 @@ import numpy as np
 
 from dataclasses import dataclass
 
-from .robot_model import ServoSpec
+from hex_common.robot_model import ServoSpec
 
 
 @dataclass(frozen=True)

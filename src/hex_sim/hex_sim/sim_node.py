@@ -18,32 +18,32 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
-from .executor import run_nodes
-from .messages import joint_state_msg, odometry_msg, tick_report_msg, time_msg
-from .commands import CommandFilter, CommandRejected
-from .course import CourseError, build_terrain, load_course
-from .robot_model import urdf
-from .timebase import NS_PER_S, control_period_ns, stamp_to_ns
-from .world import PhysicsBlowUp, PhysicsConfig, World
+from hex_common import contract as c
+from hex_common.commands import CommandFilter, CommandRejected
+from hex_common.executor import run_nodes
+from hex_common.messages import joint_state_msg, odometry_msg, tick_report_msg, time_msg
+from hex_common.urdf import urdf
+from hex_common.timebase import NS_PER_S, control_period_ns, stamp_to_ns
 
-CLOCK_START_NS = NS_PER_S  # sim time of the first tick, 1 s: use_sim_time treats 0 as "no clock yet"
+from .course import CourseError, build_terrain, load_course, parse_course_text
+from .lockstep import Lockstep
+from .world import PhysicsBlowUp, PhysicsConfig, World, make_world
+
 _RETRANSMIT_PERIOD = 0.1  # [s wall] re-publish the awaited tick for late joiners
-TICK_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
-"""Per-tick state: 25 s of ticks may queue up for a busy subscriber before any is lost."""
 
 
 class SimNode(Node):
     def __init__(self, **kwargs):
-        super().__init__("hex_sim", **kwargs)
+        super().__init__(c.SIM_NODE, **kwargs)
         p = PhysicsConfig()
-        self.declare_parameter("course", "paper")
+        self.declare_parameter("course", "paper")  # a shipped course name or a YAML file on this machine
+        self.declare_parameter("course_yaml", "")  # the course as YAML text: used instead of `course` when set
         self.declare_parameter("seed", 0)
         self.declare_parameter("mode", "lockstep")
         self.declare_parameter("physics_rate", p.physics_rate)
@@ -53,18 +53,19 @@ class SimNode(Node):
         self.mode = self.get_parameter("mode").value
         if self.mode not in ("lockstep", "realtime"):
             raise ValueError(f"parameter 'mode' must be 'lockstep' or 'realtime', got {self.mode!r}")
-        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                             reliability=ReliabilityPolicy.RELIABLE)
-        self.clock_pub = self.create_publisher(Clock, "/clock", 10)
-        self.joint_pub = self.create_publisher(JointState, "joint_states", TICK_QOS)
-        self.odom_pub = self.create_publisher(Odometry, "odom", TICK_QOS)
-        self.report_pub = self.create_publisher(DiagnosticArray, "sim/tick_report", TICK_QOS)
-        self.status_pub = self.create_publisher(DiagnosticStatus, "sim/status", latched)
-        self.create_publisher(String, "robot_description", latched).publish(String(data=urdf()))
-        self.hot_subscriptions = [self.create_subscription(JointTrajectory, "joint_commands", self._on_command, 10)]
-        self.create_service(Trigger, "sim/reset", self._on_reset)
+        self.clock_pub = self.create_publisher(Clock, c.CLOCK, 10)
+        self.joint_pub = self.create_publisher(JointState, c.JOINT_STATES, c.TICK_QOS)
+        self.odom_pub = self.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
+        self.report_pub = self.create_publisher(DiagnosticArray, c.TICK_REPORT, c.TICK_QOS)
+        self.status_pub = self.create_publisher(DiagnosticStatus, c.SIM_STATUS, c.LATCHED_QOS)
+        self.create_publisher(String, c.ROBOT_DESCRIPTION, c.LATCHED_QOS).publish(String(data=urdf()))
+        self.hot_subscriptions = [self.create_subscription(JointTrajectory, c.JOINT_COMMANDS, self._on_command,
+                                                           c.COMMAND_DEPTH)]
+        self.create_service(Trigger, c.SIM_RESET, self._on_reset)
         self.world: World | None = None
-        self.trial_start_ns, self.tick, self.period_ns = CLOCK_START_NS, 0, 0
+        self._course_from_yaml = True  # False once `course` is set without `course_yaml`: the name wins
+        self.add_post_set_parameters_callback(self._on_parameters)
+        self.lockstep = Lockstep(0, lockstep=self.mode == "lockstep")
         self._reset_world()
         if self.mode == "realtime":
             self.create_timer(1.0 / self.world.physics.control_rate, self._advance)
@@ -72,7 +73,11 @@ class SimNode(Node):
 
     @property
     def sim_time_ns(self) -> int:
-        return self.trial_start_ns + self.tick * self.period_ns
+        return self.lockstep.sim_time_ns
+
+    @property
+    def trial_start_ns(self) -> int:
+        return self.lockstep.trial_start_ns
 
     @property
     def sim_time(self) -> float:
@@ -86,24 +91,27 @@ class SimNode(Node):
     def _reset_world(self) -> None:
         physics = self._physics()
         period_ns = control_period_ns(physics.control_rate)  # refuse before anything is replaced
-        course = load_course(self.get_parameter("course").value)
+        text, name = self.get_parameter("course_yaml").value, self.get_parameter("course").value
+        course = parse_course_text(text, source=name) if text and self._course_from_yaml else load_course(name)
         seed = int(self.get_parameter("seed").value)
         build_terrain(course, seed)
-        if self.world is not None:
-            self.trial_start_ns = self.sim_time_ns + self.period_ns
-            if self.world.physics != physics:
-                self.world.close()
-                self.world = None
+        if self.world is not None and self.world.physics != physics:
+            self.world.close()
+            self.world = None
         if self.world is None:
-            self.world = World(physics=physics)
+            self.world = make_world(physics=physics)
         self.state = self.world.reset(course, seed)
-        self.tick, self.period_ns = 0, period_ns
+        self.lockstep.reset(period_ns, time.monotonic())
         self.commands = CommandFilter(goals=self.world.stance.copy())
-        self.error, self.blown_up, self.blow_up_detail, self.late_commands = "", False, "", 0
+        self.error, self.blown_up, self.blow_up_detail = "", False, ""
         self._reported_shutdown = ""
-        self._waiting_since = time.monotonic()
         self._publish_tick()
         self._publish_status()
+
+    def _on_parameters(self, params) -> None:
+        names = {p.name for p in params}
+        if "course_yaml" in names or "course" in names:
+            self._course_from_yaml = "course_yaml" in names
 
     def _on_reset(self, request, response):
         try:
@@ -127,8 +135,7 @@ class SimNode(Node):
             self.get_logger().warning(f"rejected joint command: {err} (held the previous command)")
             self._publish_status()
             return
-        if self.mode == "lockstep" and stamp_to_ns(msg.header.stamp) != self.sim_time_ns:
-            self.late_commands += 1  # for another tick: neither applied nor stepped
+        if not self.lockstep.accepts(stamp_to_ns(msg.header.stamp)):  # for another tick: neither applied nor stepped
             self._publish_status()
             return
         goals = self.commands.apply(names, positions)
@@ -146,14 +153,13 @@ class SimNode(Node):
             return
         try:
             self.state = self.world.step(self.commands.goals if goals is None else goals)
-            self.tick += 1
+            self.lockstep.advanced(time.monotonic())
         except PhysicsBlowUp as err:
             self.error, self.blown_up, self.blow_up_detail = f"physics blew up: {err}; reset to continue", True, str(err)
             self.get_logger().error(self.error)
             self._publish_status()
             return
         self.error = ""
-        self._waiting_since = time.monotonic()
         self._publish_tick()
         if self.state.report.shutdown and self.state.report.shutdown != self._reported_shutdown:
             self._reported_shutdown = self.state.report.shutdown
@@ -163,9 +169,8 @@ class SimNode(Node):
     def _watchdog(self) -> None:
         if self.mode != "lockstep" or self.blown_up:
             return
-        waited = time.monotonic() - self._waiting_since
-        timeout = float(self.get_parameter("command_timeout").value)
-        if waited > timeout and not self.error:
+        waited = self.lockstep.stalled_for(time.monotonic(), float(self.get_parameter("command_timeout").value))
+        if waited is not None and not self.error:
             self.error = (f"lockstep stalled: no joint command for t={self.sim_time:.3f} s "
                           f"after {waited:.1f} s; is the controller running?")
             self.get_logger().error(self.error)
@@ -183,8 +188,8 @@ class SimNode(Node):
         level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK
         values = {"mode": self.mode, "sim_time": f"{self.sim_time:.9f}", "trial_start": f"{self.trial_start_ns / NS_PER_S:.9f}",
                   "course": self.world.course.name, "seed": str(self.world.terrain.seed),
-                  "rejected_commands": str(self.commands.rejected), "late_commands": str(self.late_commands),
-                  "clamped_goals": str(self.world.servos.clamped_goals),
+                  "rejected_commands": str(self.commands.rejected), "late_commands": str(self.lockstep.late_commands),
+                  "clamped_goals": str(self.world.clamped_goals),
                   "last_rejection": self.commands.last_reason, "blow_up": self.blow_up_detail,
                   "max_servo_temperature": f"{float(self.state.report.servo_temperatures.max()):.2f}",
                   "servo_shutdown": self.state.report.shutdown}

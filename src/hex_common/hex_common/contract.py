@@ -1,0 +1,64 @@
+"""The interface contract of the worker graph, each fact once (docs/interfaces.md is its prose).
+
+Names are relative, so a graph pushed into a namespace (`-r __ns:=/w0`) keeps them; `/clock`
+is the one absolute topic and is remapped per worker by the launcher. Every node, the trial
+client, the recorders and the replay take their names and QoS profiles from here.
+"""
+from __future__ import annotations
+
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from .timebase import NS_PER_S
+
+# -- time base -------------------------------------------------------------------------------
+CONTROL_RATE = 40.0
+"""[Hz] the control tick of sim, controller and listener (fits one AX-12 bus cycle)."""
+TRIAL_DURATION = 90.0
+"""[s] a trial's default time limit: the paper's 90 s."""
+CLOCK_START_NS = NS_PER_S
+"""Sim time of a trial's first tick, 1 s: use_sim_time treats 0 as "no clock yet"."""
+DISARMED = -1.0
+"""`trial_start` value that disarms the controller and the listener."""
+
+# -- node names ------------------------------------------------------------------------------
+SIM_NODE = "hex_sim"
+CONTROLLER_NODE = "hex_controller"
+LISTENER_NODE = "hex_listener"
+DRIVER_NODE = "hex_phantomx_driver"
+REPLAY_NODE = "hex_replay"
+
+# -- topics ----------------------------------------------------------------------------------
+CLOCK = "/clock"  # rosgraph_msgs/Clock
+JOINT_COMMANDS = "joint_commands"  # trajectory_msgs/JointTrajectory, one point, JOINT_NAMES order
+JOINT_STATES = "joint_states"  # sensor_msgs/JointState
+ODOM = "odom"  # nav_msgs/Odometry, ground truth, frame ODOM_FRAME -> BASE_FRAME
+TICK_REPORT = "sim/tick_report"  # diagnostic_msgs/DiagnosticArray: contacts and servo heat per tick
+SIM_STATUS = "sim/status"  # diagnostic_msgs/DiagnosticStatus, latched
+ROBOT_DESCRIPTION = "robot_description"  # std_msgs/String (URDF), latched
+LISTENER_RESULT = "listener/result"  # diagnostic_msgs/DiagnosticStatus, latched: the trial's result
+LISTENER_STATUS = "listener/status"  # diagnostic_msgs/DiagnosticStatus
+DRIVER_STATUS = "driver/status"  # diagnostic_msgs/DiagnosticStatus
+
+# -- services --------------------------------------------------------------------------------
+SIM_RESET = "sim/reset"  # std_srvs/Trigger: message is JSON {"trial_start", "course", "seed"}
+LISTENER_RESET = "listener/reset"  # std_srvs/Trigger
+DRIVER_TORQUE = "driver/torque"  # std_srvs/SetBool
+
+# -- frames ----------------------------------------------------------------------------------
+ODOM_FRAME = "odom"  # the course frame: x along the course, z up
+BASE_FRAME = "base_link"  # the thorax
+
+# -- the trial protocol's parameters, per node (the trial client sets these, nothing else) ----
+TRIAL_START = "trial_start"  # [s sim time] of the trial's first tick; DISARMED between trials
+CONTROLLER_TRIAL_PARAMETERS = ("genome", "frequency", "coxa_amplitude", TRIAL_START)
+LISTENER_TRIAL_PARAMETERS = ("duration", "finish_x", "max_body_contact", "tick_reports", "control_rate",
+                             TRIAL_START)
+SIM_TRIAL_PARAMETERS = ("course", "course_yaml", "seed", "physics_rate", "control_rate", "solver_iterations")
+
+# -- QoS -------------------------------------------------------------------------------------
+TICK_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+"""Per-tick state: 25 s of ticks may queue up for a busy subscriber before any is lost."""
+LATCHED_QOS = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+"""Status, results and the robot description: a late joiner gets the last message."""
+COMMAND_DEPTH = 10
+"""Queue depth of joint_commands (a command older than the next one is worthless)."""

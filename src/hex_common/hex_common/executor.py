@@ -1,0 +1,99 @@
+"""Spinning the project's nodes: a fast path for the per-tick topics, the executor for the rest.
+
+rclpy's SingleThreadedExecutor rebuilds its wait set in Python before every callback: with
+a lockstep sim that was most of the cost of a control tick (a 90 s trial through the
+graph took 2.2x the in-process time). rclpy's EventsExecutor would avoid it, but the one
+on PyPI (rclpy 7.1.6) never answers services. So `spin` waits on a small wait set that
+holds only the hot subscriptions (the joint commands, /clock, odometry) and takes their
+messages itself, in arrival order, and gives the ordinary executor a turn whenever those
+are idle and at least every `service_period`, for services, parameters and timers.
+
+Private rclpy API, on purpose: the wait set (`_rclpy.WaitSet`), the subscriptions' `handle`
+(`take_message`, `pointer`) and `SignalHandlerGuardCondition` are rclpy internals, used as
+rclpy 7.1.6 (pinned in requirements.txt) has them; every use is marked "private rclpy API".
+A new rclpy needs this module checked (tests/hex_*/test_*_node.py exercise it).
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # private rclpy API
+from rclpy.signals import SignalHandlerGuardCondition  # private rclpy API
+
+_IDLE_WAIT_NS = 2_000_000  # wait this long for a hot message before giving the executor a turn
+PARENT_ENV = "HEX_PARENT_PID"
+"""Set by the launcher: a node whose launcher is gone (even killed with SIGKILL) shuts down."""
+
+
+def _orphaned() -> bool:
+    parent = os.environ.get(PARENT_ENV)
+    return parent is not None and os.getppid() != int(parent)
+
+
+def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
+    """Spin `nodes` until shutdown; `hot_subscriptions` are served on the fast path."""
+    executor = SingleThreadedExecutor(context=nodes[0].context)
+    for node in nodes:
+        executor.add_node(node)
+    context = nodes[0].context
+    wait_set = _rclpy.WaitSet(len(hot_subscriptions), 1, 0, 0, 0, 0, context.handle)  # private rclpy API
+    sigint = SignalHandlerGuardCondition(context=context)
+    try:
+        last_turn = time.monotonic()
+        while context.ok():
+            wait_set.clear_entities()
+            for sub in hot_subscriptions:
+                wait_set.add_subscription(sub.handle)
+            wait_set.add_guard_condition(sigint.handle)
+            wait_set.wait(_IDLE_WAIT_NS)
+            if sigint.handle.pointer in wait_set.get_ready_entities("guard_condition"):
+                raise KeyboardInterrupt
+            ready = wait_set.get_ready_entities("subscription")
+            for sub in hot_subscriptions:
+                if sub.handle.pointer in ready:
+                    _take_all(sub)
+            if not ready or time.monotonic() - last_turn > service_period:
+                if _orphaned():
+                    raise KeyboardInterrupt
+                executor.spin_once(timeout_sec=0)
+                last_turn = time.monotonic()
+    finally:
+        sigint.destroy()
+        executor.shutdown()
+
+
+def _take_all(sub) -> None:
+    while True:
+        with sub.handle:
+            taken = sub.handle.take_message(sub.msg_type, sub.raw)  # private rclpy API
+        if taken is None:
+            return
+        sub.callback(taken[0])
+
+
+def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (ValueError,)) -> int:
+    """A node executable's whole life: init, make the nodes, spin, always destroy and shut down.
+
+    Errors in `user_errors` (a bad parameter, an unknown course) print `prog: reason` and
+    exit with 2; Ctrl-C and an external shutdown exit with 0.
+    """
+    rclpy.init(args=args)
+    nodes = []
+    try:
+        nodes = make_nodes()
+        spin(nodes, [sub for node in nodes for sub in node.hot_subscriptions])
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except user_errors as err:
+        print(f"{prog}: {err}", file=sys.stderr)
+        return 2
+    finally:
+        for node in nodes:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0

@@ -1,0 +1,102 @@
+"""WorldState -> the standard ROS 2 messages of the interface contract (message types only, no node)."""
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from .contract import BASE_FRAME, ODOM_FRAME
+from .contacts import LINK_KINDS, ContactSample, TickReport
+from .robot_model import JOINT_NAMES
+from .timebase import NS_PER_S, stamp_to_ns
+
+
+
+class RobotState(Protocol):
+    """What the state messages read from a state (hex_sim.world.WorldState is one)."""
+
+    joint_positions: np.ndarray
+    joint_velocities: np.ndarray
+    joint_efforts: np.ndarray
+    base_position: np.ndarray
+    base_orientation: np.ndarray
+    base_linear_velocity: np.ndarray
+    base_angular_velocity: np.ndarray
+
+_NAMES = list(JOINT_NAMES)
+
+
+def time_msg(ns: int) -> Time:
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
+def body_frame(quaternion_xyzw: np.ndarray, world_vector: np.ndarray) -> np.ndarray:
+    """Express a course-frame vector in the base_link frame (Odometry twists are in child_frame_id)."""
+    x, y, z, w = quaternion_xyzw
+    rot = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                    [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                    [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+    return rot.T @ world_vector
+
+
+def joint_state_msg(s: RobotState, stamp: Time) -> JointState:
+    msg = JointState(name=_NAMES, position=s.joint_positions.tolist(),
+                     velocity=s.joint_velocities.tolist(), effort=s.joint_efforts.tolist())
+    msg.header.stamp = stamp
+    return msg
+
+
+def odometry_msg(s: RobotState, stamp: Time) -> Odometry:
+    msg = Odometry()
+    msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, ODOM_FRAME, BASE_FRAME
+    pose = msg.pose.pose
+    pose.position.x, pose.position.y, pose.position.z = s.base_position.tolist()
+    o = pose.orientation
+    o.x, o.y, o.z, o.w = s.base_orientation.tolist()
+    lin = body_frame(s.base_orientation, s.base_linear_velocity)
+    ang = body_frame(s.base_orientation, s.base_angular_velocity)
+    t = msg.twist.twist
+    t.linear.x, t.linear.y, t.linear.z = lin.tolist()
+    t.angular.x, t.angular.y, t.angular.z = ang.tolist()
+    return msg
+
+
+def command_msg(angles: np.ndarray, stamp: Time) -> JointTrajectory:
+    msg = JointTrajectory(joint_names=_NAMES, points=[JointTrajectoryPoint(positions=angles.tolist())])
+    msg.header.stamp = stamp
+    return msg
+
+
+def tick_report_msg(report: TickReport, stamp: Time) -> DiagnosticArray:
+    """`sim/tick_report`: the tick's ground contacts and servo temperatures; floats as exact repr text."""
+    c = report.contacts
+    contacts = [KeyValue(key=f"{k}_impulse", value=repr(float(v))) for k, v in zip(LINK_KINDS, c.impulse)]
+    contacts += [KeyValue(key="thorax_time", value=repr(c.thorax_time)),
+                 KeyValue(key="self_contact_time", value=repr(c.self_contact_time))]
+    servos = [KeyValue(key=n, value=repr(float(t))) for n, t in zip(JOINT_NAMES, report.servo_temperatures)]
+    servos.append(KeyValue(key="shutdown", value=report.shutdown))
+    msg = DiagnosticArray(status=[
+        DiagnosticStatus(level=DiagnosticStatus.OK, name="hex_sim/contacts", message="normal impulse [N*s]",
+                         values=contacts),
+        DiagnosticStatus(level=DiagnosticStatus.ERROR if report.shutdown else DiagnosticStatus.OK,
+                         name="hex_sim/servos", message=report.shutdown or "temperatures [C]", values=servos)])
+    msg.header.stamp = stamp
+    return msg
+
+
+def tick_report_from_msg(msg: DiagnosticArray) -> tuple[int, TickReport]:
+    """(stamp [ns], report) from a `sim/tick_report` message; the inverse of tick_report_msg."""
+    by_name = {s.name: {kv.key: kv.value for kv in s.values} for s in msg.status}
+    try:
+        contacts, servos = by_name["hex_sim/contacts"], by_name["hex_sim/servos"]
+        sample = ContactSample(np.array([float(contacts[f"{k}_impulse"]) for k in LINK_KINDS]),
+                               float(contacts["thorax_time"]), float(contacts["self_contact_time"]))
+        temps = np.array([float(servos[n]) for n in JOINT_NAMES])
+    except (KeyError, ValueError) as err:
+        raise ValueError(f"malformed sim/tick_report message: {err}") from None
+    return stamp_to_ns(msg.header.stamp), TickReport(sample, temps, servos.get("shutdown", ""))

@@ -1,0 +1,165 @@
+"""hex-evolve (ros2 run hex_evolver evolve): the paper's evolution, over worker graphs or in process."""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from hex_controller.gait import GenomeError
+from hex_sim.course import CourseError
+
+from hex_evolver.evolution.optimizer import OPTIMIZERS
+from hex_evolver.evolution.paper_ea import EAConfig
+from hex_evolver.evolution.run import PRESETS, Run, RunConfig
+
+
+def _parse(argv):
+    p = argparse.ArgumentParser(prog="hex-evolve", description=__doc__)
+    p.add_argument("--preset", choices=PRESETS, default="small",
+                   help="small (default: 10 x 3 generations of 20 s trials, minutes) or paper (200 x 23 of 90 s)")
+    p.add_argument("--population", type=int, help="individuals per generation")
+    p.add_argument("--generations", type=int, help="generations, the first included")
+    p.add_argument("--duration", type=float, help="trial time limit [s]")
+    p.add_argument("--course", help="course name or YAML (default paper)")
+    p.add_argument("--course-seed", type=int, default=0, help="the course instance (default 0)")
+    p.add_argument("--seed", type=int, default=0, help="the EA's random seed (default 0)")
+    p.add_argument("--seed-gait", default="all_terrain", help="gait generation 0 mutates (default all_terrain)")
+    p.add_argument("--optimizer", choices=OPTIMIZERS, default="paper",
+                   help="the optimizer (default paper: the paper's EA, two parents per generation)")
+    p.add_argument("--mutation-sigma", type=float, default=0.1, help="Gaussian sigma, fraction of each gene's range")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                   help="local worker graphs started by this run (default: one per core; 0 with --worker)")
+    p.add_argument("--worker", action="append", default=[], metavar="NAMESPACE",
+                   help="also use the worker graph running under NAMESPACE on this ROS_DOMAIN_ID (repeatable)")
+    p.add_argument("--robot", action="append", default=[], metavar="NAMESPACE",
+                   help="also run trials on the real PhantomX graph under NAMESPACE (driver, wall-clock "
+                        "controller, listener, motion-capture odom); repeatable")
+    p.add_argument("--inproc", action="store_true", help="run trials in worker processes without ROS")
+    p.add_argument("--process-per-node", action="store_true",
+                   help="start each local worker as three processes (sim, controller, listener) instead of one")
+    p.add_argument("--max-body-contact", type=float, metavar="SECONDS",
+                   help="end a trial (body_contact) when the thorax drags this long without a break (default: off, "
+                        "as in the paper)")
+    p.add_argument("--no-record", action="store_true", help="do not write an MCAP per trial")
+    p.add_argument("--record-rate", type=float, default=10.0, help="MCAP ticks per second (default 10 of 40)")
+    p.add_argument("--out", default="runs", help="parent folder of the run folder (default runs/)")
+    p.add_argument("--name", help="run folder name (default evolve-<time>)")
+    p.add_argument("--no-report", action="store_true",
+                   help="do not write the report (hex-report: figures, report.md) when the run completes")
+    p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run (other options are ignored)")
+    return p.parse_args(argv)
+
+
+def _config(opts) -> RunConfig:
+    preset = PRESETS[opts.preset]
+    pick = lambda value, key: preset[key] if value is None else value  # noqa: E731  (0 is refused, not defaulted)
+    ea = EAConfig(population=pick(opts.population, "population"), generations=pick(opts.generations, "generations"),
+                  mutation_sigma=opts.mutation_sigma, initial_sigma=opts.mutation_sigma, seed=opts.seed)
+    return RunConfig(ea=ea, seed_gait=opts.seed_gait, course=pick(opts.course, "course"),
+                     course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
+                     record=not opts.no_record, record_rate=opts.record_rate,
+                     max_body_contact=opts.max_body_contact, optimizer=opts.optimizer)
+
+
+class Progress:
+    """A bar on a terminal, one plain line per trial otherwise."""
+
+    def __init__(self, stream=sys.stdout):
+        self.stream, self.tty = stream, stream.isatty()
+
+    def __call__(self, generation, done, total, have, elapsed, done_now):
+        fit = np.array([r["result"]["fitness"] for r in have.values()])
+        dist = np.array([r["result"]["distance"] for r in have.values()])
+        eta = elapsed / done_now * (total - done) if done_now else float("nan")
+        text = (f"gen {generation}  trials {done}/{total}  ETA {_duration(eta)}  "
+                f"best fitness {fit.max():.3f} mean {fit.mean():.3f}  best distance {dist.max():.2f} m mean {dist.mean():.2f} m")
+        if self.tty:
+            width = 24
+            filled = int(width * done / total)
+            self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {text}\x1b[K")
+            if done == total:
+                self.stream.write("\n")
+        else:
+            self.stream.write(text + "\n")
+        self.stream.flush()
+
+
+def _duration(seconds: float) -> str:
+    if not np.isfinite(seconds):
+        return "?"
+    m, s = divmod(int(seconds), 60)
+    return f"{m // 60}h{m % 60:02d}m" if m >= 60 else f"{m}m{s:02d}s"
+
+
+def _evaluator(opts, decimation: int):
+    if opts.inproc:
+        from hex_evolver.trials.inproc import InprocEvaluator
+
+        return InprocEvaluator(opts.workers, decimation)
+    from hex_evolver.trials.graph import GraphEvaluator
+
+    return GraphEvaluator(opts.workers, not opts.process_per_node, decimation, remote=tuple(opts.worker),
+                          robots=tuple(opts.robot),
+                          log=lambda m: print(m, file=sys.stderr))
+
+
+def main(argv: list[str] | None = None) -> int:
+    opts = _parse(argv)
+    try:
+        if opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot)) or (opts.inproc and opts.workers < 1):
+            raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
+        run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), _config(opts), opts.name)
+        run.check_resumable()
+    except (ValueError, GenomeError, CourseError, FileNotFoundError, FileExistsError) as err:
+        print(f"hex-evolve: {err}", file=sys.stderr)
+        return 2
+    c = run.config
+    print(f"run {run.folder}: population {c.ea.population} x {c.ea.generations} generations, {c.duration:g} s trials "
+          f"on {c.course} (seed {c.course_seed}), {opts.workers + len(opts.worker) + len(opts.robot)} "
+          f"{'process' if opts.inproc else 'graph'} worker(s)"
+          + (" [resumed]" if opts.resume else ""), flush=True)
+    t0 = time.monotonic()
+    evaluator = None
+    try:
+        evaluator = _evaluator(opts, c.decimation())
+        best = run.execute(evaluator, Progress())
+    except KeyboardInterrupt:
+        print(f"\ninterrupted; finished trials are kept. Continue with: hex-evolve --resume {run.folder}", file=sys.stderr)
+        return 130
+    except Exception as err:
+        print(f"\nhex-evolve: {err}. Finished trials are kept; continue with: hex-evolve --resume {run.folder}",
+              file=sys.stderr)
+        return 1
+    finally:
+        if evaluator is not None:
+            evaluator.close()
+    r = best["result"]
+    print(f"done in {_duration(time.monotonic() - t0)}. Best: generation {best['generation']} individual "
+          f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
+    code = 0 if opts.no_report else _report(run.folder, max(1, opts.workers))
+    print(f"results in {run.folder}/ (best.yaml, generations.csv, individuals.jsonl, trials/*.mcap"
+          + (", report.md)" if (run.folder / "report.md").exists() else ")"))
+    if best.get("trial_file"):
+        print(f"watch the best: hex-replay --render {run.folder}/{best['trial_file']} --out best.gif")
+    return code
+
+
+def _report(folder: Path, workers: int) -> int:
+    """The run's hex-report; a failure is reported, and the finished run stays as it is."""
+    from hex_evolver.report.document import write_report
+
+    try:
+        write_report(folder, workers=workers, progress=lambda text: print(f"report: {text}", flush=True))
+    except (ValueError, RuntimeError) as err:
+        print(f"hex-evolve: the run is complete but its report failed: {err}; retry with hex-report {folder}",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,125 @@
+"""hex-trial: run one genome on one course, through the node graph or in process."""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from pathlib import Path
+
+from hex_common.contract import TRIAL_DURATION
+from hex_controller.gait import GenomeError
+from hex_controller.conventions import CONVENTIONS, convert
+from hex_controller.genome_io import load_gait
+from hex_listener.fitness import TrialResult
+from hex_sim.course import CourseError, load_course
+
+from hex_evolver.recording.metadata import trial_metadata
+from hex_evolver.trials.evaluator import Job
+from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.spec import TrialFailed, TrialSpec
+
+
+def _parse(argv):
+    parser = argparse.ArgumentParser(prog="hex-trial", description=__doc__)
+    parser.add_argument("--genome", required=True, help="genome YAML file, or a shipped gait name (flat_tripod, all_terrain)")
+    parser.add_argument("--course", default="paper", help="course name or YAML file (default paper)")
+    parser.add_argument("--seed", type=int, default=0, help="course seed (default 0)")
+    parser.add_argument("--duration", type=float, default=TRIAL_DURATION,
+                        help=f"trial time limit [s] (default {TRIAL_DURATION:g})")
+    parser.add_argument("--genome-convention", choices=CONVENTIONS, default="here",
+                        help="the joint convention the genome is written in: here (this model's, default) or paper "
+                             "(the paper's Gazebo model, HumaRobotics phantomx_description; converted, README)")
+    parser.add_argument("--max-body-contact", type=float, default=math.inf, metavar="SECONDS",
+                        help="end the trial (body_contact) when the thorax drags this long without a break (default off)")
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
+    parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
+    parser.add_argument("--timeout", type=float, default=None, help="wall seconds to wait for the result")
+    parser.add_argument("--record", metavar="FILE.mcap", help="record the trial to MCAP (10 Hz), for hex-replay")
+    return parser.parse_args(argv)
+
+
+RECORD_DECIMATION = 4  # 10 Hz of the 40 Hz control rate, as hex-evolve records
+
+
+def _metadata(spec: TrialSpec) -> dict:
+    return trial_metadata(spec, run="hex-trial", generation=-1, individual=-1,
+                          record_rate=spec.physics.control_rate / RECORD_DECIMATION)
+
+
+def run_recorded_inproc(spec: TrialSpec, record: Path | None) -> TrialResult:
+    if record is None:
+        return run_inproc(spec)
+    from hex_evolver.recording.inproc import InprocRecording
+
+    recording = InprocRecording(record, RECORD_DECIMATION, spec)
+    try:
+        result = run_inproc(spec, observer=recording.observe)
+    except BaseException:
+        recording.abort()
+        raise
+    recording.finish(result, _metadata(spec))
+    return result
+
+
+def run_graph(spec: TrialSpec, single_process: bool = False, timeout: float | None = None,
+              record: Path | None = None) -> TrialResult:
+    """Start a worker graph, run the trial over ROS 2 (recording it if `record` is a path), stop the graph."""
+    from hex_evolver.trials.graph import GraphWorker
+
+    worker = GraphWorker("hex_trial", single_process, RECORD_DECIMATION,
+                         params={"course": spec.course, "seed": spec.seed})
+    try:
+        return worker.run(Job((-1, -1), spec, record, _metadata(spec)), timeout).result
+    finally:
+        worker.stop()
+
+
+def _record_path(text: str | None) -> Path | None:
+    if text is None:
+        return None
+    path = Path(text)
+    if path.suffix != ".mcap":
+        raise ValueError(f"--record {text}: the recording must be a .mcap file")
+    if not path.parent.is_dir():
+        raise ValueError(f"--record {text}: the folder {path.parent} does not exist")
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    opts = _parse(argv)
+    try:
+        genome, gait = load_gait(opts.genome)
+        genome = convert(genome, opts.genome_convention)
+        load_course(opts.course)
+        spec = TrialSpec(genome=tuple(genome), gait=gait, course=opts.course, seed=opts.seed, duration=opts.duration,
+                         max_body_contact=opts.max_body_contact)
+        record = _record_path(opts.record)
+        wall = time.perf_counter()
+        result = (run_recorded_inproc(spec, record) if opts.inproc
+                  else run_graph(spec, opts.single_process, opts.timeout, record))
+        wall = time.perf_counter() - wall
+    except (GenomeError, CourseError, ValueError) as err:
+        print(f"hex-trial: {err}", file=sys.stderr)
+        return 2
+    except TrialFailed as err:
+        print(f"hex-trial: trial failed: {err}", file=sys.stderr)
+        return 1
+    if record:
+        print(f"recorded {record}", file=sys.stderr)
+    if opts.json:
+        print(json.dumps({**result.as_dict(), "wall_time": wall, "mode": "inproc" if opts.inproc else "graph"}))
+    else:
+        print(f"{result.end_reason} after {result.elapsed:.2f} s: distance {result.distance:.3f} m, "
+              f"fitness {result.fitness:.4f}, stability {result.stability:.3f} "
+              f"({result.detail}; {wall:.1f} s wall)\n"
+              f"  ground load off the feet {100 * result.non_foot_load_share:.1f} %, thorax on the ground "
+              f"{result.body_contact_time:.2f} s, hottest servo {result.hottest_servo or '-'} "
+              f"{result.peak_servo_temperature:.1f} C")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Evolving genomes: the Optimizer seam (optimizer.py), the paper's EA, and a run's folder."""

@@ -1,0 +1,283 @@
+"""An evolution run and its folder (no rclpy: the evaluator decides where trials run).
+
+    RUN_DIR/config.json        everything the run was started with (and the software versions)
+    RUN_DIR/individuals.jsonl  one line per finished trial: generation, individual, genome, result
+    RUN_DIR/generations.csv    per generation: best, mean, worst fitness and distance
+    RUN_DIR/best.yaml          the best genome so far, loadable by hex-trial --genome
+    RUN_DIR/checkpoint.json    the optimizer's state at the start of the current generation
+    RUN_DIR/trials/gGGG_iIII.mcap   one recording per trial
+
+Trials are appended to individuals.jsonl (flushed and fsynced) as they finish, and the
+checkpoint is replaced atomically after each generation, so an interrupted run (Ctrl-C or
+kill -9) loses at most the trials in flight: `resume` re-reads both and evaluates only
+what is missing, and ends with the same result as an uninterrupted run.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from datetime import datetime
+from pathlib import Path
+
+import numpy as np
+
+from hex_controller.gait import GaitConfig
+from hex_controller.genome_io import dump_gait, load_gait
+from hex_sim.course import load_course
+from hex_common.contract import CONTROL_RATE, TRIAL_DURATION
+from hex_common.robot_model import MODEL_VERSION
+
+from hex_evolver.evolution.optimizer import OPTIMIZERS, make_optimizer, restore_optimizer
+from hex_evolver.evolution.paper_ea import EAConfig
+from hex_evolver.recording.metadata import trial_metadata
+from hex_evolver.trials.evaluator import Job
+from hex_evolver.spec import TrialSpec
+
+PRESETS = {
+    "small": {"population": 10, "generations": 3, "duration": 20.0, "course": "paper"},
+    "paper": {"population": 200, "generations": 23, "duration": TRIAL_DURATION, "course": "paper"},
+}
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    ea: EAConfig = field(default_factory=EAConfig)
+    seed_gait: str = "all_terrain"  # shipped gait name or genome YAML: generation 0 mutates it
+    course: str = "paper"
+    course_seed: int = 0  # one course instance for the whole run, as in the paper
+    duration: float = TRIAL_DURATION  # [s] trial time limit
+    record: bool = True
+    record_rate: float = 10.0  # [Hz] ticks recorded to MCAP (of the 40 Hz control rate)
+    optimizer: str = "paper"  # a key of evolution.optimizer.OPTIMIZERS
+    max_body_contact: float | None = None  # [s] unbroken thorax contact that ends a trial; None = off (the paper's)
+    model: int = MODEL_VERSION  # the simulated robot's version (hex_common.robot_model.MODEL_VERSION)
+
+    def validate(self) -> tuple[np.ndarray, GaitConfig]:
+        """The seed gait, after checking everything that can be checked before a run starts."""
+        from hex_sim.course import build_terrain
+
+        build_terrain(load_course(self.course), self.course_seed)  # refuses a bad seed now, not per trial
+        genome, gait = load_gait(self.seed_gait)
+        if self.optimizer not in OPTIMIZERS:
+            raise ValueError(f"unknown optimizer {self.optimizer!r}; optimizers: {', '.join(OPTIMIZERS)}")
+        if not (math.isfinite(self.duration) and self.duration > 0):
+            raise ValueError(f"duration must be a positive number of seconds, got {self.duration}")
+        if self.max_body_contact is not None and not (math.isfinite(self.max_body_contact) and self.max_body_contact > 0):
+            raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
+        self.decimation()
+        return genome, gait
+
+    def decimation(self) -> int:
+        ratio = CONTROL_RATE / self.record_rate if self.record_rate > 0 else 0
+        if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError(f"record_rate must divide the {CONTROL_RATE:g} Hz control rate (40, 20, 10, 8, 5, ... Hz), "
+                             f"got {self.record_rate}")
+        return round(ratio)
+
+    def as_dict(self) -> dict:
+        return {**asdict(self), "ea": self.ea.as_dict()}
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "RunConfig":
+        return cls(**{"model": 1, **data, "ea": EAConfig(**data["ea"])})  # runs before `model` was stored: 1
+
+
+def _versions() -> dict:
+    from importlib.metadata import PackageNotFoundError, version
+
+    out = {"python": sys.version.split()[0]}
+    for pkg in ("pybullet", "numpy", "deap", "mcap", "ros-jazzy-rclpy"):
+        try:
+            out[pkg] = version(pkg)
+        except PackageNotFoundError:
+            pass
+    return out
+
+
+class Run:
+    def __init__(self, folder: Path, config: RunConfig, gait: GaitConfig | None = None):
+        """`gait`: the run's gait configuration as recorded when it started (a resumed run keeps it
+        even if the seed gait's file has changed since)."""
+        self.folder, self.config = Path(folder), config
+        self.seed_genome, seed_gait = config.validate() if gait is None else (None, None)
+        self.gait = gait or seed_gait
+
+    @classmethod
+    def create(cls, parent: Path, config: RunConfig, name: str | None = None) -> "Run":
+        folder = Path(parent) / (name or datetime.now().strftime("evolve-%Y%m%d-%H%M%S"))
+        if (folder / "config.json").exists():
+            raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")
+        run = cls(folder, config)
+        folder.mkdir(parents=True, exist_ok=True)
+        _write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
+                                                          "versions": _versions()}, indent=2))
+        optimizer = make_optimizer(config.optimizer, config.ea, run.seed_genome)
+        _write_atomic(folder / "checkpoint.json", json.dumps(optimizer.state()))
+        return run
+
+    @classmethod
+    def open(cls, folder: Path) -> "Run":
+        folder = Path(folder)
+        try:
+            data = json.loads((folder / "config.json").read_text())
+        except FileNotFoundError:
+            raise FileNotFoundError(f"{folder} is not a run folder (no config.json)") from None
+        data.pop("versions", None)
+        gait = data.pop("gait", None)  # runs started before the gait was recorded: read the seed gait again
+        return cls(folder, RunConfig.from_dict(data), GaitConfig(**gait) if gait else None)
+
+    def spec(self, genome) -> TrialSpec:
+        body = self.config.max_body_contact
+        return TrialSpec(genome=tuple(genome), gait=self.gait, course=self.config.course,
+                         seed=self.config.course_seed, duration=self.config.duration,
+                         max_body_contact=math.inf if body is None else body)
+
+    def check_resumable(self) -> None:
+        """A run continues only on the robot model it started with (its trials would not compare)."""
+        if self.config.model != MODEL_VERSION:
+            raise ValueError(f"{self.folder} was evolved with robot model {self.config.model}; this hex-evolver "
+                             f"simulates model {MODEL_VERSION}, so its remaining trials would not be comparable: "
+                             f"start a new run (hex-report still reads this one)")
+
+    def finished_trials(self) -> dict[tuple, dict]:
+        """(generation, individual) -> its individuals.jsonl record; a torn last line is ignored."""
+        path = self.folder / "individuals.jsonl"
+        records = {}
+        if path.exists():
+            for line in path.read_text().splitlines():
+                try:
+                    r = json.loads(line)
+                except json.JSONDecodeError:
+                    continue
+                records[(r["generation"], r["individual"])] = r
+        return records
+
+    def execute(self, evaluator, progress=None) -> dict:
+        """Run (or continue) to the last generation; returns the best record."""
+        ea = restore_optimizer(json.loads((self.folder / "checkpoint.json").read_text()))
+        (self.folder / "trials").mkdir(exist_ok=True)
+        total = self.config.ea.population * self.config.ea.generations
+        started = time.monotonic()
+        self._drop_torn_line()
+        finished = done_at_start = len(self.finished_trials())
+        with open(self.folder / "individuals.jsonl", "a") as log:
+            while not ea.done:
+                g = ea.generation
+                genomes = ea.ask()
+                finished_trials = self.finished_trials()
+                have = {i: r for (gen, i), r in finished_trials.items() if gen == g}
+                known = _first_runs(finished_trials)
+                jobs = []
+                for i, genome in enumerate(genomes):
+                    if i in have:
+                        continue
+                    original = known.get(tuple(float(x) for x in genome))
+                    if original is None:
+                        jobs.append(self._job(g, i, genome))
+                        continue
+                    record = {**original, "generation": g, "individual": i, "wall_time": 0.0,
+                              "duplicate_of": [original["generation"], original["individual"]]}
+                    self._append(log, record)  # a deterministic trial need not run twice
+                    have[i] = record
+                    finished += 1
+                for outcome in evaluator.run(jobs):
+                    if outcome.result is None:
+                        raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
+                    record = self._record(outcome, genomes[outcome.key[1]])
+                    self._append(log, record)
+                    have[outcome.key[1]] = record
+                    finished += 1
+                    if progress:
+                        progress(g, finished, total, have, time.monotonic() - started, finished - done_at_start)
+                fitness = [have[i]["result"]["fitness"] for i in range(len(genomes))]
+                self._write_generation(g, [have[i] for i in range(len(genomes))])
+                ea.tell(fitness)
+                _write_atomic(self.folder / "checkpoint.json", json.dumps(ea.state()))
+        return self.best()
+
+    @staticmethod
+    def _append(log, record: dict) -> None:
+        log.write(json.dumps(record) + "\n")
+        log.flush()
+        os.fsync(log.fileno())
+
+    def _drop_torn_line(self) -> None:
+        """Cut a last line that a kill left half-written, so appending starts on a fresh line."""
+        path = self.folder / "individuals.jsonl"
+        if not path.exists():
+            return
+        data = path.read_bytes()
+        if data and not data.endswith(b"\n"):
+            with open(path, "r+b") as f:
+                f.truncate(data.rfind(b"\n") + 1)
+
+    def _job(self, generation: int, individual: int, genome) -> Job:
+        path = self.folder / "trials" / f"g{generation:03d}_i{individual:03d}.mcap" if self.config.record else None
+        spec = self.spec(genome)
+        meta = trial_metadata(spec, run=self.folder.name, generation=generation, individual=individual,
+                              record_rate=self.config.record_rate)
+        return Job((generation, individual), spec, path, meta)
+
+    def _record(self, outcome, genome) -> dict:
+        g, i = outcome.key
+        path = outcome.record_path
+        return {"generation": g, "individual": i, "genome": [float(x) for x in genome],
+                "result": outcome.result.as_dict(), "worker": outcome.worker, "wall_time": outcome.wall_time,
+                "trial_file": str(path.relative_to(self.folder)) if path else None}
+
+    def _write_generation(self, generation: int, records: list[dict]) -> None:
+        fitness = np.array([r["result"]["fitness"] for r in records])
+        distance = np.array([r["result"]["distance"] for r in records])
+        best = int(np.argmax(fitness))
+        row = {"generation": generation, "best_fitness": fitness.max(), "mean_fitness": fitness.mean(),
+               "worst_fitness": fitness.min(), "best_distance": distance.max(), "mean_distance": distance.mean(),
+               "worst_distance": distance.min(), "best_individual": best,
+               "best_stability": records[best]["result"]["stability"]}
+        path = self.folder / "generations.csv"
+        rows = [r for r in _read_csv(path) if int(r["generation"]) != generation] + [row]
+        with open(path.with_suffix(".csv.tmp"), "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(row))
+            writer.writeheader()
+            writer.writerows(rows)
+        os.replace(path.with_suffix(".csv.tmp"), path)
+        best_record = self.best()
+        extra = {"name": f"{self.folder.name} best (generation {best_record['generation']}, "
+                         f"individual {best_record['individual']})",
+                 "result": best_record["result"], "course": self.config.course, "seed": self.config.course_seed}
+        _write_atomic(self.folder / "best.yaml", dump_gait(np.array(best_record["genome"]), self.gait, extra))
+
+    def best(self) -> dict:
+        """The fittest trial; of equal ones the earliest (so 1 or N workers name the same one)."""
+        return max(self.finished_trials().values(),
+                   key=lambda r: (r["result"]["fitness"], -r["generation"], -r["individual"]))
+
+
+def _first_runs(records: dict[tuple, dict]) -> dict[tuple, dict]:
+    """genome -> the earliest trial that ran it (a duplicate names that one)."""
+    first: dict[tuple, dict] = {}
+    for key in sorted(records):
+        r = records[key]
+        if "duplicate_of" not in r:
+            first.setdefault(tuple(r["genome"]), r)
+    return first
+
+
+def _read_csv(path: Path) -> list[dict]:
+    if not path.exists():
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    with open(tmp, "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)

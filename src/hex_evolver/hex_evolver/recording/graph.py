@@ -1,0 +1,73 @@
+"""Recording a graph trial: raw CDR from the worker's topics, cut to the trial's ticks."""
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+from nav_msgs.msg import Odometry
+from rclpy.serialization import serialize_message
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import JointTrajectory
+
+from hex_listener.messages import result_status
+from hex_common.contract import JOINT_COMMANDS, JOINT_STATES, ODOM, TICK_QOS
+from hex_common.timebase import control_period_ns, seconds_to_ns
+
+from hex_evolver.recording.mcap_file import RESULT_TOPIC, TrialRecorder, header_stamp_ns
+from hex_evolver.spec import TrialFailed
+
+_TOPICS = {JOINT_STATES: JointState, ODOM: Odometry, JOINT_COMMANDS: JointTrajectory}  # written in this order
+
+
+class GraphRecording:
+    """Buffers the worker's per-tick messages during a trial and writes the trial's own ticks."""
+
+    def __init__(self, node, namespace: str = ""):
+        ns = namespace.rstrip("/")
+        self._lock = threading.Lock()
+        self._buffer: list | None = None
+        for topic, kind in _TOPICS.items():
+            node.create_subscription(kind, f"{ns}/{topic}", lambda raw, t=topic: self._take(t, raw), TICK_QOS, raw=True)
+
+    def _take(self, topic: str, raw: bytes) -> None:
+        with self._lock:
+            if self._buffer is not None:
+                self._buffer.append((topic, raw, header_stamp_ns(raw)))
+
+    def begin(self, path: Path, decimation: int, spec) -> None:
+        self.path, self.decimation = path, decimation
+        self.period_ns = control_period_ns(spec.physics.control_rate)
+        with self._lock:
+            self._buffer = []
+
+    def finish(self, client, result, metadata: dict) -> Path:
+        start_ns = seconds_to_ns(client.trial_start)
+        end_ns = start_ns + round(result.elapsed * 1e9 / self.period_ns) * self.period_ns
+
+        def have_last_tick():
+            with self._lock:
+                return sum(1 for t, _, s in self._buffer if s == end_ns and t != JOINT_COMMANDS) >= 2
+
+        if not client.spin_until(have_last_tick, 5.0):
+            self.abort()
+            raise TrialFailed(f"the recording did not receive the trial's last tick ({end_ns} ns)")
+        with self._lock:
+            messages, self._buffer = self._buffer, None
+        unique = {(topic, stamp): raw for topic, raw, stamp in reversed(messages)}  # the sim re-sends a waiting tick
+        ticks = (end_ns - start_ns) // self.period_ns + 1
+        for topic in (JOINT_STATES, ODOM):
+            have = sum(1 for (t, st) in unique if t == topic and start_ns <= st <= end_ns)
+            if have != ticks:
+                raise TrialFailed(f"the recording has {have} of the trial's {ticks} {topic} messages")
+        recorder = TrialRecorder(self.path, self.decimation)
+        for (topic, stamp), raw in sorted(unique.items(), key=lambda m: (m[0][1], list(_TOPICS).index(m[0][0]))):
+            tick = (stamp - start_ns) // self.period_ns
+            last_command = topic == JOINT_COMMANDS and stamp == end_ns  # the trial had ended: not part of it
+            if start_ns <= stamp <= end_ns and recorder.wants(tick) and not last_command:
+                recorder.write(f"/{topic}", raw, stamp)
+        recorder.write(RESULT_TOPIC, serialize_message(result_status(result, client.trial_start)), end_ns)
+        return recorder.finish(metadata)
+
+    def abort(self) -> None:
+        with self._lock:
+            self._buffer = None

@@ -1,0 +1,43 @@
+"""Recording an in-process trial: the same messages the graph would carry, serialised to CDR."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from rclpy.serialization import serialize_message
+
+from hex_listener.fitness import TrialResult
+from hex_listener.messages import result_status
+from hex_common.messages import command_msg, joint_state_msg, odometry_msg, time_msg
+from hex_common.contract import CLOCK_START_NS
+from hex_common.timebase import NS_PER_S, control_period_ns
+
+from hex_evolver.recording.mcap_file import COMMANDS_TOPIC, ODOM_TOPIC, RESULT_TOPIC, STATES_TOPIC, TrialRecorder
+from hex_evolver.spec import TrialSpec
+
+
+class InprocRecording:
+    """Observer for run_inproc; stamps as if the trial started at sim time 1 s."""
+
+    def __init__(self, path: Path, decimation: int, spec: TrialSpec):
+        self.recorder = TrialRecorder(path, decimation)
+        self.period_ns = control_period_ns(spec.physics.control_rate)
+        self.last_ns = CLOCK_START_NS
+
+    def observe(self, tick: int, state, command) -> None:
+        ns = CLOCK_START_NS + tick * self.period_ns
+        self.last_ns = ns
+        if not self.recorder.wants(tick):
+            return
+        stamp = time_msg(ns)
+        self.recorder.write(STATES_TOPIC, serialize_message(joint_state_msg(state, stamp)), ns)
+        self.recorder.write(ODOM_TOPIC, serialize_message(odometry_msg(state, stamp)), ns)
+        if command is not None:
+            self.recorder.write(COMMANDS_TOPIC, serialize_message(command_msg(command, stamp)), ns)
+
+    def finish(self, result: TrialResult, metadata: dict) -> Path:
+        status = result_status(result, CLOCK_START_NS / NS_PER_S)
+        self.recorder.write(RESULT_TOPIC, serialize_message(status), self.last_ns)
+        return self.recorder.finish(metadata)
+
+    def abort(self) -> None:
+        self.recorder.abort()

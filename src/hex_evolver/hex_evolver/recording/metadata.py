@@ -1,0 +1,20 @@
+"""What every recording (MCAP metadata "trial") stores to be re-run anywhere, and its format version."""
+from __future__ import annotations
+
+import math
+from dataclasses import asdict
+
+from hex_common.robot_model import MODEL_VERSION
+from hex_sim.course import course_text
+
+from hex_evolver.spec import TrialSpec
+
+RECORDING_FORMAT = 3  # 1: before course_yaml and physics were stored; 2: before model and max_body_contact
+
+
+def trial_metadata(spec: TrialSpec, **extra) -> dict:
+    """What a recording needs to be re-run anywhere: genome, gait, course (and its YAML), seed, physics."""
+    return {**extra, "format": RECORDING_FORMAT, "model": MODEL_VERSION, "genome": list(spec.genome),
+            "gait": asdict(spec.gait), "course": spec.course, "course_yaml": course_text(spec.course), "seed": spec.seed,
+            "duration": spec.duration, "physics": asdict(spec.physics),
+            "max_body_contact": None if math.isinf(spec.max_body_contact) else spec.max_body_contact}

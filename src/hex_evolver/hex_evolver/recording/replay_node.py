@@ -1,0 +1,57 @@
+"""The replay node: a recorded trial published on its own topics with /clock, as if live.
+
+Messages go out as the recorded CDR bytes (nothing is re-serialised), each stamp's group
+after a /clock message carrying that stamp, at the recorded sim-time spacing divided by
+the rate factor. Per-tick topics use the live graph's QoS (reliable, depth 1000); the
+listener's result is latched, as the listener publishes it.
+"""
+from __future__ import annotations
+
+import time
+
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+
+from hex_common.messages import time_msg
+from hex_common.contract import CLOCK, LATCHED_QOS, REPLAY_NODE, TICK_QOS
+
+from hex_evolver.recording.replay import RESULT_TOPIC, Recording, message_class, replay_plan
+
+
+
+class ReplayNode(Node):
+    def __init__(self, recording: Recording, rate: float = 1.0, namespace: str = "", **kwargs):
+        super().__init__(REPLAY_NODE, namespace=namespace or "", **kwargs)
+        self.plan = replay_plan(recording.messages, rate)
+        self.clock_pub = self.create_publisher(Clock, CLOCK, TICK_QOS)
+        self.publishers_by_topic = {}
+        for topic, type_name in recording.topics().items():
+            qos = LATCHED_QOS if topic == RESULT_TOPIC else TICK_QOS
+            self.publishers_by_topic[topic] = self.create_publisher(message_class(type_name), topic.lstrip("/"), qos)
+        self.published = 0
+
+    def wait_for_subscribers(self, timeout: float) -> bool:
+        """Block until /clock and every replayed topic have a subscriber (or `timeout` s); True if they all do."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if all(p.get_subscription_count() > 0 for p in [self.clock_pub, *self.publishers_by_topic.values()]):
+                return True
+            time.sleep(0.05)
+        return False
+
+    def play(self, progress=None) -> int:
+        """Publish the whole plan in real (scaled) time; returns the number of messages published."""
+        start = time.monotonic()
+        for offset, stamp_ns, group in self.plan:
+            delay = start + offset - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+            if not self.context.ok():
+                break
+            self.clock_pub.publish(Clock(clock=time_msg(stamp_ns)))
+            for m in group:
+                self.publishers_by_topic[m.topic].publish(m.data)
+                self.published += 1
+            if progress:
+                progress(stamp_ns, self.published)
+        return self.published

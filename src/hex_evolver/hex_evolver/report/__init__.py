@@ -1,0 +1,1 @@
+"""A run's report: analysis (pure), figures (matplotlib), and the Markdown document."""

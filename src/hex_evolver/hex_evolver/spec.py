@@ -1,0 +1,45 @@
+"""One trial: a genome walked on a course until the fitness monitor ends it (no rclpy).
+
+`run_inproc` composes the cores in one process in exactly the order the node graph
+runs them: the pose of tick k goes to the monitor, then the gait's command for tick k
+steps the world. Trial time is the shared integer-nanosecond time base, so the graph
+(hex_evolver.trials.client) and this function give the same result to the bit.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from hex_common.contract import TRIAL_DURATION
+from hex_controller.gait import GaitConfig, validate_genome
+from hex_listener.fitness import TrialLimits
+from hex_sim.course import load_course
+from hex_sim.world import PhysicsConfig
+
+
+class TrialFailed(RuntimeError):
+    """The trial could not be run to an end (a node refused or did not answer); says why."""
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    genome: tuple[float, ...]
+    gait: GaitConfig = field(default_factory=GaitConfig)
+    course: str = "paper"
+    seed: int = 0
+    duration: float = TRIAL_DURATION  # [s] trial time limit
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+    max_body_contact: float = math.inf  # [s] unbroken thorax contact that ends the trial; inf = off (the paper's)
+
+    def __post_init__(self):
+        object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
+        object.__setattr__(self, "duration", float(self.duration))
+        object.__setattr__(self, "max_body_contact", float(self.max_body_contact))
+        if not (math.isfinite(self.duration) and self.duration > 0):
+            raise ValueError(f"trial duration must be a positive number of seconds, got {self.duration}")
+        if not self.max_body_contact > 0:
+            raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
+
+    def limits(self) -> TrialLimits:
+        return TrialLimits(duration=self.duration, finish_x=load_course(self.course).length,
+                           max_body_contact=self.max_body_contact)

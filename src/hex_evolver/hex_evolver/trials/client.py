@@ -1,0 +1,127 @@
+"""Run a trial on a worker graph over services and parameters, with timeouts at every step.
+
+Protocol (docs/interfaces.md, "Trial protocol"):
+ 1. controller: genome and gait set atomically with trial_start = -1 (disarmed); refused -> TrialFailed
+ 2. listener:   trial_start = -1
+ 3. sim:        course (name and YAML text, so a remote sim needs no copy of the file), seed and
+                physics parameters, then sim/reset -> the new trial's start time T
+ 4. listener:   the trial's limits and trial_start = T (armed)
+ 5. controller: trial_start = T (armed): it commands tick T, which starts the lockstep
+ 6. wait for listener/result stamped with trial_start T (the listener ends stalled trials itself)
+ 7. controller: trial_start = -1, so the sim stops advancing
+"""
+from __future__ import annotations
+
+import contextlib
+import json
+import time
+
+from diagnostic_msgs.msg import DiagnosticStatus
+from rcl_interfaces.srv import SetParametersAtomically
+from rclpy.parameter import Parameter
+from std_srvs.srv import Trigger
+
+from hex_common import contract as c
+from hex_listener.fitness import TrialResult
+from hex_listener.messages import result_from_status
+from hex_sim.course import course_text
+from hex_sim.world import PhysicsConfig
+
+from hex_evolver.spec import TrialFailed, TrialSpec
+
+
+def _sim_physics(physics: PhysicsConfig) -> dict:
+    """The physics settings the sim node takes as parameters; any other must be the default."""
+    exposed = {"physics_rate": float(physics.physics_rate), "control_rate": float(physics.control_rate),
+               "solver_iterations": int(physics.solver_iterations)}
+    default = PhysicsConfig()
+    if other := [f for f in vars(physics) if f not in exposed and getattr(physics, f) != getattr(default, f)]:
+        raise TrialFailed(f"physics setting(s) {other} cannot be set on the sim node; use the defaults or --inproc")
+    return exposed
+
+
+class TrialClient:
+    """Drives the worker graph in `namespace` from `node`, spinning `executor` while it waits."""
+
+    def __init__(self, node, executor, namespace: str = "", service_timeout: float = 30.0, health=None,
+                 robot: bool = False):
+        """`health()`, called while waiting, may raise TrialFailed (e.g. when a node process died).
+
+        `robot`: the graph is the real robot (hex_phantomx_driver in the sim's place, poses from
+        motion capture): there is no course or physics to set, and poses come at their own rate."""
+        self.node, self.executor, self.timeout, self.health = node, executor, service_timeout, health
+        self.robot = robot
+        ns = namespace.rstrip("/")
+        nodes = (c.CONTROLLER_NODE, c.LISTENER_NODE) + (() if robot else (c.SIM_NODE,))
+        self._params = {name: node.create_client(SetParametersAtomically, f"{ns}/{name}/set_parameters_atomically")
+                        for name in nodes}
+        self._reset = node.create_client(Trigger, f"{ns}/{c.SIM_RESET}")
+        self._results: list[DiagnosticStatus] = []
+        node.create_subscription(DiagnosticStatus, f"{ns}/{c.LISTENER_RESULT}", self._results.append, c.LATCHED_QOS)
+
+    def spin_until(self, predicate, timeout: float) -> bool:
+        deadline = time.monotonic() + timeout
+        while not predicate():
+            if time.monotonic() > deadline:
+                return False
+            if self.health is not None:
+                self.health()
+            self.executor.spin_once(timeout_sec=0.01)
+        return True
+
+    def wait_for_graph(self, timeout: float = 30.0) -> None:
+        clients = [*self._params.values(), self._reset]
+        if not self.spin_until(lambda: all(c.service_is_ready() for c in clients), timeout):
+            missing = [c.srv_name for c in clients if not c.service_is_ready()]
+            raise TrialFailed(f"worker graph not ready after {timeout:.0f} s: no {', '.join(missing)}")
+
+    def _call(self, client, request, what: str):
+        if not client.wait_for_service(timeout_sec=self.timeout):
+            raise TrialFailed(f"{what}: service {client.srv_name} is not available")
+        future = client.call_async(request)
+        if not self.spin_until(future.done, self.timeout):
+            raise TrialFailed(f"{what}: {client.srv_name} did not answer within {self.timeout:.0f} s")
+        return future.result()
+
+    def set_parameters(self, node_name: str, **values) -> None:
+        request = SetParametersAtomically.Request(
+            parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        result = self._call(self._params[node_name], request, f"setting {', '.join(values)} on {node_name}").result
+        if not result.successful:
+            raise TrialFailed(f"{node_name} refused {', '.join(values)}: {result.reason}")
+
+    def run(self, spec: TrialSpec, result_timeout: float | None = None) -> TrialResult:
+        """Run one trial; TrialFailed says which step failed and why."""
+        limits = spec.limits()
+        self._results.clear()  # a restarted remote graph may hand out the same start time again
+        self.set_parameters(c.CONTROLLER_NODE, genome=list(spec.genome), frequency=spec.gait.frequency,
+                            coxa_amplitude=spec.gait.coxa_amplitude, trial_start=c.DISARMED)
+        self.set_parameters(c.LISTENER_NODE, trial_start=c.DISARMED)
+        if not self.robot:
+            self.set_parameters(c.SIM_NODE, course=spec.course, course_yaml=course_text(spec.course), seed=int(spec.seed),
+                                **_sim_physics(spec.physics))
+        reset = self._call(self._reset, Trigger.Request(), "resetting the sim")
+        if not reset.success:
+            raise TrialFailed(f"the sim refused the reset: {reset.message}")
+        start = float(json.loads(reset.message)["trial_start"])
+        self.trial_start = start
+        self.set_parameters(c.LISTENER_NODE, duration=float(limits.duration), finish_x=float(limits.finish_x),
+                            max_body_contact=min(float(limits.max_body_contact), 1e9), tick_reports=not self.robot,
+                            control_rate=0.0 if self.robot else float(spec.physics.control_rate), trial_start=start)
+        self.set_parameters(c.CONTROLLER_NODE, trial_start=start)
+        try:
+            return self._wait_result(start, result_timeout or 60.0 + 2.0 * spec.duration)
+        finally:
+            with contextlib.suppress(TrialFailed):  # a dead controller has stopped commanding anyway
+                self.set_parameters(c.CONTROLLER_NODE, trial_start=c.DISARMED)
+
+    def _wait_result(self, start: float, timeout: float) -> TrialResult:
+        def mine():
+            return [r for r in self._results if result_from_status(r)[0] == start]
+
+        if not self.spin_until(lambda: mine(), timeout):
+            raise TrialFailed(f"no trial result from the listener within {timeout:.0f} s")
+        _, result, missed = result_from_status(mine()[-1])
+        if missed:
+            raise TrialFailed(f"the listener missed {missed} poses of the trial; its result would not be exact")
+        return result

@@ -1,0 +1,46 @@
+"""The Evaluator seam: many trials in, their outcomes out, as they finish (docs/seams/evaluator.md).
+
+An evaluator takes jobs and yields one Outcome per job, in any order; a trial's result must
+not depend on which worker ran it (so a run is the same with 1 or N workers, in process or
+on worker graphs). A job whose trial could not be run yields an Outcome with `result` None
+and the reason in `error`; only an evaluator that can run nothing at all raises (TrialFailed).
+`close()` frees the workers and may be called twice.
+"""
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Protocol, runtime_checkable
+
+from hex_listener.fitness import TrialResult
+
+from hex_evolver.spec import TrialSpec
+
+
+@dataclass
+class Job:
+    key: tuple  # (generation, individual)
+    spec: TrialSpec
+    record_path: Path | None = None  # record the trial to this MCAP file
+    metadata: dict = field(default_factory=dict)  # stored with the recording
+    attempts: int = 0
+
+
+@dataclass
+class Outcome:
+    key: tuple
+    result: TrialResult | None
+    error: str = ""
+    worker: str = ""
+    wall_time: float = 0.0
+    record_path: Path | None = None
+
+
+@runtime_checkable
+class Evaluator(Protocol):
+    def run(self, jobs: Iterable[Job]) -> Iterator[Outcome]:
+        """One Outcome per job, as trials finish."""
+
+    def close(self) -> None:
+        """Stop every worker; safe to call twice."""

@@ -1,0 +1,173 @@
+"""Trials over ROS 2: a worker graph and its client (GraphWorker), and the graph evaluator.
+
+The graph evaluator dispatches jobs to workers as they free up and survives workers that
+die or stop answering: the trial goes back in the queue, the worker graph is restarted, and
+after `max_attempts` failures of the same trial the outcome carries the error instead.
+"""
+from __future__ import annotations
+
+import queue
+import threading
+import time
+
+from .evaluator import Job, Outcome
+from hex_evolver.spec import TrialFailed
+
+
+class GraphWorker:
+    """One worker graph and the client that drives it: the one way a trial runs over ROS 2.
+
+    A local worker is a graph this process starts on a domain of its own (`params`: the
+    nodes' starting parameters); a remote one (`namespace` given) is a graph already running
+    on this ROS_DOMAIN_ID under that namespace: another process, another machine, or a real
+    robot. hex-trial runs its one trial on a GraphWorker, the GraphEvaluator many; a worker
+    is owned by one thread.
+    """
+
+    def __init__(self, name: str, single_process: bool = False, decimation: int = 4, namespace: str | None = None,
+                 wait: float = 30.0, robot: bool = False, params: dict | None = None):
+        self.name = namespace or name
+        self.namespace, self.single_process, self.decimation, self.wait = namespace, single_process, decimation, wait
+        self.robot = robot  # the real PhantomX: no course to set, poses from motion capture, not recorded
+        self.params = params or {}
+        self.restarts = 0
+        self.graph = None
+        self._start()
+
+    def _start(self):
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+
+        from hex_evolver.recording.graph import GraphRecording
+
+        from .client import TrialClient
+        from .launcher import Graph
+
+        self.graph = None
+        if self.namespace is None:
+            self.graph = Graph(params=self.params, single_process=self.single_process)
+            self.graph.start()
+        self.context = rclpy.Context()
+        domain = {"domain_id": self.graph.domain_id} if self.graph else {}
+        rclpy.init(context=self.context, **domain)
+        node_name = "hex_evolver_" + "".join(c if c.isalnum() else "_" for c in self.name.strip("/"))
+        self.node = rclpy.create_node(node_name, context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        ns = self.namespace or ""
+        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health, robot=self.robot)
+        self.recording = GraphRecording(self.node, ns)
+        self.client.wait_for_graph(self.wait)
+
+    def _health(self):
+        if self.graph is not None and (dead := self.graph.dead()):
+            name, code = next(iter(dead.items()))
+            tail = " / ".join(self.graph.log(name).strip().splitlines()[-3:])
+            raise TrialFailed(f"{self.name}: the {name} node exited with code {code}: {tail}")
+
+    def run(self, job: Job, result_timeout: float | None = None) -> Outcome:
+        """Run the job's trial (recording it if it has a record path); TrialFailed if the graph
+        could not run it to an end, which includes a listener timeout (a stalled graph)."""
+        t0 = time.perf_counter()
+        if self.robot:
+            job = Job(job.key, job.spec, None, job.metadata, job.attempts)
+        if job.record_path:
+            self.recording.begin(job.record_path, self.decimation, job.spec)
+        try:
+            result = self.client.run(job.spec, result_timeout)
+            if result.end_reason == "timeout":  # the graph stalled: not a property of the genome
+                raise TrialFailed(f"{self.name}: {result.detail}")
+        except BaseException:
+            self.recording.abort()
+            raise
+        if job.record_path:
+            self.recording.finish(self.client, result, job.metadata)
+        return Outcome(job.key, result, worker=self.name, wall_time=time.perf_counter() - t0,
+                       record_path=job.record_path)
+
+    def restart(self):
+        self.stop()
+        self.restarts += 1
+        self._start()
+
+    def stop(self):
+        try:
+            if getattr(self, "context", None) is not None:
+                self.executor.shutdown()
+                self.node.destroy_node()
+                self.context.try_shutdown()
+                self.context = None
+        finally:
+            if self.graph is not None:
+                self.graph.stop()
+                self.graph = None
+
+
+class GraphEvaluator:
+    """Trials on worker graphs, dispatched as workers free up.
+
+    `workers` local graphs are started, each on its own ROS domain; `remote` names the
+    namespaces of graphs already running on this process's ROS_DOMAIN_ID, used as well;
+    `robots` the namespaces of real robots (hex_phantomx_driver in the sim's place).
+    """
+
+    def __init__(self, workers: int = 1, single_process: bool = False, decimation: int = 4,
+                 max_attempts: int = 3, log=print, remote: tuple[str, ...] = (), robots: tuple[str, ...] = ()):
+        self.max_attempts, self.log = max_attempts, log
+        self.workers = [GraphWorker(f"worker{i}", single_process, decimation) for i in range(workers)]
+        self.workers += [GraphWorker("", single_process, decimation, namespace=ns) for ns in remote]
+        self.workers += [GraphWorker("", single_process, decimation, namespace=ns, robot=True) for ns in robots]
+        if not self.workers:
+            raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")
+
+    def run(self, jobs):
+        todo: queue.Queue = queue.Queue()
+        done: queue.Queue = queue.Queue()
+        for job in jobs:
+            todo.put(job)
+        pending = todo.qsize()
+        threads = [threading.Thread(target=self._serve, args=(w, todo, done), daemon=True) for w in self.workers]
+        for t in threads:
+            t.start()
+        try:
+            while pending:
+                try:
+                    outcome = done.get(timeout=1.0)
+                except queue.Empty:
+                    if not any(t.is_alive() for t in threads):
+                        raise TrialFailed(f"every worker failed; {pending} trials were not run")
+                    continue
+                pending -= 1
+                yield outcome
+        finally:
+            while True:  # on an early exit, the rest of the queue is not run
+                try:
+                    todo.get_nowait()
+                except queue.Empty:
+                    break
+            for _ in threads:
+                todo.put(None)
+            for t in threads:
+                t.join()
+
+    def _serve(self, worker: GraphWorker, todo: queue.Queue, done: queue.Queue):
+        while (job := todo.get()) is not None:
+            try:
+                done.put(worker.run(job))
+            except Exception as err:  # TrialFailed, or anything else: never lose the job
+                job.attempts += 1
+                self.log(f"{worker.name}: trial {job.key} failed ({err}); "
+                         f"{'retrying' if job.attempts < self.max_attempts else 'giving up'}, restarting the worker")
+                if job.attempts < self.max_attempts:
+                    todo.put(job)
+                else:
+                    done.put(Outcome(job.key, None, str(err), worker.name))
+                try:
+                    worker.restart()
+                except Exception as restart_error:  # the worker is gone for good; others go on
+                    self.log(f"{worker.name}: could not restart ({restart_error}); it stops taking trials")
+                    return
+
+    def close(self):
+        for w in self.workers:
+            w.stop()

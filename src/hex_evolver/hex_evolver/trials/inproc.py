@@ -1,0 +1,100 @@
+"""Trials with the cores composed in this process (no ROS): one trial, and the in-process evaluator.
+
+`run_inproc` composes the cores in exactly the order the node graph runs them: the pose of
+tick k goes to the monitor, then the gait's command for tick k steps the world. Trial time
+is the shared integer-nanosecond time base, so the graph (trials.graph) and this function
+give the same result to the bit.
+"""
+from __future__ import annotations
+
+import multiprocessing
+import time
+
+import numpy as np
+
+from hex_common.timebase import control_period_ns, trial_time
+from hex_controller.gait import joint_angles
+from hex_listener.fitness import FitnessMonitor, TrialResult
+from hex_sim.course import load_course
+from hex_sim.world import PhysicsBlowUp, World, make_world
+
+from .evaluator import Outcome
+from hex_evolver.spec import TrialSpec
+
+
+def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> TrialResult:
+    """Run the trial with the cores composed in this process (a World is made if none is given).
+
+    `observer(tick, state, command)`, if given, sees every tick's state and the command that
+    follows it (None on the last tick): the hook for recording.
+    """
+    if world is None:
+        with make_world(physics=spec.physics) as own:
+            return run_inproc(spec, own, observer)
+    if world.physics != spec.physics:
+        raise ValueError("the World's physics differ from the trial's; make the World with spec.physics")
+    genome = np.array(spec.genome)
+    monitor = FitnessMonitor(spec.limits())
+    period_ns = control_period_ns(spec.physics.control_rate)
+    state = world.reset(load_course(spec.course), spec.seed)
+    tick = 0
+    while True:
+        t = trial_time(tick * period_ns)
+        result = monitor.update(t, state.base_position, state.base_orientation, state.report)
+        if result is not None:
+            if observer is not None:
+                observer(tick, state, None)
+            return result
+        command = joint_angles(genome, t, spec.gait)
+        if observer is not None:
+            observer(tick, state, command)
+        try:
+            state = world.step(command)
+        except PhysicsBlowUp as err:  # the genome's outcome, as the graph's listener reports it too
+            return monitor.end("blow_up", str(err))
+        tick += 1
+
+
+_WORLDS: dict = {}  # per worker process: one World per physics configuration, reused across trials
+
+
+def _inproc_job(args) -> Outcome:
+    job, decimation = args
+    from hex_evolver.recording.inproc import InprocRecording
+
+    world = _WORLDS.get(job.spec.physics)
+    if world is None:
+        world = _WORLDS[job.spec.physics] = make_world(physics=job.spec.physics)
+    t0 = time.perf_counter()
+    recording = InprocRecording(job.record_path, decimation, job.spec) if job.record_path else None
+    try:
+        result = run_inproc(job.spec, world, recording.observe if recording else None)
+    except Exception as err:  # a bad course, an engine error: reported per trial, the run goes on
+        if recording:
+            recording.abort()
+        return Outcome(job.key, None, f"{type(err).__name__}: {err}", multiprocessing.current_process().name)
+    if recording:
+        recording.finish(result, job.metadata)
+    return Outcome(job.key, result, worker=multiprocessing.current_process().name,
+                   wall_time=time.perf_counter() - t0, record_path=job.record_path)
+
+
+class InprocEvaluator:
+    """Trials in `workers` processes, the cores composed in each (no ROS)."""
+
+    def __init__(self, workers: int = 1, decimation: int = 4):
+        self.workers, self.decimation = workers, decimation
+        self._pool = multiprocessing.get_context("spawn").Pool(workers) if workers > 1 else None
+
+    def run(self, jobs):
+        args = [(job, self.decimation) for job in jobs]
+        if self._pool is None:
+            yield from map(_inproc_job, args)
+        else:
+            yield from self._pool.imap_unordered(_inproc_job, args)
+
+    def close(self):
+        if self._pool is not None:
+            self._pool.terminate()
+            self._pool.join()
+            self._pool = None

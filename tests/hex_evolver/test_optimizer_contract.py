@@ -1,0 +1,88 @@
+"""The Optimizer seam's contract (docs/seams/optimizer.md): every optimizer in OPTIMIZERS passes it."""
+import json
+
+import numpy as np
+import pytest
+
+from hex_controller.gait import GENE_HIGH, GENE_LOW, validate_genome
+from hex_controller.genome_io import load_gait
+from hex_evolver.evolution.optimizer import OPTIMIZERS, Optimizer, make_optimizer, restore_optimizer
+from hex_evolver.evolution.paper_ea import EAConfig
+
+CONFIG = EAConfig(population=8, generations=3, seed=11)
+SEED = load_gait("all_terrain")[0]
+
+
+def fitness(genome) -> float:  # a smooth landscape with its top inside the domain
+    return -float(np.sum(((np.asarray(genome) - (GENE_LOW + GENE_HIGH) / 2) / (GENE_HIGH - GENE_LOW)) ** 2))
+
+
+@pytest.fixture(params=sorted(OPTIMIZERS))
+def name(request):
+    return request.param
+
+
+def test_it_asks_valid_genomes_and_finishes_after_its_budget(name):
+    opt = make_optimizer(name, CONFIG, SEED)
+    assert isinstance(opt, Optimizer) and opt.name == name and opt.generation == 0
+    told = 0
+    while not opt.done:
+        genomes = opt.ask()
+        assert len(genomes) == CONFIG.population
+        for g in genomes:
+            np.testing.assert_array_equal(validate_genome(g), g)  # in the genes' domain
+        opt.tell([fitness(g) for g in genomes])
+        told += 1
+        assert opt.generation == told
+    assert told == CONFIG.generations
+    with pytest.raises(RuntimeError):
+        opt.ask()
+
+
+def test_bad_tells_are_refused_and_change_nothing(name):
+    opt = make_optimizer(name, CONFIG, SEED)
+    with pytest.raises(RuntimeError, match="before ask"):
+        opt.tell([0.0] * CONFIG.population)
+    genomes = opt.ask()
+    before = json.dumps(opt.state())
+    for bad in ([0.0] * (CONFIG.population - 1), [0.0] * (CONFIG.population - 1) + [float("nan")]):
+        with pytest.raises(ValueError):
+            opt.tell(bad)
+    assert json.dumps(opt.state()) == before
+    opt.tell([fitness(g) for g in genomes])
+
+
+def test_a_restored_checkpoint_continues_exactly(name):
+    straight = make_optimizer(name, CONFIG, SEED)
+    resumed = make_optimizer(name, CONFIG, SEED)
+    straight.tell([fitness(g) for g in straight.ask()])
+    resumed.tell([fitness(g) for g in resumed.ask()])
+    resumed = restore_optimizer(json.loads(json.dumps(resumed.state())))  # through JSON, as on disk
+    assert resumed.name == name
+    while not straight.done:
+        a, b = straight.ask(), resumed.ask()
+        np.testing.assert_array_equal(np.array(a), np.array(b))
+        straight.tell([fitness(g) for g in a])
+        resumed.tell([fitness(g) for g in b])
+    assert resumed.done
+
+
+def test_the_same_seed_gives_the_same_run_and_another_seed_another(name):
+    def first_generation(seed):
+        return np.array(make_optimizer(name, EAConfig(population=8, generations=3, seed=seed), SEED).ask())
+
+    np.testing.assert_array_equal(first_generation(4), first_generation(4))
+    assert not np.array_equal(first_generation(4), first_generation(5))
+
+
+def test_an_unknown_optimizer_is_refused_with_the_list():
+    with pytest.raises(ValueError, match="unknown optimizer 'cma'; optimizers: paper"):
+        make_optimizer("cma", CONFIG, SEED)
+    with pytest.raises(ValueError, match="unknown optimizer"):
+        restore_optimizer({"optimizer": "cma"})
+
+
+def test_a_checkpoint_from_before_the_seam_is_the_papers_ea():
+    state = make_optimizer("paper", CONFIG, SEED).state()
+    del state["optimizer"]
+    assert restore_optimizer(state).name == "paper"

@@ -12,6 +12,8 @@
   <exec_depend>hex_controller</exec_depend>
   <exec_depend>hex_listener</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-deap</exec_depend>
+  <!-- cma (CMA-ES), mcap, mcap-ros2-support: from PyPI, pinned in requirements.txt; their rosdep keys are issue 16 -->
   <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>python3-pytest</test_depend>
   <export>

@@ -19,6 +19,7 @@ from hex_evolver.evolution.run import Run, RunConfig
 from hex_evolver.recording.replay import load_recording
 from hex_evolver.trials.graph import GraphEvaluator
 from hex_evolver.trials.inproc import InprocEvaluator
+from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.spec import TrialSpec
 
@@ -111,10 +112,11 @@ def _config(**kw):
                      duration=2.0, record=False, **kw)
 
 
-def test_an_interrupted_run_resumes_to_the_same_result(tmp_path):
-    whole = Run.create(tmp_path, _config(), "whole")
+@pytest.mark.parametrize("optimizer", sorted(OPTIMIZERS))
+def test_an_interrupted_run_resumes_to_the_same_result(tmp_path, optimizer):
+    whole = Run.create(tmp_path, _config(optimizer=optimizer), "whole")
     whole.execute(InprocEvaluator(1))
-    cut = Run.create(tmp_path, _config(), "cut")
+    cut = Run.create(tmp_path, _config(optimizer=optimizer), "cut")
 
     class StopAfter(InprocEvaluator):
         delivered = 0
@@ -140,10 +142,12 @@ def test_an_interrupted_run_resumes_to_the_same_result(tmp_path):
     assert (tmp_path / "cut" / "generations.csv").read_text() == (tmp_path / "whole" / "generations.csv").read_text()
 
 
-def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path):
+@pytest.mark.parametrize("optimizer", sorted(OPTIMIZERS))
+def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path, optimizer):
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     args = [sys.executable, "-m", "hex_evolver.cli.evolve", "--population", "6", "--generations", "2", "--duration", "4",
-            "--course", "step_field", "--inproc", "--workers", "1", "--out", str(tmp_path), "--name", "k"]
+            "--course", "step_field", "--inproc", "--workers", "1", "--out", str(tmp_path), "--name", "k",
+            "--optimizer", optimizer]
     proc = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
     lines = []
@@ -160,6 +164,32 @@ def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path):
     assert len(records(tmp_path / "k")) == 12
     assert not list((tmp_path / "k" / "trials").glob("*.part"))  # the trial in flight was run again
     assert len(list((tmp_path / "k" / "trials").glob("*.mcap"))) == 12
+
+
+def test_cmaes_gives_the_same_run_with_one_or_two_workers(tmp_path):
+    runs = []
+    for workers in (1, 2):
+        run = Run.create(tmp_path, _config(optimizer="cmaes"), f"w{workers}")
+        evaluator = InprocEvaluator(workers)
+        try:
+            run.execute(evaluator)
+        finally:
+            evaluator.close()
+        runs.append({k: (r["genome"], r["result"]) for k, r in records(tmp_path / f"w{workers}").items()})
+    assert runs[0] == runs[1] and len(runs[0]) == 18
+    checkpoint = json.loads((tmp_path / "w1" / "checkpoint.json").read_text())
+    assert checkpoint["optimizer"] == "cmaes" and checkpoint["generation"] == 3
+
+
+def test_resuming_with_another_optimizer_is_refused(tmp_path, capsys):
+    assert evolve([*TINY, "--inproc", "--workers", "1", "--generations", "1", "--out", str(tmp_path), "--name", "r",
+                   "--no-record", "--no-report"]) == 0
+    config = json.loads((tmp_path / "r" / "config.json").read_text())
+    assert config["optimizer"] == "paper"
+    config["optimizer"] = "cmaes"  # a config edited after the run started
+    (tmp_path / "r" / "config.json").write_text(json.dumps(config))
+    assert evolve(["--resume", str(tmp_path / "r")]) == 2
+    assert "was started with optimizer 'paper'" in capsys.readouterr().err
 
 
 def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):

@@ -86,3 +86,17 @@ def test_a_checkpoint_from_before_the_seam_is_the_papers_ea():
     state = make_optimizer("paper", CONFIG, SEED).state()
     del state["optimizer"]
     assert restore_optimizer(state).name == "paper"
+
+
+def test_it_climbs_a_smooth_landscape_and_does_not_touch_numpys_global_stream(name):
+    np.random.seed(123)
+    before = np.random.get_state()[1].copy()
+    opt = make_optimizer(name, EAConfig(population=12, generations=12, seed=2), SEED)
+    means = []
+    while not opt.done:
+        genomes = opt.ask()
+        scores = [fitness(g) for g in genomes]
+        means.append(np.mean(scores))
+        opt.tell(scores)
+    assert means[-1] > means[0] + 0.2 * abs(means[0])  # the mean moves up the hill (by 28-38 % with seeds 0-2)
+    np.testing.assert_array_equal(np.random.get_state()[1], before)

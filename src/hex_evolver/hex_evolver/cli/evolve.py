@@ -118,7 +118,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hex-evolve: {err}", file=sys.stderr)
         return 2
     c = run.config
-    print(f"run {run.folder}: population {c.ea.population} x {c.ea.generations} generations, {c.duration:g} s trials "
+    print(f"run {run.folder}: {c.optimizer} optimizer, population {c.ea.population} x {c.ea.generations} generations, "
+          f"{c.duration:g} s trials "
           f"on {c.course} (seed {c.course_seed}), {opts.workers + len(opts.worker) + len(opts.robot)} "
           f"{'process' if opts.inproc else 'graph'} worker(s)"
           + (" [resumed]" if opts.resume else ""), flush=True)

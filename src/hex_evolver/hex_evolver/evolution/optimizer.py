@@ -41,7 +41,7 @@ class Optimizer(Protocol):
         """Everything needed to continue exactly, JSON-serialisable, with "optimizer": name."""
 
 
-OPTIMIZERS = {"paper": "hex_evolver.evolution.paper_ea:PaperEA"}
+OPTIMIZERS = {"paper": "hex_evolver.evolution.paper_ea:PaperEA", "cmaes": "hex_evolver.evolution.cmaes:CMAES"}
 """Optimizer name -> the class that implements it (imported only when asked for)."""
 
 

@@ -6,7 +6,7 @@ import pytest
 from hex_evolver.cli.evolve import main as evolve
 
 SMALL_RUN = ["--inproc", "--workers", "1", "--population", "4", "--generations", "3", "--duration", "4",
-             "--course", "paper", "--no-report"]
+             "--course", "paper", "--no-report", "--test-seeds", "3", "--validation-seeds", "2"]
 
 
 @pytest.fixture(scope="session")

@@ -23,7 +23,7 @@ from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.spec import TrialSpec
 
-TINY = ["--population", "6", "--generations", "2", "--duration", "3", "--course", "step_field"]
+TINY = ["--population", "6", "--generations", "2", "--duration", "3", "--course", "step_field", "--test-seeds", "0"]
 
 
 def records(folder: Path) -> dict:
@@ -109,7 +109,7 @@ def test_one_and_two_workers_and_in_process_give_the_same_run(graph_run, tmp_pat
 
 def _config(**kw):
     return RunConfig(ea=EAConfig(population=6, generations=3, seed=kw.pop("seed", 0)), course="step_field",
-                     duration=2.0, record=False, **kw)
+                     duration=2.0, record=False, test_seeds=0, **kw)
 
 
 @pytest.mark.parametrize("optimizer", sorted(OPTIMIZERS))
@@ -241,7 +241,7 @@ def test_a_worker_already_running_elsewhere_is_found_by_namespace(tmp_path, ros_
                        "--no-report"]) == 0
         assert not remote.dead()
     reference = Run.create(tmp_path, RunConfig(ea=EAConfig(population=6, generations=2), course="step_field",
-                                               duration=3.0, record=False), "reference")
+                                               duration=3.0, record=False, test_seeds=0), "reference")
     reference.execute(InprocEvaluator(1))
     strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
     assert strip(records(tmp_path / "remote")) == strip(records(tmp_path / "reference"))

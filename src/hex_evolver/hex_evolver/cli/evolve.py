@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 import time
@@ -26,6 +27,16 @@ def _parse(argv):
     p.add_argument("--duration", type=float, help="trial time limit [s]")
     p.add_argument("--course", help="course name or YAML (default paper)")
     p.add_argument("--course-seed", type=int, default=0, help="the course instance (default 0)")
+    p.add_argument("--train-seeds", type=int, default=1, metavar="N",
+                   help="score every genome on N course seeds, course-seed .. course-seed+N-1 (default 1, the paper's)")
+    p.add_argument("--aggregate", default="mean", metavar="HOW",
+                   help="a genome's fitness over its training seeds: mean (default), min or quantile:Q")
+    p.add_argument("--test-seeds", type=int, metavar="K",
+                   help="held-out seeds the chosen genome is scored on when the run completes (default: 3 small, "
+                        "10 paper; 0: none)")
+    p.add_argument("--validation-seeds", type=int, metavar="V",
+                   help="held-out seeds that choose the genome among the 3 fittest (default: 2 small, 5 paper; "
+                        "0: the fittest)")
     p.add_argument("--seed", type=int, default=0, help="the EA's random seed (default 0)")
     p.add_argument("--seed-gait", default="all_terrain", help="gait generation 0 mutates (default all_terrain)")
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="paper",
@@ -62,7 +73,9 @@ def _config(opts) -> RunConfig:
     return RunConfig(ea=ea, seed_gait=opts.seed_gait, course=pick(opts.course, "course"),
                      course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
                      record=not opts.no_record, record_rate=opts.record_rate,
-                     max_body_contact=opts.max_body_contact, optimizer=opts.optimizer)
+                     max_body_contact=opts.max_body_contact, optimizer=opts.optimizer, train_seeds=opts.train_seeds,
+                     aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
+                     validation_seeds=pick(opts.validation_seeds, "validation_seeds"))
 
 
 class Progress:
@@ -141,9 +154,14 @@ def main(argv: list[str] | None = None) -> int:
     r = best["result"]
     print(f"done in {_duration(time.monotonic() - t0)}. Best: generation {best['generation']} individual "
           f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
+    if (run.folder / "heldout.json").exists():
+        held = json.loads((run.folder / "heldout.json").read_text())
+        t, seeds = held["test_summary"], held["seeds"]["test"]
+        print(f"held out: the chosen genome ({held['chosen_by']}) walks {t['distance_mean']:.2f} +- "
+              f"{t['distance_sd']:.2f} m on test seeds {seeds[0]}-{seeds[-1]}, never used for selection (chosen.yaml)")
     code = 0 if opts.no_report else _report(run.folder, max(1, opts.workers))
-    print(f"results in {run.folder}/ (best.yaml, generations.csv, individuals.jsonl, trials/*.mcap"
-          + (", report.md)" if (run.folder / "report.md").exists() else ")"))
+    print(f"results in {run.folder}/ (best.yaml, chosen.yaml, heldout.json, generations.csv, individuals.jsonl, "
+          "trials/*.mcap" + (", report.md)" if (run.folder / "report.md").exists() else ")"))
     if best.get("trial_file"):
         print(f"watch the best: hex-replay --render {run.folder}/{best['trial_file']} --out best.gif")
     return code

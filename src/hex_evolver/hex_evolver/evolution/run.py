@@ -18,7 +18,6 @@ import csv
 import json
 import math
 import os
-import sys
 import time
 from dataclasses import asdict, dataclass, field
 from datetime import datetime
@@ -34,13 +33,17 @@ from hex_common.robot_model import MODEL_VERSION
 
 from hex_evolver.evolution.optimizer import OPTIMIZERS, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
+from hex_evolver.evolution.runfiles import read_csv, versions, write_atomic
+from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.spec import TrialSpec
 
 PRESETS = {
-    "small": {"population": 10, "generations": 3, "duration": 20.0, "course": "paper"},
-    "paper": {"population": 200, "generations": 23, "duration": TRIAL_DURATION, "course": "paper"},
+    "small": {"population": 10, "generations": 3, "duration": 20.0, "course": "paper", "test_seeds": 3,
+              "validation_seeds": 2},
+    "paper": {"population": 200, "generations": 23, "duration": TRIAL_DURATION, "course": "paper", "test_seeds": 10,
+              "validation_seeds": 5},
 }
 
 
@@ -49,7 +52,11 @@ class RunConfig:
     ea: EAConfig = field(default_factory=EAConfig)
     seed_gait: str = "all_terrain"  # shipped gait name or genome YAML: generation 0 mutates it
     course: str = "paper"
-    course_seed: int = 0  # one course instance for the whole run, as in the paper
+    course_seed: int = 0  # the first training instance (the only one with train_seeds 1, as in the paper)
+    train_seeds: int = 1  # course seeds every genome is scored on: course_seed, course_seed + 1, ...
+    aggregate: str = "mean"  # how a genome's fitness over its training seeds is combined (evolution.seeds)
+    test_seeds: int = 10  # held-out seeds the chosen genome is scored on once the run completes (0: none)
+    validation_seeds: int = 5  # held-out seeds that choose among the finalists (evolution.heldout)
     duration: float = TRIAL_DURATION  # [s] trial time limit
     record: bool = True
     record_rate: float = 10.0  # [Hz] ticks recorded to MCAP (of the 40 Hz control rate)
@@ -61,7 +68,10 @@ class RunConfig:
         """The seed gait, after checking everything that can be checked before a run starts."""
         from hex_sim.course import build_terrain
 
-        build_terrain(load_course(self.course), self.course_seed)  # refuses a bad seed now, not per trial
+        course = load_course(self.course)
+        for seed in [s for seeds in self.seed_sets().values() for s in seeds]:
+            build_terrain(course, seed)  # refuses a bad seed now, not per trial
+        check_aggregate(self.aggregate)
         genome, gait = load_gait(self.seed_gait)
         if self.optimizer not in OPTIMIZERS:
             raise ValueError(f"unknown optimizer {self.optimizer!r}; optimizers: {', '.join(OPTIMIZERS)}")
@@ -71,6 +81,10 @@ class RunConfig:
             raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
         self.decimation()
         return genome, gait
+
+    def seed_sets(self) -> dict[str, list[int]]:
+        """{"train", "test", "validation"}: disjoint lists of course seeds."""
+        return seed_sets(self.course_seed, self.train_seeds, self.test_seeds, self.validation_seeds)
 
     def decimation(self) -> int:
         ratio = CONTROL_RATE / self.record_rate if self.record_rate > 0 else 0
@@ -85,18 +99,6 @@ class RunConfig:
     @classmethod
     def from_dict(cls, data: dict) -> "RunConfig":
         return cls(**{"model": 1, **data, "ea": EAConfig(**data["ea"])})  # runs before `model` was stored: 1
-
-
-def _versions() -> dict:
-    from importlib.metadata import PackageNotFoundError, version
-
-    out = {"python": sys.version.split()[0]}
-    for pkg in ("pybullet", "numpy", "deap", "mcap", "ros-jazzy-rclpy"):
-        try:
-            out[pkg] = version(pkg)
-        except PackageNotFoundError:
-            pass
-    return out
 
 
 class Run:
@@ -114,10 +116,10 @@ class Run:
             raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")
         run = cls(folder, config)
         folder.mkdir(parents=True, exist_ok=True)
-        _write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
-                                                          "versions": _versions()}, indent=2))
+        write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
+                                                          "versions": versions()}, indent=2))
         optimizer = make_optimizer(config.optimizer, config.ea, run.seed_genome)
-        _write_atomic(folder / "checkpoint.json", json.dumps(optimizer.state()))
+        write_atomic(folder / "checkpoint.json", json.dumps(optimizer.state()))
         return run
 
     @classmethod
@@ -131,10 +133,11 @@ class Run:
         gait = data.pop("gait", None)  # runs started before the gait was recorded: read the seed gait again
         return cls(folder, RunConfig.from_dict(data), GaitConfig(**gait) if gait else None)
 
-    def spec(self, genome) -> TrialSpec:
+    def spec(self, genome, seed: int | None = None) -> TrialSpec:
+        """The trial of `genome` on course seed `seed` (default: the first training seed)."""
         body = self.config.max_body_contact
         return TrialSpec(genome=tuple(genome), gait=self.gait, course=self.config.course,
-                         seed=self.config.course_seed, duration=self.config.duration,
+                         seed=self.config.course_seed if seed is None else seed, duration=self.config.duration,
                          max_body_contact=math.inf if body is None else body)
 
     def check_resumable(self) -> None:
@@ -183,26 +186,35 @@ class Run:
                         continue
                     original = known.get(tuple(float(x) for x in genome))
                     if original is None:
-                        jobs.append(self._job(g, i, genome))
+                        jobs += [self._job(g, i, genome, seed) for seed in self.config.seed_sets()["train"]]
                         continue
                     record = {**original, "generation": g, "individual": i, "wall_time": 0.0,
                               "duplicate_of": [original["generation"], original["individual"]]}
                     self._append(log, record)  # a deterministic trial need not run twice
                     have[i] = record
                     finished += 1
+                waiting: dict[int, dict] = {}  # individual -> {seed: outcome} until all its seeds are in
                 for outcome in evaluator.run(jobs):
                     if outcome.result is None:
                         raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
-                    record = self._record(outcome, genomes[outcome.key[1]])
+                    i = outcome.key[1]
+                    waiting.setdefault(i, {})[outcome.key[2]] = outcome
+                    if len(waiting[i]) < self.config.train_seeds:
+                        continue
+                    record = self._record(g, i, genomes[i], waiting.pop(i))
                     self._append(log, record)
-                    have[outcome.key[1]] = record
+                    have[i] = record
                     finished += 1
                     if progress:
                         progress(g, finished, total, have, time.monotonic() - started, finished - done_at_start)
                 fitness = [have[i]["result"]["fitness"] for i in range(len(genomes))]
                 self._write_generation(g, [have[i] for i in range(len(genomes))])
                 ea.tell(fitness)
-                _write_atomic(self.folder / "checkpoint.json", json.dumps(ea.state()))
+                write_atomic(self.folder / "checkpoint.json", json.dumps(ea.state()))
+        if not (self.folder / "heldout.json").exists():
+            from hex_evolver.evolution.heldout import held_out
+
+            held_out(self, evaluator, list(self.finished_trials().values()))
         return self.best()
 
     @staticmethod
@@ -221,19 +233,26 @@ class Run:
             with open(path, "r+b") as f:
                 f.truncate(data.rfind(b"\n") + 1)
 
-    def _job(self, generation: int, individual: int, genome) -> Job:
-        path = self.folder / "trials" / f"g{generation:03d}_i{individual:03d}.mcap" if self.config.record else None
-        spec = self.spec(genome)
+    def _job(self, generation: int, individual: int, genome, seed: int) -> Job:
+        name = f"g{generation:03d}_i{individual:03d}" + (f"_s{seed}" if self.config.train_seeds > 1 else "")
+        path = self.folder / "trials" / f"{name}.mcap" if self.config.record else None
+        spec = self.spec(genome, seed)
         meta = trial_metadata(spec, run=self.folder.name, generation=generation, individual=individual,
                               record_rate=self.config.record_rate)
-        return Job((generation, individual), spec, path, meta)
+        return Job((generation, individual, seed), spec, path, meta)
 
-    def _record(self, outcome, genome) -> dict:
-        g, i = outcome.key
-        path = outcome.record_path
-        return {"generation": g, "individual": i, "genome": [float(x) for x in genome],
-                "result": outcome.result.as_dict(), "worker": outcome.worker, "wall_time": outcome.wall_time,
-                "trial_file": str(path.relative_to(self.folder)) if path else None}
+    def _record(self, g: int, i: int, genome, outcomes: dict) -> dict:
+        """One line of individuals.jsonl: the genome and its result; over several training seeds the
+        combined result, each seed's trial under "trials"."""
+        trials = [{"seed": s, "result": o.result.as_dict(), "worker": o.worker, "wall_time": o.wall_time,
+                   "trial_file": str(o.record_path.relative_to(self.folder)) if o.record_path else None}
+                  for s, o in sorted(outcomes.items())]
+        record = {"generation": g, "individual": i, "genome": [float(x) for x in genome]}
+        if len(trials) == 1:  # the paper's setting: the record as it always was
+            return {**record, **{k: v for k, v in trials[0].items() if k != "seed"}}
+        return {**record, "result": combine([t["result"] for t in trials], self.config.aggregate),
+                "worker": ",".join(sorted({t["worker"] for t in trials})),
+                "wall_time": sum(t["wall_time"] for t in trials), "trial_file": None, "trials": trials}
 
     def _write_generation(self, generation: int, records: list[dict]) -> None:
         fitness = np.array([r["result"]["fitness"] for r in records])
@@ -244,7 +263,7 @@ class Run:
                "worst_distance": distance.min(), "best_individual": best,
                "best_stability": records[best]["result"]["stability"]}
         path = self.folder / "generations.csv"
-        rows = [r for r in _read_csv(path) if int(r["generation"]) != generation] + [row]
+        rows = [r for r in read_csv(path) if int(r["generation"]) != generation] + [row]
         with open(path.with_suffix(".csv.tmp"), "w", newline="") as f:
             writer = csv.DictWriter(f, fieldnames=list(row))
             writer.writeheader()
@@ -253,8 +272,9 @@ class Run:
         best_record = self.best()
         extra = {"name": f"{self.folder.name} best (generation {best_record['generation']}, "
                          f"individual {best_record['individual']})",
-                 "result": best_record["result"], "course": self.config.course, "seed": self.config.course_seed}
-        _write_atomic(self.folder / "best.yaml", dump_gait(np.array(best_record["genome"]), self.gait, extra))
+                 "result": best_record["result"], "course": self.config.course, "seed": self.config.course_seed,
+                 **({"training_seeds": self.config.seed_sets()["train"]} if self.config.train_seeds > 1 else {})}
+        write_atomic(self.folder / "best.yaml", dump_gait(np.array(best_record["genome"]), self.gait, extra))
 
     def best(self) -> dict:
         """The fittest trial; of equal ones the earliest (so 1 or N workers name the same one)."""
@@ -270,19 +290,3 @@ def _first_runs(records: dict[tuple, dict]) -> dict[tuple, dict]:
         if "duplicate_of" not in r:
             first.setdefault(tuple(r["genome"]), r)
     return first
-
-
-def _read_csv(path: Path) -> list[dict]:
-    if not path.exists():
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    with open(tmp, "w") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)

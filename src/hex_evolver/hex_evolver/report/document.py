@@ -6,6 +6,7 @@ that changes between two runs of the command, so it can live in version control.
 """
 from __future__ import annotations
 
+import json
 import math
 import os
 import shutil
@@ -89,7 +90,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     fig.gene_correlation(correlations, top, figures / "gene_correlation.png")
     seeds = []
     if unseen:
-        seed_list = rp.unseen_seeds(run.config.course_seed, unseen)
+        seed_list = rp.unseen_seeds(run.config.course_seed + run.config.train_seeds - 1, unseen)  # after the training seeds
         progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
         seeds = rp.evaluate_on_seeds(best_spec, seed_list, workers)
         fig.unseen_seeds(seeds, best["result"]["distance"], run.config.course_seed, figures / "unseen_seeds.png")
@@ -101,7 +102,8 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
         _gene_values_section(best_by_gen, requested, chosen),
         _correlation_section(correlations, top),
         _two_best_section(best, second),
-        _unseen_section(seeds, best, run.config.course_seed) if seeds else "",
+        _unseen_section(seeds, best, run.config.seed_sets()["train"]) if seeds else "",
+        _heldout_section(run),
     ]
     return "\n\n".join(s for s in sections if s) + "\n"
 
@@ -246,17 +248,44 @@ def _two_best_section(best, second) -> str:
         two_best_table(best, second)])
 
 
-def _unseen_section(seeds, best, training_seed) -> str:
+def _unseen_section(seeds, best, training_seeds) -> str:
     s = rp.seed_summary(seeds)
     trained = best["result"]["distance"]
     rows = [[str(r.seed), _f(r.distance), _f(r.fitness, 4), r.end_reason, _f(r.elapsed, 1)] for r in seeds]
     return "\n".join([
         f"## The best gait on {len(seeds)} unseen course seeds", "",
         "![best gait on unseen seeds](report/unseen_seeds.png)", "",
-        f"The run trained on course seed {training_seed} only (as the paper did). On {len(seeds)} other instances of "
+        f"The run trained on course seed{'s' if len(training_seeds) > 1 else ''} "
+        f"{', '.join(map(str, training_seeds))}{'' if len(training_seeds) > 1 else ' only (as the paper did)'}. "
+        f"On {len(seeds)} other instances of "
         f"the same course the best gait goes {s['mean']:.2f} +- {s['std']:.2f} m (mean +- sd; median {s['median']:.2f}, "
         f"range {s['min']:.2f}-{s['max']:.2f} m) against {trained:.2f} m on its training seed: "
         f"{_f(100 * s['mean'] / trained if trained > 0 else math.nan, 0)} % of it. Near 100 % it learned to walk the course; far below, it learned "
         "this one instance.", "",
         _table(["seed", "distance [m]", "fitness", "ended by", "after [s]"], rows)])
 
+
+def _heldout_section(run) -> str:
+    """The run's own held-out stage (evolution.heldout), if it has one: read, not re-run."""
+    path = run.folder / "heldout.json"
+    if not path.exists():
+        return ""
+    h = json.loads(path.read_text())
+    seeds, test = h["seeds"], h["test_summary"]
+    rows = [[f"{f['generation']}/{f['individual']}" + (" (chosen)" if k == h["chosen"] else ""),
+             _f(f["training"]["fitness"], 4), _f(f["training"]["distance"]),
+             _f(f["validation_summary"]["distance_mean"]) if f["validation_summary"] else "-",
+             _f(f["validation_summary"]["fitness_mean"], 4) if f["validation_summary"] else "-"]
+            for k, f in enumerate(h["finalists"])]
+    span = lambda s: f"{s[0]}-{s[-1]}" if s else "none"  # noqa: E731
+    return "\n".join([
+        "## Held-out seeds: validation and test", "",
+        f"Training seeds {span(seeds['train'])} (fitness: {h['aggregate']} over them), validation seeds "
+        f"{span(seeds['validation'])}, test seeds {span(seeds['test'])}: disjoint, and selection never saw the last "
+        f"two. The chosen genome is the finalist with the best {h['chosen_by']}; on the test seeds it walks "
+        f"{test['distance_mean']:.2f} +- {test['distance_sd']:.2f} m (range {test['distance_min']:.2f}-"
+        f"{test['distance_max']:.2f} m), mean fitness {test['fitness_mean']:.4f}.", "",
+        _table(["finalist (generation/individual)", "training fitness", "training distance [m]",
+                "validation distance [m]", "validation fitness"], rows), "",
+        _table(["test seed", "distance [m]", "fitness", "ended by"],
+               [[str(s), _f(r["distance"]), _f(r["fitness"], 4), r["end_reason"]] for s, r in zip(seeds["test"], h["test"])])])

@@ -137,6 +137,15 @@ def test_every_report_figure_is_written_and_referenced(written_report):
         assert f"(report/{name})" in text
 
 
+def test_the_report_shows_the_runs_held_out_stage_as_run(written_report, small_run):
+    held = json.loads((small_run / "heldout.json").read_text())
+    text = written_report.read_text()
+    assert "## Held-out seeds: validation and test" in text
+    assert f"walks {held['test_summary']['distance_mean']:.2f} +- {held['test_summary']['distance_sd']:.2f} m" in text
+    for seed, result in zip(held["seeds"]["test"], held["test"]):
+        assert f"| {seed} | {result['distance']:.3f} | {result['fitness']:.4f} | {result['end_reason']} |" in text
+
+
 def test_the_report_tables_agree_with_the_run_log(written_report, small_run):
     text = written_report.read_text()
     records = [json.loads(line) for line in (small_run / "individuals.jsonl").read_text().splitlines()]
@@ -229,7 +238,7 @@ def test_a_report_that_fails_leaves_the_previous_one_whole(small_run, tmp_path, 
     assert not list(run_dir.glob(".report-*"))
 
 
-@pytest.mark.parametrize("name", ["paper-preset", "paper-preset-2"])
+@pytest.mark.parametrize("name", ["paper-preset", "paper-preset-2", "paper-preset-m2"])
 def test_the_committed_paper_preset_reports_agree_with_their_committed_run_logs(name):
     from pathlib import Path
 
@@ -244,3 +253,6 @@ def test_the_committed_paper_preset_reports_agree_with_their_committed_run_logs(
     assert two_best_table(*rp.two_best(records)) in text
     for c in rp.strongest(rp.gene_distance_correlation(records)):
         assert f"**{c.gene}**" in text
+    if (folder / "heldout.json").exists():  # the held-out section is the run's own stage, as written
+        held = json.loads((folder / "heldout.json").read_text())
+        assert f"walks {held['test_summary']['distance_mean']:.2f} +- {held['test_summary']['distance_sd']:.2f} m" in text

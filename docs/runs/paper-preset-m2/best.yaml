@@ -1,17 +1,17 @@
-name: paper-preset-m2 best (generation 17, individual 75)
+name: paper-preset-m2 best (generation 21, individual 37)
 result:
-  fitness: 5.764524502515618
-  distance: 6.061062648848496
-  velocity: 0.10527247327570119
-  stability: 0.1302997221909345
-  instability: 0.06674613446486491
-  elapsed: 57.575
+  fitness: 5.782079514535002
+  distance: 6.080131179832423
+  velocity: 0.14247524733057818
+  stability: 0.11909787388398314
+  instability: 0.07396455515017257
+  elapsed: 42.675
   end_reason: roll
-  detail: roll 45.1 deg beyond 45
-  non_foot_load_share: 0.5080830760298071
-  body_contact_time: 26.024999999999586
-  peak_servo_temperature: 45.98234666040639
-  hottest_servo: j_thigh_rr
+  detail: roll 46.7 deg beyond 45
+  non_foot_load_share: 0.3789914767199967
+  body_contact_time: 14.341666666666804
+  peak_servo_temperature: 42.27276505516523
+  hottest_servo: j_thigh_lr
 course: paper
 seed: 0
 gait:
@@ -19,51 +19,51 @@ gait:
   coxa_amplitude: 0.5
 genes:
   front_femur_period: 1.0
-  front_femur_phase: 6.0
+  front_femur_phase: 0.3889690436118496
   front_femur_range: 0.6681393043093982
-  front_femur_shift: 1.0
+  front_femur_shift: 0.9669932153198243
   front_tibia_period: 1.0
   front_tibia_phase: 0.3504265202609873
   front_tibia_range: 0.4709601952894189
-  front_tibia_shift: 0.17
+  front_tibia_shift: 0.3139000671108795
   middle_femur_period: 1.0
   middle_femur_phase: 0.09565099517674813
-  middle_femur_range: 0.53
+  middle_femur_range: 0.8925539867921806
   middle_femur_shift: 0.8104639942886882
   middle_tibia_period: 2.0
-  middle_tibia_phase: 2.0471468791301777
-  middle_tibia_range: 0.20957350267337685
+  middle_tibia_phase: 3.1625968408039795
+  middle_tibia_range: 0.2727271518597066
   middle_tibia_shift: 0.1347493267450549
   rear_femur_period: 1.0
-  rear_femur_phase: 4.886203478514916
+  rear_femur_phase: 5.026165076681742
   rear_femur_range: 0.6673209473364771
   rear_femur_shift: 1.0
   rear_tibia_period: 1.0
-  rear_tibia_phase: 1.221632888701936
-  rear_tibia_range: 0.44017539870302236
-  rear_tibia_shift: 0.17
+  rear_tibia_phase: 0.8802311919365948
+  rear_tibia_range: 0.33584903848190273
+  rear_tibia_shift: -0.19176337024808998
 genome:
 - 1.0
-- 6.0
+- 0.3889690436118496
 - 0.6681393043093982
-- 1.0
+- 0.9669932153198243
 - 1.0
 - 0.3504265202609873
 - 0.4709601952894189
-- 0.17
+- 0.3139000671108795
 - 1.0
 - 0.09565099517674813
-- 0.53
+- 0.8925539867921806
 - 0.8104639942886882
 - 2.0
-- 2.0471468791301777
-- 0.20957350267337685
+- 3.1625968408039795
+- 0.2727271518597066
 - 0.1347493267450549
 - 1.0
-- 4.886203478514916
+- 5.026165076681742
 - 0.6673209473364771
 - 1.0
 - 1.0
-- 1.221632888701936
-- 0.44017539870302236
-- 0.17
+- 0.8802311919365948
+- 0.33584903848190273
+- -0.19176337024808998

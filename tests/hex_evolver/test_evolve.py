@@ -5,7 +5,6 @@ import os
 import signal
 import subprocess
 import sys
-import threading
 from pathlib import Path
 
 import numpy as np
@@ -198,12 +197,19 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     run = Run.create(tmp_path, _config(), "disturbed")
     evaluator = GraphEvaluator(2, log=lambda m: None)
     victim = evaluator.workers[0]
-    killer = threading.Timer(4.0, lambda: victim.graph.kill("sim"))
-    killer.start()
+    waits = {"n": 0}
+    healthy = victim.client.health
+
+    def kill_mid_trial():  # the fault comes on an event: the 60th wait of the victim's first graph
+        waits["n"] += 1
+        if waits["n"] == 60 and victim.restarts == 0:
+            victim.graph.kill("sim")
+        healthy()
+
+    victim.client.health = kill_mid_trial
     try:
         run.execute(evaluator)
     finally:
-        killer.cancel()
         evaluator.close()
     assert victim.restarts >= 1
     strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731

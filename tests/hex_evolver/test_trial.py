@@ -1,6 +1,5 @@
 """Whole trials: through the node graph and in process, and the paper's baselines."""
 import os
-import threading
 import time
 from pathlib import Path
 
@@ -100,6 +99,10 @@ def test_a_killed_controller_ends_the_trial_with_a_timeout_and_leaves_no_process
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
 
+    from nav_msgs.msg import Odometry
+
+    from hex_common.contract import TICK_QOS
+    from hex_common.timebase import seconds_to_ns, stamp_to_ns
     from hex_evolver.trials.client import TrialClient
 
     graph = Graph(params={"course": "flat", "tick_timeout": 2.0})
@@ -112,9 +115,18 @@ def test_a_killed_controller_ends_the_trial_with_a_timeout_and_leaves_no_process
     executor.add_node(node)
     try:
         client = TrialClient(node, executor, service_timeout=2.0)
+        killed = []
+
+        def kill_once_the_trial_walks(odom):  # the fault comes on an event: 1 s of the trial's sim time
+            start = getattr(client, "trial_start", None)
+            if not killed and start is not None and stamp_to_ns(odom.header.stamp) >= seconds_to_ns(start + 1.0):
+                killed.append(stamp_to_ns(odom.header.stamp))
+                graph.kill("controller")
+
+        node.create_subscription(Odometry, "odom", kill_once_the_trial_walks, TICK_QOS)
         client.wait_for_graph()
-        threading.Timer(1.0, graph.kill, args=("controller",)).start()
         result = client.run(spec("all_terrain", "flat", duration=60.0), result_timeout=30.0)
+        assert killed
         assert result.end_reason == "timeout" and "controller" in result.detail
         assert 0 < result.elapsed < 60.0
     finally:

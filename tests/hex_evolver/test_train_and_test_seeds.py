@@ -130,3 +130,24 @@ def test_bad_seed_options_are_refused_before_anything_starts(tmp_path, capsys, a
     assert evolve([*args, "--inproc", "--out", str(tmp_path), "--name", "bad"]) == 2
     assert message in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()
+
+
+def test_resampled_training_seeds_are_fresh_each_generation_and_never_held_out(tmp_path):
+    config = RunConfig(**{**CONFIG, "resample_seeds": True, "ea": EAConfig(population=3, generations=3, seed=1)})
+    sets = config.seed_sets()
+    held = set(sets["test"]) | set(sets["validation"])
+    run = Run.create(tmp_path, config, "resampled")
+    run.execute(InprocEvaluator(1))
+    by_generation = {}
+    for r in records(run.folder):
+        assert "duplicate_of" not in r  # a genome met again is walked again: its seeds differ
+        by_generation.setdefault(r["generation"], set()).add(tuple(t["seed"] for t in r["trials"]))
+    seeds = [by_generation[g] for g in range(3)]
+    assert all(len(s) == 1 for s in seeds)  # one seed set per generation, shared by all its genomes
+    flat = [x for s in seeds for x in next(iter(s))]
+    assert len(flat) == len(set(flat)) == 6 and not set(flat) & held  # fresh, never held out
+    assert [list(next(iter(s))) for s in seeds] == [config.training_seeds(g) for g in range(3)]
+    again = Run.create(tmp_path, config, "again")  # the same configuration draws the same seeds
+    again.execute(InprocEvaluator(1))
+    strip = lambda rs: [(r["generation"], r["individual"], r["result"]) for r in rs]  # noqa: E731
+    assert strip(records(again.folder)) == strip(records(run.folder))

@@ -29,6 +29,8 @@ def _parse(argv):
     p.add_argument("--course-seed", type=int, default=0, help="the course instance (default 0)")
     p.add_argument("--train-seeds", type=int, default=1, metavar="N",
                    help="score every genome on N course seeds, course-seed .. course-seed+N-1 (default 1, the paper's)")
+    p.add_argument("--resample-seeds", action="store_true",
+                   help="train each generation on N fresh course seeds (never a held-out one) instead of the same N")
     p.add_argument("--aggregate", default="mean", metavar="HOW",
                    help="a genome's fitness over its training seeds: mean (default), min or quantile:Q")
     p.add_argument("--test-seeds", type=int, metavar="K",
@@ -74,7 +76,7 @@ def _config(opts) -> RunConfig:
                      course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
                      record=not opts.no_record, record_rate=opts.record_rate,
                      max_body_contact=opts.max_body_contact, optimizer=opts.optimizer, train_seeds=opts.train_seeds,
-                     aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
+                     resample_seeds=opts.resample_seeds, aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
                      validation_seeds=pick(opts.validation_seeds, "validation_seeds"))
 
 

@@ -34,7 +34,7 @@ from hex_common.robot_model import MODEL_VERSION
 from hex_evolver.evolution.optimizer import OPTIMIZERS, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.runfiles import read_csv, versions, write_atomic
-from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets
+from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.spec import TrialSpec
@@ -54,6 +54,7 @@ class RunConfig:
     course: str = "paper"
     course_seed: int = 0  # the first training instance (the only one with train_seeds 1, as in the paper)
     train_seeds: int = 1  # course seeds every genome is scored on: course_seed, course_seed + 1, ...
+    resample_seeds: bool = False  # fresh training seeds each generation (evolution.seeds.training_seeds)
     aggregate: str = "mean"  # how a genome's fitness over its training seeds is combined (evolution.seeds)
     test_seeds: int = 10  # held-out seeds the chosen genome is scored on once the run completes (0: none)
     validation_seeds: int = 5  # held-out seeds that choose among the finalists (evolution.heldout)
@@ -83,8 +84,12 @@ class RunConfig:
         return genome, gait
 
     def seed_sets(self) -> dict[str, list[int]]:
-        """{"train", "test", "validation"}: disjoint lists of course seeds."""
+        """{"train", "test", "validation"}: disjoint lists of course seeds ("train": generation 0's)."""
         return seed_sets(self.course_seed, self.train_seeds, self.test_seeds, self.validation_seeds)
+
+    def training_seeds(self, generation: int) -> list[int]:
+        return training_seeds(self.course_seed, self.train_seeds, self.test_seeds, self.validation_seeds,
+                              generation, self.resample_seeds)
 
     def decimation(self) -> int:
         ratio = CONTROL_RATE / self.record_rate if self.record_rate > 0 else 0
@@ -184,9 +189,9 @@ class Run:
                 for i, genome in enumerate(genomes):
                     if i in have:
                         continue
-                    original = known.get(tuple(float(x) for x in genome))
+                    original = None if self.config.resample_seeds else known.get(tuple(float(x) for x in genome))
                     if original is None:
-                        jobs += [self._job(g, i, genome, seed) for seed in self.config.seed_sets()["train"]]
+                        jobs += [self._job(g, i, genome, seed) for seed in self.config.training_seeds(g)]
                         continue
                     record = {**original, "generation": g, "individual": i, "wall_time": 0.0,
                               "duplicate_of": [original["generation"], original["individual"]]}
@@ -248,7 +253,7 @@ class Run:
                    "trial_file": str(o.record_path.relative_to(self.folder)) if o.record_path else None}
                   for s, o in sorted(outcomes.items())]
         record = {"generation": g, "individual": i, "genome": [float(x) for x in genome]}
-        if len(trials) == 1:  # the paper's setting: the record as it always was
+        if len(trials) == 1 and not self.config.resample_seeds:  # the paper's setting: the record as it always was
             return {**record, **{k: v for k, v in trials[0].items() if k != "seed"}}
         return {**record, "result": combine([t["result"] for t in trials], self.config.aggregate),
                 "worker": ",".join(sorted({t["worker"] for t in trials})),
@@ -273,7 +278,7 @@ class Run:
         extra = {"name": f"{self.folder.name} best (generation {best_record['generation']}, "
                          f"individual {best_record['individual']})",
                  "result": best_record["result"], "course": self.config.course, "seed": self.config.course_seed,
-                 **({"training_seeds": self.config.seed_sets()["train"]} if self.config.train_seeds > 1 else {})}
+                 **({"training_seeds": [t["seed"] for t in best_record["trials"]]} if "trials" in best_record else {})}
         write_atomic(self.folder / "best.yaml", dump_gait(np.array(best_record["genome"]), self.gait, extra))
 
     def best(self) -> dict:

@@ -7,6 +7,10 @@ For a run on course seed s with N training seeds, K test seeds and V validation 
     validation  s+N+K, ..., s+N+K+V-1      picks the chosen genome among the finalists
 The three sets are disjoint by construction (and checked). With N = 1 the test seeds are
 s+1..s+K, the unseen seeds the report has always used.
+
+With resampling (`--resample-seeds`), generation g trains on N fresh instances instead,
+s+N+K+V + g*N .. + N-1: never one of the held-out seeds, never one an earlier generation saw,
+and the same in every run of the same configuration (so a run resumes and repeats exactly).
 """
 from __future__ import annotations
 
@@ -48,6 +52,15 @@ def seed_sets(course_seed: int, train: int, test: int, validation: int) -> dict[
             "validation": list(range(first_validation, first_validation + validation))}
     check_disjoint(sets)
     return sets
+
+
+def training_seeds(course_seed: int, train: int, test: int, validation: int, generation: int,
+                   resample: bool) -> list[int]:
+    """The course seeds generation `generation` trains on."""
+    if not resample:
+        return list(range(course_seed, course_seed + train))
+    first = course_seed + train + test + validation + generation * train
+    return list(range(first, first + train))
 
 
 def check_disjoint(sets: dict[str, list[int]]) -> None:

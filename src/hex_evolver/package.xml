@@ -6,15 +6,24 @@
   <description>The paper's evolutionary algorithm, trial orchestration, MCAP recording and the evolve command</description>
   <maintainer email="dev@hex-evolver.local">hex-evolver developers</maintainer>
   <license>Apache-2.0</license>
-  <exec_depend>rclpy</exec_depend>
   <exec_depend>hex_common</exec_depend>
-  <exec_depend>hex_sim</exec_depend>
   <exec_depend>hex_controller</exec_depend>
   <exec_depend>hex_listener</exec_depend>
-  <exec_depend>python3-numpy</exec_depend>
-  <exec_depend>python3-deap</exec_depend>
-  <!-- cma (CMA-ES), mcap, mcap-ros2-support: from PyPI, pinned in requirements.txt; their rosdep keys are issue 16 -->
+  <exec_depend>hex_sim</exec_depend>
+  <exec_depend>rclpy</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>domain_coordinator</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>trajectory_msgs</exec_depend>
+  <exec_depend>python-deap-pip</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
+  <!-- from PyPI only (no rosdep key): cma, mcap, mcap-ros2-support; pinned in requirements.txt, see ros2_ws/README.md -->
   <test_depend>python3-pytest</test_depend>
   <export>
     <build_type>ament_python</build_type>

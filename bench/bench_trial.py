@@ -19,16 +19,17 @@ from rclpy.executors import SingleThreadedExecutor
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
-from diagnostic_msgs.msg import DiagnosticStatus
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 
+from hex_common.contract import CONTROL_RATE
 from hex_controller.genome_io import load_gait
 from hex_evolver.trials.client import TrialClient
 from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.trials.launcher import Graph
 from hex_evolver.spec import TrialSpec
 
-TOPICS = {"/clock": Clock, "joint_states": JointState, "odom": Odometry, "joint_commands": JointTrajectory,
-          "listener/status": DiagnosticStatus, "sim/status": DiagnosticStatus}
+TOPICS = {"/clock": Clock, "joint_states": JointState, "odom": Odometry, "sim/tick_report": DiagnosticArray,
+          "joint_commands": JointTrajectory, "listener/status": DiagnosticStatus, "sim/status": DiagnosticStatus}
 
 
 class GraphSession:
@@ -93,7 +94,7 @@ def main() -> None:
         counts = dict(counter.counts)
     finally:
         counter.close()
-    ticks = round(results["in process"].elapsed * 40) + 1
+    ticks = round(results["in process"].elapsed * CONTROL_RATE) + 1
     base = min(times["in process"])
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python {platform.python_version()}; "
           f"{opts.gait} on {opts.course}, seed 0, {results['in process'].elapsed:.0f} s trial, best of {opts.repeats}")
@@ -107,7 +108,7 @@ def main() -> None:
     print("| topic | messages | per tick |\n|---|---|---|")
     for topic, n in counts.items():
         print(f"| {topic} | {n} | {n / ticks:.2f} |")
-    per_tick = sum(counts[t] for t in ("/clock", "joint_states", "odom", "joint_commands")) / ticks
+    per_tick = sum(counts[t] for t in ("/clock", "joint_states", "odom", "sim/tick_report", "joint_commands")) / ticks
     print(f"| total on the lockstep path | | {per_tick:.2f} |")
 
 

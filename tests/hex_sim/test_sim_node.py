@@ -179,3 +179,22 @@ def test_a_course_sent_as_text_needs_no_file_on_the_sims_machine_and_a_name_set_
     assert all(r.successful for r in setter(course="paper"))  # a name alone: the name, not the old text
     reset = s.probe.call(s.reset_client, Trigger.Request())
     assert reset.success and json.loads(reset.message)["course"] == "paper"
+
+
+def test_status_also_goes_to_the_standard_diagnostics_and_a_command_flood_logs_a_few_lines(sim):
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    process, s = sim()
+    arrays = []
+    s.probe.node.create_subscription(DiagnosticArray, "/diagnostics", arrays.append, 100)
+    for k in range(1, 201):  # a flood of malformed commands, each taken (the command queue keeps 10)
+        s.send([0.1], names=["j_knee_lf"])
+        assert s.probe.spin_until(lambda: int(s.status_values()["rejected_commands"]) >= k, 5)
+    assert s.probe.spin_until(lambda: arrays, 5)
+    status = arrays[-1].status[0]
+    assert status.name == "/hex_sim" and status.hardware_id == "pybullet"
+    assert {kv.key for kv in status.values} == set(s.status_values())
+    assert len(arrays) < 20  # repeats of the same status are sent at most once a second
+    assert s.probe.spin_until(lambda: {kv.key: kv.value for kv in arrays[-1].status[0].values}
+                              ["rejected_commands"] == "200", 3)  # and the held-back last one follows
+    assert process.log().count("rejected joint command") <= 10  # throttled to 1 a second: not 200 lines

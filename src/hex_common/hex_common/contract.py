@@ -38,6 +38,7 @@ ROBOT_DESCRIPTION = "robot_description"  # std_msgs/String (URDF), latched
 LISTENER_RESULT = "listener/result"  # diagnostic_msgs/DiagnosticStatus, latched: the trial's result
 LISTENER_STATUS = "listener/status"  # diagnostic_msgs/DiagnosticStatus
 DRIVER_STATUS = "driver/status"  # diagnostic_msgs/DiagnosticStatus
+DIAGNOSTICS = "/diagnostics"  # diagnostic_msgs/DiagnosticArray: the ROS-wide standard (hex_common.diagnostics)
 
 # -- services --------------------------------------------------------------------------------
 SIM_RESET = "sim/reset"  # std_srvs/Trigger: message is JSON {"trial_start", "course", "seed"}

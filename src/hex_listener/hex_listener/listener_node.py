@@ -21,6 +21,7 @@ from rclpy.node import Node
 from std_srvs.srv import Trigger
 
 from hex_common import contract as c
+from hex_common.diagnostics import Diagnostics
 from hex_common.executor import run_nodes
 from hex_common.messages import tick_report_from_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns, stamp_to_ns
@@ -56,6 +57,7 @@ class ListenerNode(Node):
         self.declare_parameter("tick_reports", True)  # pair each pose with sim/tick_report (False: a real robot)
         self.result_pub = self.create_publisher(DiagnosticStatus, c.LISTENER_RESULT, c.LATCHED_QOS)
         self.status_pub = self.create_publisher(DiagnosticStatus, c.LISTENER_STATUS, 10)
+        self.diagnostics = Diagnostics(self)
         self.hot_subscriptions = [self.create_subscription(Odometry, c.ODOM, self._on_odom, c.TICK_QOS),
                                   self.create_subscription(DiagnosticArray, c.TICK_REPORT, self._on_report,
                                                            c.TICK_QOS)]
@@ -165,6 +167,7 @@ class ListenerNode(Node):
         status = result_status(result, self.trial_start, self.gate.missed_poses)
         status.name = "hex_listener/status"
         self.status_pub.publish(status)
+        self.diagnostics.publish(status)
 
 
 def main(args: list[str] | None = None) -> int:

@@ -24,6 +24,7 @@ from std_srvs.srv import SetBool, Trigger
 from trajectory_msgs.msg import JointTrajectory
 
 from hex_common.commands import CommandRejected
+from hex_common.diagnostics import Diagnostics
 from hex_common.executor import run_nodes
 from hex_common.contract import COMMAND_DEPTH, DRIVER_NODE, DRIVER_STATUS, DRIVER_TORQUE, JOINT_COMMANDS, JOINT_STATES, \
     SIM_RESET
@@ -61,6 +62,7 @@ class DriverNode(Node):
         self._parked: Future | None = None
         self.joint_pub = self.create_publisher(JointState, JOINT_STATES, 10)
         self.status_pub = self.create_publisher(DiagnosticStatus, DRIVER_STATUS, 10)
+        self.diagnostics = Diagnostics(self)
         self.hot_subscriptions = [self.create_subscription(JointTrajectory, JOINT_COMMANDS, self._on_command, COMMAND_DEPTH)]
         self.create_service(SetBool, DRIVER_TORQUE, self._on_torque)
         # The reset waits (as a coroutine) for the parking the control timer steps; in a callback group of its
@@ -89,9 +91,11 @@ class DriverNode(Node):
             return
         try:
             if not self.core.command(msg.joint_names, msg.points[0].positions, time.monotonic()):
-                self.get_logger().warning("ignored a joint command: the robot is parking for a reset")
+                self.get_logger().warning("ignored a joint command: the robot is parking for a reset",
+                                          throttle_duration_sec=1.0)
         except CommandRejected as err:
-            self.get_logger().warning(f"rejected joint command: {err} (held the previous command)")
+            self.get_logger().warning(f"rejected joint command: {err} (held the previous command)",
+                                      throttle_duration_sec=1.0)
 
     def _tick(self) -> None:
         self.present = self._read_all()
@@ -117,9 +121,11 @@ class DriverNode(Node):
         values = {"torque": str(self.torque), "stopped": str(self.core.stopped),
                   "rejected_commands": str(self.core.commands.rejected), **self.errors}
         message = "; ".join(self.errors.values()) or ("holding: no fresh command" if self.core.stopped else "following")
-        self.status_pub.publish(DiagnosticStatus(level=level, name="hex_phantomx_driver", message=message,
-                                                 hardware_id=self.bus.port.getPortName(),
-                                                 values=[KeyValue(key=k, value=v) for k, v in values.items()]))
+        status = DiagnosticStatus(level=level, name="hex_phantomx_driver", message=message,
+                                  hardware_id=self.bus.port.getPortName(),
+                                  values=[KeyValue(key=k, value=v) for k, v in values.items()])
+        self.status_pub.publish(status)
+        self.diagnostics.publish(status)
 
     def _on_torque(self, request, response):
         try:

@@ -26,6 +26,7 @@ from trajectory_msgs.msg import JointTrajectory
 
 from hex_common import contract as c
 from hex_common.commands import CommandFilter, CommandRejected
+from hex_common.diagnostics import Diagnostics
 from hex_common.executor import run_nodes
 from hex_common.messages import joint_state_msg, odometry_msg, tick_report_msg, time_msg
 from hex_common.urdf import urdf
@@ -58,6 +59,7 @@ class SimNode(Node):
         self.odom_pub = self.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
         self.report_pub = self.create_publisher(DiagnosticArray, c.TICK_REPORT, c.TICK_QOS)
         self.status_pub = self.create_publisher(DiagnosticStatus, c.SIM_STATUS, c.LATCHED_QOS)
+        self.diagnostics = Diagnostics(self)
         self.create_publisher(String, c.ROBOT_DESCRIPTION, c.LATCHED_QOS).publish(String(data=urdf()))
         self.hot_subscriptions = [self.create_subscription(JointTrajectory, c.JOINT_COMMANDS, self._on_command,
                                                            c.COMMAND_DEPTH)]
@@ -132,7 +134,8 @@ class SimNode(Node):
         try:
             self.commands.validate(names, positions)
         except CommandRejected as err:
-            self.get_logger().warning(f"rejected joint command: {err} (held the previous command)")
+            self.get_logger().warning(f"rejected joint command: {err} (held the previous command)",
+                                      throttle_duration_sec=1.0)
             self._publish_status()
             return
         if not self.lockstep.accepts(stamp_to_ns(msg.header.stamp)):  # for another tick: neither applied nor stepped
@@ -145,7 +148,8 @@ class SimNode(Node):
     def _reject(self, reason: str) -> None:
         self.commands.rejected += 1
         self.commands.last_reason = reason
-        self.get_logger().warning(f"rejected joint command: {reason} (held the previous command)")
+        self.get_logger().warning(f"rejected joint command: {reason} (held the previous command)",
+                                  throttle_duration_sec=1.0)
         self._publish_status()
 
     def _advance(self, goals: np.ndarray | None = None) -> None:
@@ -193,9 +197,10 @@ class SimNode(Node):
                   "last_rejection": self.commands.last_reason, "blow_up": self.blow_up_detail,
                   "max_servo_temperature": f"{float(self.state.report.servo_temperatures.max()):.2f}",
                   "servo_shutdown": self.state.report.shutdown}
-        self.status_pub.publish(DiagnosticStatus(
-            level=level, name="hex_sim", message=self.error or "running", hardware_id="pybullet",
-            values=[KeyValue(key=k, value=v) for k, v in values.items()]))
+        status = DiagnosticStatus(level=level, name="hex_sim", message=self.error or "running", hardware_id="pybullet",
+                                  values=[KeyValue(key=k, value=v) for k, v in values.items()])
+        self.status_pub.publish(status)
+        self.diagnostics.publish(status, time_msg(self.sim_time_ns))
 
     def destroy_node(self):
         if self.world is not None:

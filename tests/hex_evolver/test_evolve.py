@@ -20,6 +20,7 @@ from hex_evolver.trials.graph import GraphEvaluator
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.trials.inproc import run_inproc
+from interrupting import StopAfter
 from hex_evolver.spec import TrialSpec
 
 TINY = ["--population", "6", "--generations", "2", "--duration", "3", "--course", "step_field", "--test-seeds", "0"]
@@ -117,18 +118,7 @@ def test_an_interrupted_run_resumes_to_the_same_result(tmp_path, optimizer):
     whole.execute(InprocEvaluator(1))
     cut = Run.create(tmp_path, _config(optimizer=optimizer), "cut")
 
-    class StopAfter(InprocEvaluator):
-        delivered = 0
-
-        def run(self, jobs):
-            for outcome in super().run(jobs):
-                yield outcome
-                self.delivered += 1
-                if self.left is not None and self.delivered >= self.left:
-                    raise KeyboardInterrupt
-
-    evaluator = StopAfter(1)
-    evaluator.left = 8  # into the second generation
+    evaluator = StopAfter(8)  # into the second generation
     with pytest.raises(KeyboardInterrupt):
         cut.execute(evaluator)
     assert len(records(tmp_path / "cut")) == 8

@@ -11,6 +11,7 @@ from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.run import Run, RunConfig
 from hex_evolver.evolution.seeds import aggregate, check_aggregate, check_disjoint, combine, seed_sets
 from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
+from interrupting import StopAfter
 
 
 def records(folder):
@@ -99,17 +100,7 @@ def test_the_held_out_stage_chooses_on_validation_and_reports_on_test_seeds(mult
 def test_a_multi_seed_run_interrupted_mid_generation_resumes_to_the_same_run(multi_seed_run, tmp_path):
     cut = Run.create(tmp_path, RunConfig(**CONFIG), "cut")
 
-    class StopAfter(InprocEvaluator):
-        delivered, left = 0, 5  # the third trial of the first generation's second... mid-individual
-
-        def run(self, jobs):
-            for outcome in super().run(jobs):
-                yield outcome
-                self.delivered += 1
-                if self.left is not None and self.delivered >= self.left:
-                    raise KeyboardInterrupt
-
-    evaluator = StopAfter(1)
+    evaluator = StopAfter(5)  # the first trial of the third individual: two whole ones before it
     with pytest.raises(KeyboardInterrupt):
         cut.execute(evaluator)
     assert len(records(cut.folder)) == 2  # two whole individuals; the half-scored third is not written

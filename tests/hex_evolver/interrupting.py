@@ -1,0 +1,17 @@
+"""An in-process evaluator that stops a run after a given number of outcomes, as Ctrl-C would."""
+from hex_evolver.trials.inproc import InprocEvaluator
+
+
+class StopAfter(InprocEvaluator):
+    """Raises KeyboardInterrupt once `left` outcomes have been delivered (None: never)."""
+
+    def __init__(self, left: int | None, workers: int = 1):
+        super().__init__(workers)
+        self.left, self.delivered = left, 0
+
+    def run(self, jobs):
+        for outcome in super().run(jobs):
+            yield outcome
+            self.delivered += 1
+            if self.left is not None and self.delivered >= self.left:
+                raise KeyboardInterrupt

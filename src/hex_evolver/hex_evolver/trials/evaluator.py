@@ -20,7 +20,7 @@ from hex_evolver.spec import TrialSpec
 
 @dataclass
 class Job:
-    key: tuple  # (generation, individual)
+    key: tuple  # any tuple the caller chooses: a run uses (generation, individual, training seed)
     spec: TrialSpec
     record_path: Path | None = None  # record the trial to this MCAP file
     metadata: dict = field(default_factory=dict)  # stored with the recording

@@ -1,8 +1,6 @@
 """Offscreen pictures of a course with the robot at its start (PyBullet TinyRenderer, no display)."""
 from __future__ import annotations
 
-import struct
-import zlib
 from pathlib import Path
 
 import numpy as np
@@ -16,16 +14,10 @@ _ROLE_COLOURS = {"beam": (0.85, 0.55, 0.1), "wall": (0.6, 0.65, 0.7), "slab": (0
 
 
 def write_png(path: str | Path, rgb: np.ndarray) -> None:
-    """Write an H x W x 3 uint8 image as PNG with the standard library only."""
-    h, w, _ = rgb.shape
-    raw = b"".join(b"\x00" + rgb[row].tobytes() for row in range(h))
+    """Write an H x W x 3 uint8 image as PNG (Pillow)."""
+    from PIL import Image
 
-    def chunk(tag: bytes, data: bytes) -> bytes:
-        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
-
-    header = struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)
-    Path(path).write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header)
-                           + chunk(b"IDAT", zlib.compress(raw, 6)) + chunk(b"IEND", b""))
+    Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8), "RGB").save(path, format="PNG")
 
 
 def _mesh(client: int, boxes: list[TerrainBox], prisms: list[np.ndarray], rgb) -> None:

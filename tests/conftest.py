@@ -94,13 +94,23 @@ class Probe:
             self.executor.spin_once(timeout_sec=0.02)
         return bool(predicate())
 
-    def call(self, client, request, timeout: float = 30.0):
+    def call(self, client, request, timeout: float = 30.0, resend_after: float | None = None):
+        """The service's response. `resend_after` [s]: an idempotent request is sent again while
+        unanswered (ROS 2's discovery race, ros2/ros2#1253: a server may answer before its response
+        writer has matched this client, and the answer is dropped; a busy machine makes it likelier)."""
+        import time
+
         if not client.wait_for_service(timeout_sec=timeout):
             raise TimeoutError(f"service {client.srv_name} did not appear in {timeout} s")
-        future = client.call_async(request)
-        if not self.spin_until(future.done, timeout):
-            raise TimeoutError(f"service {client.srv_name} did not answer in {timeout} s")
-        return future.result()
+        futures = [client.call_async(request)]
+        deadline = time.monotonic() + timeout
+        while not any(f.done() for f in futures):
+            step = resend_after if resend_after is not None else timeout
+            if not self.spin_until(lambda: any(f.done() for f in futures), min(step, deadline - time.monotonic())):
+                if time.monotonic() >= deadline:
+                    raise TimeoutError(f"service {client.srv_name} did not answer in {timeout} s")
+                futures.append(client.call_async(request))
+        return next(f for f in futures if f.done()).result()
 
     def parameter_setter(self, node_name: str, timeout: float = 20.0):
         """set(**values) -> the SetParametersResult list of `node_name`'s set_parameters service."""
@@ -113,7 +123,7 @@ class Probe:
 
         def set_values(**values):
             params = [Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]
-            return self.call(client, SetParameters.Request(parameters=params)).results
+            return self.call(client, SetParameters.Request(parameters=params), resend_after=3.0).results
 
         return set_values
 

@@ -40,6 +40,9 @@ def _sim_physics(physics: PhysicsConfig) -> dict:
     return exposed
 
 
+PARAMETER_RESEND = 3.0  # [s] an unanswered parameter set is sent again after this long (it is idempotent)
+
+
 class TrialClient:
     """Drives the worker graph in `namespace` from `node`, spinning `executor` while it waits."""
 
@@ -75,18 +78,28 @@ class TrialClient:
             missing = [c.srv_name for c in clients if not c.service_is_ready()]
             raise TrialFailed(f"worker graph not ready after {timeout:.0f} s: no {', '.join(missing)}")
 
-    def _call(self, client, request, what: str):
+    def _call(self, client, request, what: str, resend_after: float | None = None):
+        """The response, or TrialFailed. `resend_after` [s], for idempotent requests only (parameter
+        sets): sent again while unanswered, as ROS 2's service discovery race (ros2/ros2#1253) can
+        drop an answer the server sent before its response writer matched this client."""
         if not client.wait_for_service(timeout_sec=self.timeout):
             raise TrialFailed(f"{what}: service {client.srv_name} is not available")
-        future = client.call_async(request)
-        if not self.spin_until(future.done, self.timeout):
-            raise TrialFailed(f"{what}: {client.srv_name} did not answer within {self.timeout:.0f} s")
-        return future.result()
+        futures = [client.call_async(request)]
+        deadline = time.monotonic() + self.timeout
+        answered = lambda: any(f.done() for f in futures)  # noqa: E731
+        while not answered():
+            wait = min(resend_after or self.timeout, deadline - time.monotonic())
+            if not self.spin_until(answered, max(wait, 0.0)):
+                if time.monotonic() >= deadline:
+                    raise TrialFailed(f"{what}: {client.srv_name} did not answer within {self.timeout:.0f} s")
+                futures.append(client.call_async(request))
+        return next(f for f in futures if f.done()).result()
 
     def set_parameters(self, node_name: str, **values) -> None:
         request = SetParametersAtomically.Request(
             parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
-        result = self._call(self._params[node_name], request, f"setting {', '.join(values)} on {node_name}").result
+        result = self._call(self._params[node_name], request, f"setting {', '.join(values)} on {node_name}",
+                            resend_after=PARAMETER_RESEND).result
         if not result.successful:
             raise TrialFailed(f"{node_name} refused {', '.join(values)}: {result.reason}")
 

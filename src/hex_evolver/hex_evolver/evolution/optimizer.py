@@ -45,10 +45,15 @@ OPTIMIZERS = {"paper": "hex_evolver.evolution.paper_ea:PaperEA", "cmaes": "hex_e
 """Optimizer name -> the class that implements it (imported only when asked for)."""
 
 
-def _class(name: str):
+def check_optimizer(name: str) -> str:
+    """`name` if it is a registered optimizer; ValueError listing them otherwise."""
     if name not in OPTIMIZERS:
         raise ValueError(f"unknown optimizer {name!r}; optimizers: {', '.join(OPTIMIZERS)}")
-    module, attr = OPTIMIZERS[name].split(":")
+    return name
+
+
+def _class(name: str):
+    module, attr = OPTIMIZERS[check_optimizer(name)].split(":")
     return getattr(importlib.import_module(module), attr)
 
 

@@ -1,15 +1,18 @@
 """An evolution run and its folder (no rclpy: the evaluator decides where trials run).
 
     RUN_DIR/config.json        everything the run was started with (and the software versions)
-    RUN_DIR/individuals.jsonl  one line per finished trial: generation, individual, genome, result
+    RUN_DIR/individuals.jsonl  one line per finished individual: generation, individual, genome, result
+                               (over several training seeds: the combined result, each seed's under "trials")
     RUN_DIR/generations.csv    per generation: best, mean, worst fitness and distance
     RUN_DIR/best.yaml          the best genome so far, loadable by hex-trial --genome
     RUN_DIR/checkpoint.json    the optimizer's state at the start of the current generation
-    RUN_DIR/trials/gGGG_iIII.mcap   one recording per trial
+    RUN_DIR/trials/gGGG_iIII[_sSEED].mcap   one recording per trial
+    RUN_DIR/heldout.json, chosen.yaml     the held-out stage, once the run completes (evolution.heldout)
 
 Trials are appended to individuals.jsonl (flushed and fsynced) as they finish, and the
 checkpoint is replaced atomically after each generation, so an interrupted run (Ctrl-C or
-kill -9) loses at most the trials in flight: `resume` re-reads both and evaluates only
+kill -9) loses at most the trials in flight (and those of individuals not yet scored on all
+their training seeds): `resume` re-reads both and evaluates only
 what is missing, and ends with the same result as an uninterrupted run.
 """
 from __future__ import annotations
@@ -31,7 +34,7 @@ from hex_sim.course import load_course
 from hex_common.contract import CONTROL_RATE, TRIAL_DURATION
 from hex_common.robot_model import MODEL_VERSION
 
-from hex_evolver.evolution.optimizer import OPTIMIZERS, make_optimizer, restore_optimizer
+from hex_evolver.evolution.optimizer import check_optimizer, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.runfiles import read_csv, versions, write_atomic
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
@@ -74,8 +77,7 @@ class RunConfig:
             build_terrain(course, seed)  # refuses a bad seed now, not per trial
         check_aggregate(self.aggregate)
         genome, gait = load_gait(self.seed_gait)
-        if self.optimizer not in OPTIMIZERS:
-            raise ValueError(f"unknown optimizer {self.optimizer!r}; optimizers: {', '.join(OPTIMIZERS)}")
+        check_optimizer(self.optimizer)
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"duration must be a positive number of seconds, got {self.duration}")
         if self.max_body_contact is not None and not (math.isfinite(self.max_body_contact) and self.max_body_contact > 0):

@@ -80,8 +80,7 @@ def combine(results: list[dict], how: str) -> dict:
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             out[key] = float(np.mean([r[key] for r in results]))
     out["fitness"] = aggregate([r["fitness"] for r in results], how)
-    reasons = Counter(r["end_reason"] for r in results)
-    out["end_reason"] = max(reasons, key=lambda r: (reasons[r], -[x["end_reason"] for x in results].index(r)))
+    out["end_reason"] = Counter(r["end_reason"] for r in results).most_common(1)[0][0]  # ties: first seen
     out["detail"] = f"{how} fitness over {len(results)} seeds; other figures their mean"
     out["hottest_servo"] = Counter(r.get("hottest_servo", "") for r in results).most_common(1)[0][0]
     return out

@@ -95,9 +95,10 @@ class Probe:
         return bool(predicate())
 
     def call(self, client, request, timeout: float = 30.0, resend_after: float | None = None):
-        """The service's response. `resend_after` [s]: an idempotent request is sent again while
-        unanswered (ROS 2's discovery race, ros2/ros2#1253: a server may answer before its response
-        writer has matched this client, and the answer is dropped; a busy machine makes it likelier)."""
+        """The service's response. `resend_after` [s], for idempotent requests only (parameters, torque
+        on): the request is sent again while unanswered (ROS 2's discovery race, ros2/ros2#1253: a
+        server may answer before its response writer has matched this client, and the answer is
+        dropped; a busy machine makes it likelier)."""
         import time
 
         if not client.wait_for_service(timeout_sec=timeout):

@@ -22,7 +22,7 @@ def controller(start_node, probe):
     probe.spin_until(lambda: clock.get_subscription_count() > 0, 10)
 
     def genome():
-        response = probe.call(getter, GetParameters.Request(names=["genome"]))
+        response = probe.call(getter, GetParameters.Request(names=["genome"]), resend_after=3.0)
         return np.array(response.values[0].double_array_value)
 
     def tick(seconds: float):

@@ -35,12 +35,12 @@ def robot(start_node, probe, request):
 
 def test_a_controller_drives_the_emulated_servos_along_the_gait(robot, probe, start_node):
     bus, driver, states, statuses, commands, torque = robot
-    assert probe.call(torque, SetBool.Request(data=True)).success
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
     assert all(s.table[TORQUE_ENABLE] == 1 for s in bus.servos.values())
     start_node("hex_controller.controller_node", "--ros-args", "-p", "clock_source:=wall")
     setter = probe.node.create_client(SetParameters, "hex_controller/set_parameters")
     request = SetParameters.Request(parameters=[Parameter("trial_start", value=0.0).to_parameter_msg()])
-    assert probe.call(setter, request, timeout=20).results[0].successful
+    assert probe.call(setter, request, timeout=20, resend_after=3.0).results[0].successful
     assert probe.spin_until(lambda: len(commands) > 40, 20)
     states.clear()
     commands.clear()
@@ -57,7 +57,7 @@ def test_a_controller_drives_the_emulated_servos_along_the_gait(robot, probe, st
 @pytest.mark.driver_params("max_speed:=0.5")
 def test_a_stale_command_stops_the_robot_in_place(robot, probe):
     bus, driver, states, statuses, commands, torque = robot
-    assert probe.call(torque, SetBool.Request(data=True)).success
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
     publisher = probe.node.create_publisher(JointTrajectory, "joint_commands", 10)
     target = np.zeros(18)
     target[FEMUR] = 1.5  # 3 s away at 0.5 rad/s: the command goes stale on the way
@@ -81,7 +81,7 @@ def test_a_servo_error_is_reported_by_id_and_joint(robot, probe):
 
 def test_shutdown_parks_the_robot_then_turns_torque_off(robot, probe):
     bus, driver, states, statuses, commands, torque = robot
-    assert probe.call(torque, SetBool.Request(data=True)).success
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
     assert driver.stop(timeout=15) == 0
     assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
     cal = load_calibration()
@@ -106,7 +106,7 @@ def test_reset_parks_on_the_control_timer_without_blocking_the_node_then_answers
     bus, driver, states, statuses, commands, torque = robot
     reset = probe.node.create_client(Trigger, "sim/reset")
     assert not probe.call(reset, Trigger.Request()).success  # torque off: refused with the reason
-    assert probe.call(torque, SetBool.Request(data=True)).success
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
     assert reset.wait_for_service(timeout_sec=10)
     states.clear()
     future = reset.call_async(Trigger.Request())

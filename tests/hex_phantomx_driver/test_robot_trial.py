@@ -31,7 +31,7 @@ def test_the_trial_protocol_runs_on_the_robot_with_poses_from_motion_capture(sta
         client = TrialClient(node, probe.executor, robot=True)
         client.wait_for_graph(30)
         torque = node.create_client(SetBool, "driver/torque")
-        assert probe.call(torque, SetBool.Request(data=True)).success
+        assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
         genome, gait = load_gait("all_terrain")
         result = client.run(TrialSpec(genome=tuple(genome), gait=gait, course="paper", duration=2.0))
         assert result.end_reason == "time_limit" and result.elapsed == pytest.approx(2.0, abs=0.05)

@@ -198,3 +198,20 @@ def test_status_also_goes_to_the_standard_diagnostics_and_a_command_flood_logs_a
     assert s.probe.spin_until(lambda: {kv.key: kv.value for kv in arrays[-1].status[0].values}
                               ["rejected_commands"] == "200", 3)  # and the held-back last one follows
     assert process.log().count("rejected joint command") <= 10  # throttled to 1 a second: not 200 lines
+
+
+def test_bad_dynamics_are_refused_at_the_reset_with_the_reason_and_the_sim_keeps_running(sim):
+    import json
+
+    _, s = sim()
+    setter = s.probe.parameter_setter("hex_sim")
+    for text, reason in [('{"thorax_mass": -1}', "dynamics 'thorax_mass' must be a number in [0.5, 2.0]"),
+                         ("not json", "parameter 'dynamics' must be the JSON"),
+                         ('{"gravity": 3}', "unknown key(s) ['gravity']")]:
+        assert all(r.successful for r in setter(dynamics=text))
+        reset = s.probe.call(s.reset_client, Trigger.Request())
+        assert not reset.success and reason in reset.message, reset.message
+    assert all(r.successful for r in setter(dynamics='{"profile": "lab", "latency": 0.01}'))
+    reset = s.probe.call(s.reset_client, Trigger.Request())
+    assert reset.success and json.loads(reset.message)["seed"] == 0
+    assert s.probe.spin_until(lambda: s.status_values().get("dynamics") == "lab", 5)

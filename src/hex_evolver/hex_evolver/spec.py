@@ -14,6 +14,7 @@ from hex_common.contract import TRIAL_DURATION
 from hex_controller.gait import GaitConfig, validate_genome
 from hex_listener.fitness import TrialLimits
 from hex_sim.course import load_course
+from hex_sim.dynamics import Dynamics
 from hex_sim.world import PhysicsConfig
 
 
@@ -30,6 +31,7 @@ class TrialSpec:
     duration: float = TRIAL_DURATION  # [s] trial time limit
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
     max_body_contact: float = math.inf  # [s] unbroken thorax contact that ends the trial; inf = off (the paper's)
+    dynamics: Dynamics | None = None  # the trial's drawn physical properties (hex_sim.dynamics); None = nominal
 
     def __post_init__(self):
         object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
@@ -37,6 +39,8 @@ class TrialSpec:
         object.__setattr__(self, "max_body_contact", float(self.max_body_contact))
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"trial duration must be a positive number of seconds, got {self.duration}")
+        if self.dynamics is not None and not isinstance(self.dynamics, Dynamics):
+            raise ValueError(f"dynamics must be a hex_sim.dynamics.Dynamics or None, got {self.dynamics!r}")
         if not self.max_body_contact > 0:
             raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
 

@@ -7,6 +7,7 @@ AX-12A servo model.
 """
 from __future__ import annotations
 
+import hashlib
 import os
 import tempfile
 
@@ -18,6 +19,7 @@ from hex_common.robot_model import JOINT_NAMES, LEG_NAMES, PhantomXModel, foot_p
 from hex_common.urdf import urdf
 
 from .course import Course, Terrain, build_terrain
+from .dynamics import Dynamics
 from .materials import engine_coefficients
 from .servo import ServoBank
 from .world import PhysicsBlowUp, PhysicsConfig, WorldState
@@ -34,15 +36,15 @@ class PyBulletWorld:
         self.stance = neutral_stance(self.model, self.physics.stance_femur, self.physics.stance_clearance)
         self._client = pb.connect(pb.DIRECT)
         self._urdf_dir = tempfile.TemporaryDirectory(prefix="hex_sim_")
-        self._urdf_path = os.path.join(self._urdf_dir.name, "phantomx.urdf")
-        with open(self._urdf_path, "w") as f:
-            f.write(urdf(self.model))
+        self._loaded_model = None  # the model whose URDF is in _urdf_path (nominal, or a reset's dynamics')
         limits = self.model.joint_limits()
         self.lower = np.array([limits[n][0] for n in JOINT_NAMES])
         self.upper = np.array([limits[n][1] for n in JOINT_NAMES])
         self.servos = ServoBank(self.model.servo, self.lower, self.upper, 1.0 / self.physics.physics_rate)
         self.course: Course | None = None
         self.terrain: Terrain | None = None
+        self.dynamics: Dynamics | None = None
+        self._latency_steps = 0
         self.time = 0.0
         self._steps = 0
 
@@ -70,7 +72,7 @@ class PyBulletWorld:
     def robot(self) -> int:
         return self._robot
 
-    def reset(self, course: Course, seed: int) -> WorldState:
+    def reset(self, course: Course, seed: int, dynamics: Dynamics | None = None) -> WorldState:
         c = self._client
         pb.resetSimulation(physicsClientId=c)
         p = self.physics
@@ -78,10 +80,11 @@ class PyBulletWorld:
         pb.setPhysicsEngineParameter(fixedTimeStep=1.0 / p.physics_rate, numSolverIterations=p.solver_iterations,
                                      deterministicOverlappingPairs=1, physicsClientId=c)
         self.course, self.terrain = course, build_terrain(course, seed)
+        self._apply_dynamics(dynamics)
         self._load_course(course, seed)
         self._load_robot(course)
         self.time, self._steps = 0.0, 0
-        self._hold(self.stance, p.settle_time)
+        self._hold(self.stance, round(p.settle_time * p.physics_rate))
         self.time, self._steps = 0.0, 0
         self.servos.start_counting()
         settled = self.state()  # its contacts are the settling's: not part of any trial
@@ -93,16 +96,38 @@ class PyBulletWorld:
         targets = np.asarray(targets, dtype=float)
         if targets.shape != (len(JOINT_NAMES),) or not np.all(np.isfinite(targets)):
             raise ValueError(f"targets must be {len(JOINT_NAMES)} finite joint angles [rad]")
-        self._hold(targets, 1.0 / self.physics.control_rate)
+        n, late = self.physics.substeps, min(self._latency_steps, self.physics.substeps)
+        if late:  # the command is still on its way: the servos hold the previous goal
+            self._hold(None, late)
+        self._hold(targets, n - late)
         state = self.state()
         self._check_sane(state)
         return state
 
-    def _hold(self, targets: np.ndarray, duration: float) -> None:
+    def _apply_dynamics(self, dynamics: Dynamics | None) -> None:
+        """The robot of this reset: its URDF (masses) and servo bank (strength) for `dynamics`."""
+        model = dynamics.model(self.model) if dynamics is not None else self.model
+        if model != self._loaded_model:  # a file per model: PyBullet caches what it loaded by file name
+            text = urdf(model)
+            name = f"phantomx-{hashlib.sha1(text.encode()).hexdigest()[:12]}.urdf"
+            self._urdf_path = os.path.join(self._urdf_dir.name, name)
+            if not os.path.exists(self._urdf_path):
+                with open(self._urdf_path, "w") as f:
+                    f.write(text)
+            self._loaded_model = model
+        if model.servo != self.servos.spec:
+            clamped = self.servos.clamped_goals
+            self.servos = ServoBank(model.servo, self.lower, self.upper, 1.0 / self.physics.physics_rate)
+            self.servos.clamped_goals = clamped
+        self.dynamics = dynamics
+        self._latency_steps = dynamics.latency_steps(self.physics.physics_rate) if dynamics is not None else 0
+
+    def _hold(self, targets: np.ndarray | None, n: int) -> None:
+        """`n` physics steps towards `targets` (None: the goal already set)."""
         c, robot, idx, servos = self._client, self._robot, self._joints, self.servos
-        servos.set_goal(targets)
+        if targets is not None:
+            servos.set_goal(targets)
         p = self.physics
-        n = round(duration * p.physics_rate)
         kp, kd = [p.servo_position_gain] * len(idx), [p.servo_velocity_gain] * len(idx)
         for _ in range(n):
             setpoint, rate, torque = servos.step(self._position, self._velocity)
@@ -219,8 +244,11 @@ class PyBulletWorld:
                                       **{i: kind[name.split("_")[0]] for i, name in child.items()}},
                                      1.0 / self.physics.physics_rate)
         self._last_ground_links: set[int] = set()
+        drawn = self.dynamics.friction_of if self.dynamics is not None and course.friction is None else lambda m: None
         for link, kind in self._ledger.kinds.items():
-            mu, _ = engine_coefficients(self.model.material(LINK_KINDS[kind]), course.surface, course.friction)
+            material = self.model.material(LINK_KINDS[kind])
+            mu, _ = engine_coefficients(material, course.surface, course.friction if drawn(material) is None
+                                        else drawn(material))
             pb.changeDynamics(self._robot, link, lateralFriction=mu, physicsClientId=c)
         for foot in self._feet:  # static friction holds: without anchors a standing robot creeps
             pb.changeDynamics(self._robot, foot, frictionAnchor=1, contactStiffness=self.model.foot_stiffness,

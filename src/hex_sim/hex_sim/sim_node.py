@@ -33,6 +33,7 @@ from hex_common.urdf import urdf
 from hex_common.timebase import NS_PER_S, control_period_ns, stamp_to_ns
 
 from .course import CourseError, build_terrain, load_course, parse_course_text
+from .dynamics import Dynamics
 from .lockstep import Lockstep
 from .world import PhysicsBlowUp, PhysicsConfig, World, make_world
 
@@ -46,6 +47,7 @@ class SimNode(Node):
         self.declare_parameter("course", "paper")  # a shipped course name or a YAML file on this machine
         self.declare_parameter("course_yaml", "")  # the course as YAML text: used instead of `course` when set
         self.declare_parameter("seed", 0)
+        self.declare_parameter("dynamics", "")  # a trial's drawn dynamics as JSON (hex_sim.dynamics); "" = nominal
         self.declare_parameter("mode", "lockstep")
         self.declare_parameter("physics_rate", p.physics_rate)
         self.declare_parameter("control_rate", p.control_rate)
@@ -97,12 +99,13 @@ class SimNode(Node):
         course = parse_course_text(text, source=name) if text and self._course_from_yaml else load_course(name)
         seed = int(self.get_parameter("seed").value)
         build_terrain(course, seed)
+        dynamics = _dynamics(self.get_parameter("dynamics").value)
         if self.world is not None and self.world.physics != physics:
             self.world.close()
             self.world = None
         if self.world is None:
             self.world = make_world(physics=physics)
-        self.state = self.world.reset(course, seed)
+        self.state = self.world.reset(course, seed, dynamics)
         self.lockstep.reset(period_ns, time.monotonic())
         self.commands = CommandFilter(goals=self.world.stance.copy())
         self.error, self.blown_up, self.blow_up_detail = "", False, ""
@@ -192,6 +195,7 @@ class SimNode(Node):
         level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK
         values = {"mode": self.mode, "sim_time": f"{self.sim_time:.9f}", "trial_start": f"{self.trial_start_ns / NS_PER_S:.9f}",
                   "course": self.world.course.name, "seed": str(self.world.terrain.seed),
+                  "dynamics": self.world.dynamics.profile if self.world.dynamics else "nominal",
                   "rejected_commands": str(self.commands.rejected), "late_commands": str(self.lockstep.late_commands),
                   "clamped_goals": str(self.world.clamped_goals),
                   "last_rejection": self.commands.last_reason, "blow_up": self.blow_up_detail,
@@ -206,6 +210,15 @@ class SimNode(Node):
         if self.world is not None:
             self.world.close()
         super().destroy_node()
+
+
+def _dynamics(text: str) -> Dynamics | None:
+    if not text:
+        return None
+    try:
+        return Dynamics.from_dict(json.loads(text))
+    except (json.JSONDecodeError, TypeError) as err:
+        raise ValueError(f"parameter 'dynamics' must be the JSON of a hex_sim.dynamics.Dynamics or empty: {err}") from None
 
 
 def _parse(argv: list[str]) -> argparse.Namespace:

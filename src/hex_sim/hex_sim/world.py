@@ -3,7 +3,8 @@
 A World holds one PhantomX on one course. `reset(course, seed)` rebuilds everything, stands the
 robot in its neutral stance over the start and lets it settle (t = 0 after settling);
 `step(targets)` holds the 18 joint goals for one control period through the AX-12A servo
-model and returns the new state. Everything here is engine-neutral (no engine is imported):
+model and returns the new state. A reset may perturb the robot with a trial's drawn `Dynamics`
+(hex_sim.dynamics): masses, servo strength, friction, command latency. Everything here is engine-neutral (no engine is imported):
 the physics settings, the state, the protocol, and `make_world`, which picks an engine by name.
 The PyBullet engine is `pybullet_world.PyBulletWorld`.
 """
@@ -21,6 +22,7 @@ from hex_common.contract import CONTROL_RATE
 from hex_common.robot_model import STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel
 
 from .course import Course, Terrain
+from .dynamics import Dynamics
 
 
 class PhysicsBlowUp(RuntimeError):
@@ -89,9 +91,10 @@ class World(Protocol):
     course: Course | None  # the course of the last reset
     terrain: Terrain | None  # its terrain for the seed of the last reset
 
-    def reset(self, course: Course, seed: int) -> WorldState:
+    def reset(self, course: Course, seed: int, dynamics: Dynamics | None = None) -> WorldState:
         """Rebuild the world for `course` drawn with `seed`, settle, return the state at t = 0
-        (its report's contacts are zero: the settling is not part of any trial)."""
+        (its report's contacts are zero: the settling is not part of any trial). `dynamics`: the
+        trial's drawn masses, servo strength, friction and command latency (None: the nominal robot)."""
 
     def step(self, targets: np.ndarray) -> WorldState:
         """Hold the 18 joint goals [rad] for one control period; PhysicsBlowUp if it diverges,

@@ -13,6 +13,7 @@ import numpy as np
 from hex_controller.gait import GenomeError
 from hex_sim.course import CourseError
 
+from hex_sim.dynamics import load_profile
 from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.run import PRESETS, Run, RunConfig
@@ -41,6 +42,10 @@ def _parse(argv):
                         "0: the fittest)")
     p.add_argument("--seed", type=int, default=0, help="the EA's random seed (default 0)")
     p.add_argument("--seed-gait", default="all_terrain", help="gait generation 0 mutates (default all_terrain)")
+    p.add_argument("--randomize", nargs="?", const="phantomx-1", metavar="PROFILE",
+                   help="draw each trial's friction, masses, servo strength and command latency from PROFILE (a "
+                        "shipped profile, default phantomx-1, or a YAML file; docs/randomization.md), with the "
+                        "trial's course seed")
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="paper",
                    help="the optimizer (default paper: the paper's EA, two parents per generation)")
     p.add_argument("--mutation-sigma", type=float, default=0.1, help="Gaussian sigma, fraction of each gene's range")
@@ -77,7 +82,8 @@ def _config(opts) -> RunConfig:
                      record=not opts.no_record, record_rate=opts.record_rate,
                      max_body_contact=opts.max_body_contact, optimizer=opts.optimizer, train_seeds=opts.train_seeds,
                      resample_seeds=opts.resample_seeds, aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
-                     validation_seeds=pick(opts.validation_seeds, "validation_seeds"))
+                     validation_seeds=pick(opts.validation_seeds, "validation_seeds"),
+                     randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None)
 
 
 class Progress:
@@ -135,7 +141,8 @@ def main(argv: list[str] | None = None) -> int:
     c = run.config
     print(f"run {run.folder}: {c.optimizer} optimizer, population {c.ea.population} x {c.ea.generations} generations, "
           f"{c.duration:g} s trials "
-          f"on {c.course} (seed {c.course_seed}), {opts.workers + len(opts.worker) + len(opts.robot)} "
+          f"on {c.course} (seed {c.course_seed})"
+          + (f", dynamics drawn from {c.randomize['name']}" if c.randomize else "") + f", {opts.workers + len(opts.worker) + len(opts.robot)} "
           f"{'process' if opts.inproc else 'graph'} worker(s)"
           + (" [resumed]" if opts.resume else ""), flush=True)
     t0 = time.monotonic()

@@ -14,6 +14,7 @@ from hex_controller.conventions import CONVENTIONS, convert
 from hex_controller.genome_io import load_gait
 from hex_listener.fitness import TrialResult
 from hex_sim.course import CourseError, load_course
+from hex_sim.dynamics import draw_for
 
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
@@ -33,6 +34,9 @@ def _parse(argv):
                              "(the paper's Gazebo model, HumaRobotics phantomx_description; converted, README)")
     parser.add_argument("--max-body-contact", type=float, default=math.inf, metavar="SECONDS",
                         help="end the trial (body_contact) when the thorax drags this long without a break (default off)")
+    parser.add_argument("--randomize", metavar="PROFILE",
+                        help="draw the trial's friction, masses, servo strength and latency from PROFILE (phantomx-1 "
+                             "or a YAML file) with --seed, as hex-evolve --randomize does")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
     parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
@@ -93,9 +97,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         genome, gait = load_gait(opts.genome)
         genome = convert(genome, opts.genome_convention)
-        load_course(opts.course)
+        course = load_course(opts.course)
+        dynamics = draw_for(opts.randomize, opts.seed, course) if opts.randomize else None
         spec = TrialSpec(genome=tuple(genome), gait=gait, course=opts.course, seed=opts.seed, duration=opts.duration,
-                         max_body_contact=opts.max_body_contact)
+                         max_body_contact=opts.max_body_contact, dynamics=dynamics)
         record = _record_path(opts.record)
         wall = time.perf_counter()
         result = (run_recorded_inproc(spec, record) if opts.inproc
@@ -110,7 +115,8 @@ def main(argv: list[str] | None = None) -> int:
     if record:
         print(f"recorded {record}", file=sys.stderr)
     if opts.json:
-        print(json.dumps({**result.as_dict(), "wall_time": wall, "mode": "inproc" if opts.inproc else "graph"}))
+        print(json.dumps({**result.as_dict(), "wall_time": wall, "mode": "inproc" if opts.inproc else "graph",
+                          "dynamics": dynamics.as_dict() if dynamics else None}))
     else:
         print(f"{result.end_reason} after {result.elapsed:.2f} s: distance {result.distance:.3f} m, "
               f"fitness {result.fitness:.4f}, stability {result.stability:.3f} "

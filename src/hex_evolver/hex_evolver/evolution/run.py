@@ -2,7 +2,8 @@
 
     RUN_DIR/config.json        everything the run was started with (and the software versions)
     RUN_DIR/individuals.jsonl  one line per finished individual: generation, individual, genome, result
-                               (over several training seeds: the combined result, each seed's under "trials")
+                               (over several training seeds: the combined result, each seed's under "trials";
+                               with --randomize, each trial's drawn dynamics)
     RUN_DIR/generations.csv    per generation: best, mean, worst fitness and distance
     RUN_DIR/best.yaml          the best genome so far, loadable by hex-trial --genome
     RUN_DIR/checkpoint.json    the optimizer's state at the start of the current generation
@@ -31,6 +32,7 @@ import numpy as np
 from hex_controller.gait import GaitConfig
 from hex_controller.genome_io import dump_gait, load_gait
 from hex_sim.course import load_course
+from hex_sim.dynamics import Dynamics, draw_for, load_profile
 from hex_common.contract import CONTROL_RATE, TRIAL_DURATION
 from hex_common.robot_model import MODEL_VERSION
 
@@ -67,6 +69,8 @@ class RunConfig:
     optimizer: str = "paper"  # a key of evolution.optimizer.OPTIMIZERS
     max_body_contact: float | None = None  # [s] unbroken thorax contact that ends a trial; None = off (the paper's)
     model: int = MODEL_VERSION  # the simulated robot's version (hex_common.robot_model.MODEL_VERSION)
+    randomize: dict | None = None  # the dynamics profile (hex_sim.dynamics.Profile.as_dict) each trial draws from
+    #   with its course seed; None: the nominal robot (the paper's)
 
     def validate(self) -> tuple[np.ndarray, GaitConfig]:
         """The seed gait, after checking everything that can be checked before a run starts."""
@@ -78,6 +82,8 @@ class RunConfig:
         check_aggregate(self.aggregate)
         genome, gait = load_gait(self.seed_gait)
         check_optimizer(self.optimizer)
+        if self.randomize is not None:
+            load_profile(self.randomize)
         if not (math.isfinite(self.duration) and self.duration > 0):
             raise ValueError(f"duration must be a positive number of seconds, got {self.duration}")
         if self.max_body_contact is not None and not (math.isfinite(self.max_body_contact) and self.max_body_contact > 0):
@@ -115,6 +121,7 @@ class Run:
         self.folder, self.config = Path(folder), config
         self.seed_genome, seed_gait = config.validate() if gait is None else (None, None)
         self.gait = gait or seed_gait
+        self._draws: dict[int, Dynamics] = {}
 
     @classmethod
     def create(cls, parent: Path, config: RunConfig, name: str | None = None) -> "Run":
@@ -142,10 +149,18 @@ class Run:
 
     def spec(self, genome, seed: int | None = None) -> TrialSpec:
         """The trial of `genome` on course seed `seed` (default: the first training seed)."""
-        body = self.config.max_body_contact
-        return TrialSpec(genome=tuple(genome), gait=self.gait, course=self.config.course,
-                         seed=self.config.course_seed if seed is None else seed, duration=self.config.duration,
-                         max_body_contact=math.inf if body is None else body)
+        body, seed = self.config.max_body_contact, self.config.course_seed if seed is None else seed
+        return TrialSpec(genome=tuple(genome), gait=self.gait, course=self.config.course, seed=seed,
+                         duration=self.config.duration, max_body_contact=math.inf if body is None else body,
+                         dynamics=self._dynamics(seed))
+
+    def _dynamics(self, seed: int) -> Dynamics | None:
+        """The dynamics of course seed `seed`'s trials (the same for every genome on that seed)."""
+        if self.config.randomize is None:
+            return None
+        if seed not in self._draws:
+            self._draws[seed] = draw_for(self.config.randomize, seed, load_course(self.config.course))
+        return self._draws[seed]
 
     def check_resumable(self) -> None:
         """A run continues only on the robot model and with the optimizer it started with."""
@@ -252,7 +267,8 @@ class Run:
         """One line of individuals.jsonl: the genome and its result; over several training seeds the
         combined result, each seed's trial under "trials"."""
         trials = [{"seed": s, "result": o.result.as_dict(), "worker": o.worker, "wall_time": o.wall_time,
-                   "trial_file": str(o.record_path.relative_to(self.folder)) if o.record_path else None}
+                   "trial_file": str(o.record_path.relative_to(self.folder)) if o.record_path else None,
+                   **({"dynamics": self._dynamics(s).as_dict()} if self.config.randomize else {})}
                   for s, o in sorted(outcomes.items())]
         record = {"generation": g, "individual": i, "genome": [float(x) for x in genome]}
         if len(trials) == 1 and not self.config.resample_seeds:  # the paper's setting: the record as it always was

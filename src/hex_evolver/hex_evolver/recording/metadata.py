@@ -9,7 +9,8 @@ from hex_sim.course import course_text
 
 from hex_evolver.spec import TrialSpec
 
-RECORDING_FORMAT = 3  # 1: before course_yaml and physics were stored; 2: before model and max_body_contact
+RECORDING_FORMAT = 4  # 1: before course_yaml and physics were stored; 2: before model and max_body_contact;
+#   3: before dynamics (a trial's randomised physics)
 
 
 def trial_metadata(spec: TrialSpec, **extra) -> dict:
@@ -17,4 +18,5 @@ def trial_metadata(spec: TrialSpec, **extra) -> dict:
     return {**extra, "format": RECORDING_FORMAT, "model": MODEL_VERSION, "genome": list(spec.genome),
             "gait": asdict(spec.gait), "course": spec.course, "course_yaml": course_text(spec.course), "seed": spec.seed,
             "duration": spec.duration, "physics": asdict(spec.physics),
-            "max_body_contact": None if math.isinf(spec.max_body_contact) else spec.max_body_contact}
+            "max_body_contact": None if math.isinf(spec.max_body_contact) else spec.max_body_contact,
+            "dynamics": spec.dynamics.as_dict() if spec.dynamics else None}

@@ -21,6 +21,7 @@ from pathlib import Path
 from hex_controller.gait import GaitConfig
 from hex_listener.fitness import TrialResult
 from hex_common.timebase import NS_PER_S, stamp_to_ns
+from hex_sim.dynamics import Dynamics
 from hex_sim.world import PhysicsConfig
 
 from hex_common.robot_model import MODEL_VERSION
@@ -106,7 +107,8 @@ class Recording:
             body = meta.get("max_body_contact")
             return TrialSpec(genome=tuple(meta["genome"]), gait=GaitConfig(**meta["gait"]), course=course,
                              seed=int(meta["seed"]), duration=float(meta["duration"]), physics=physics,
-                             max_body_contact=math.inf if body is None else float(body))
+                             max_body_contact=math.inf if body is None else float(body),
+                             dynamics=None if meta.get("dynamics") is None else Dynamics.from_dict(meta["dynamics"]))
         except (TypeError, ValueError) as err:
             raise RecordingError(f"{self.path}: its hex_trial metadata does not describe a trial this hex-evolver "
                                  f"can run: {err}") from err

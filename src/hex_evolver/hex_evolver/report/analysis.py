@@ -6,6 +6,7 @@ measured in the sim over two cycles) and the best gait on unseen course seeds.
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -248,10 +249,13 @@ def unseen_seeds(course_seed: int, k: int) -> list[int]:
     return [course_seed + 1 + i for i in range(k)]
 
 
-def evaluate_on_seeds(spec: TrialSpec, seeds: list[int], workers: int = 1) -> list[SeedResult]:
-    """The same genome on other instances of the same course (in process, `workers` processes)."""
-    jobs = [Job((0, i), TrialSpec(genome=spec.genome, gait=spec.gait, course=spec.course, seed=s,
-                                  duration=spec.duration, physics=spec.physics)) for i, s in enumerate(seeds)]
+def evaluate_on_seeds(spec, seeds: list[int], workers: int = 1) -> list[SeedResult]:
+    """The same genome on other instances of the same course (in process, `workers` processes).
+
+    `spec`: the trial on one seed (the others differ only in the seed), or a function seed -> trial
+    (a run's `Run.spec`, which also draws each seed's dynamics when the run randomises them)."""
+    spec_for = spec if callable(spec) else (lambda s: dataclasses.replace(spec, seed=s))
+    jobs = [Job((0, i), spec_for(s)) for i, s in enumerate(seeds)]
     evaluator = InprocEvaluator(workers=min(workers, len(jobs)) if jobs else 1)
     try:
         outcomes = {o.key[1]: o for o in evaluator.run(jobs)}

@@ -92,7 +92,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     if unseen:
         seed_list = rp.unseen_seeds(run.config.course_seed + run.config.train_seeds - 1, unseen)  # after the training seeds
         progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
-        seeds = rp.evaluate_on_seeds(best_spec, seed_list, workers)
+        seeds = rp.evaluate_on_seeds(lambda s: run.spec(best["genome"], s), seed_list, workers)
         fig.unseen_seeds(seeds, best["result"]["distance"], run.config.course_seed, figures / "unseen_seeds.png")
     sections = [
         _header(run, records, complete, partial),

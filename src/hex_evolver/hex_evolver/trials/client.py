@@ -112,6 +112,7 @@ class TrialClient:
         self.set_parameters(c.LISTENER_NODE, trial_start=c.DISARMED)
         if not self.robot:
             self.set_parameters(c.SIM_NODE, course=spec.course, course_yaml=course_text(spec.course), seed=int(spec.seed),
+                                dynamics=json.dumps(spec.dynamics.as_dict()) if spec.dynamics else "",
                                 **_sim_physics(spec.physics))
         reset = self._call(self._reset, Trigger.Request(), "resetting the sim")
         if not reset.success:

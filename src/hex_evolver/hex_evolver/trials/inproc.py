@@ -36,7 +36,7 @@ def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> Tr
     genome = np.array(spec.genome)
     monitor = FitnessMonitor(spec.limits())
     period_ns = control_period_ns(spec.physics.control_rate)
-    state = world.reset(load_course(spec.course), spec.seed)
+    state = world.reset(load_course(spec.course), spec.seed, spec.dynamics)
     tick = 0
     while True:
         t = trial_time(tick * period_ns)

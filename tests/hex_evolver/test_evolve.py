@@ -155,10 +155,11 @@ def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path, optimizer):
     assert len(list((tmp_path / "k" / "trials").glob("*.mcap"))) == 12
 
 
-def test_cmaes_gives_the_same_run_with_one_or_two_workers(tmp_path):
+@pytest.mark.parametrize("optimizer", ["cmaes", "map-elites"])  # the paper EA: test_one_and_two_workers_...
+def test_it_gives_the_same_run_with_one_or_two_workers(tmp_path, optimizer):
     runs = []
     for workers in (1, 2):
-        run = Run.create(tmp_path, _config(optimizer="cmaes"), f"w{workers}")
+        run = Run.create(tmp_path, _config(optimizer=optimizer), f"w{workers}")
         evaluator = InprocEvaluator(workers)
         try:
             run.execute(evaluator)
@@ -167,7 +168,7 @@ def test_cmaes_gives_the_same_run_with_one_or_two_workers(tmp_path):
         runs.append({k: (r["genome"], r["result"]) for k, r in records(tmp_path / f"w{workers}").items()})
     assert runs[0] == runs[1] and len(runs[0]) == 18
     checkpoint = json.loads((tmp_path / "w1" / "checkpoint.json").read_text())
-    assert checkpoint["optimizer"] == "cmaes" and checkpoint["generation"] == 3
+    assert checkpoint["optimizer"] == optimizer and checkpoint["generation"] == 3
 
 
 def test_resuming_with_another_optimizer_is_refused(tmp_path, capsys):

@@ -17,6 +17,16 @@ def fitness(genome) -> float:  # a smooth landscape with its top inside the doma
     return -float(np.sum(((np.asarray(genome) - (GENE_LOW + GENE_HIGH) / 2) / (GENE_HIGH - GENE_LOW)) ** 2))
 
 
+def results(genomes) -> list[dict]:
+    """Trial results as a run tells them (TrialResult.as_dict), their behaviour a function of the genome."""
+    return [{"fitness": fitness(g), "heading": float(g[1] - np.pi) / 2, "elapsed": 10.0,
+             "body_contact_time": 10.0 * float(g[2] / GENE_HIGH[2])} for g in genomes]
+
+
+def tell(opt, genomes) -> None:
+    opt.tell([fitness(g) for g in genomes], results(genomes))
+
+
 @pytest.fixture(params=sorted(OPTIMIZERS))
 def name(request):
     return request.param
@@ -31,7 +41,7 @@ def test_it_asks_valid_genomes_and_finishes_after_its_budget(name):
         assert len(genomes) == CONFIG.population
         for g in genomes:
             np.testing.assert_array_equal(validate_genome(g), g)  # in the genes' domain
-        opt.tell([fitness(g) for g in genomes])
+        tell(opt, genomes)
         told += 1
         assert opt.generation == told
     assert told == CONFIG.generations
@@ -47,23 +57,23 @@ def test_bad_tells_are_refused_and_change_nothing(name):
     before = json.dumps(opt.state())
     for bad in ([0.0] * (CONFIG.population - 1), [0.0] * (CONFIG.population - 1) + [float("nan")]):
         with pytest.raises(ValueError):
-            opt.tell(bad)
+            opt.tell(bad, results(genomes)[:len(bad)])
     assert json.dumps(opt.state()) == before
-    opt.tell([fitness(g) for g in genomes])
+    tell(opt, genomes)
 
 
 def test_a_restored_checkpoint_continues_exactly(name):
     straight = make_optimizer(name, CONFIG, SEED)
     resumed = make_optimizer(name, CONFIG, SEED)
-    straight.tell([fitness(g) for g in straight.ask()])
-    resumed.tell([fitness(g) for g in resumed.ask()])
+    tell(straight, straight.ask())
+    tell(resumed, resumed.ask())
     resumed = restore_optimizer(json.loads(json.dumps(resumed.state())))  # through JSON, as on disk
     assert resumed.name == name
     while not straight.done:
         a, b = straight.ask(), resumed.ask()
         np.testing.assert_array_equal(np.array(a), np.array(b))
-        straight.tell([fitness(g) for g in a])
-        resumed.tell([fitness(g) for g in b])
+        tell(straight, a)
+        tell(resumed, b)
     assert resumed.done
 
 
@@ -92,11 +102,14 @@ def test_it_climbs_a_smooth_landscape_and_does_not_touch_numpys_global_stream(na
     np.random.seed(123)
     before = np.random.get_state()[1].copy()
     opt = make_optimizer(name, EAConfig(population=12, generations=12, seed=2), SEED)
-    means = []
+    means, bests = [], []
     while not opt.done:
         genomes = opt.ask()
         scores = [fitness(g) for g in genomes]
         means.append(np.mean(scores))
-        opt.tell(scores)
-    assert means[-1] > means[0] + 0.2 * abs(means[0])  # the mean moves up the hill (by 28-38 % with seeds 0-2)
+        bests.append(max(scores))
+        opt.tell(scores, results(genomes))
+    assert max(bests) > bests[0] + 0.05 * abs(bests[0])  # it finds better genomes than it started with (6-40 %)
+    if name != "map-elites":  # quality diversity spends its budget on covering behaviours, not on the mean
+        assert means[-1] > means[0] + 0.2 * abs(means[0])  # the mean moves up the hill (by 22-38 % with seeds 0-3)
     np.testing.assert_array_equal(np.random.get_state()[1], before)

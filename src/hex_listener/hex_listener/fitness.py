@@ -28,6 +28,9 @@ from hex_common.contacts import ContactTotals, TickReport
 from hex_common.contract import TRIAL_DURATION
 from hex_common.robot_model import JOINT_NAMES
 
+PROGRESS_STEP = 0.1
+"""[m] the spacing of TrialResult.progress: the time each further 10 cm of forward progress was first reached."""
+
 END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "body_contact", "servo_shutdown",
                "blow_up", "timeout")
 
@@ -66,9 +69,15 @@ class TrialResult:
     body_contact_time: float = 0.0  # [s] with the thorax touching the ground
     peak_servo_temperature: float = 0.0  # [deg C] the hottest any servo got (0: no servo report)
     hottest_servo: str = ""  # the joint whose servo got hottest
+    heading: float = 0.0  # [rad] yaw from the course direction at the end (+ turned left)
+    progress: tuple[float, ...] = ()  # [s] trial time at which the base first got k * PROGRESS_STEP ahead of
+    #   where it started, k = 1, 2, ...: where on the course the trial made or lost time
+
+    def __post_init__(self):
+        object.__setattr__(self, "progress", tuple(float(t) for t in self.progress))
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        return {**asdict(self), "progress": list(self.progress)}
 
 
 def roll_pitch_yaw(q_xyzw) -> tuple[float, float, float]:
@@ -98,6 +107,8 @@ class FitnessMonitor:
         self._contacts = ContactTotals()
         self._peak_temperature, self._hottest = 0.0, ""
         self._shutdown = ""
+        self._yaw = 0.0
+        self._progress: list[float] = []
         self.result: TrialResult | None = None
 
     @property
@@ -119,6 +130,8 @@ class FitnessMonitor:
             self._take_report(report)
         self._last = (t, w)
         self._x, self._max_x, self._elapsed = x, max(self._max_x, x), t - self._t0
+        while x - self._start_x >= (len(self._progress) + 1) * PROGRESS_STEP - 1e-12:
+            self._progress.append(self._elapsed)
         reason, detail = self._end_reason(orientation_xyzw)
         if reason:
             self.result = self.summary(reason, detail)
@@ -137,6 +150,7 @@ class FitnessMonitor:
         if self._shutdown:
             return "servo_shutdown", self._shutdown
         roll, pitch, yaw = roll_pitch_yaw(q)
+        self._yaw = yaw
         if abs(roll) > lim.max_roll:
             return "roll", f"roll {math.degrees(roll):.1f} deg beyond {math.degrees(lim.max_roll):.0f}"
         if abs(pitch) > lim.max_pitch:
@@ -172,7 +186,8 @@ class FitnessMonitor:
                            instability=instability, elapsed=self._elapsed, end_reason=reason, detail=detail,
                            non_foot_load_share=self._contacts.non_foot_load_share,
                            body_contact_time=self._contacts.body_contact_time,
-                           peak_servo_temperature=self._peak_temperature, hottest_servo=self._hottest)
+                           peak_servo_temperature=self._peak_temperature, hottest_servo=self._hottest,
+                           heading=self._yaw, progress=tuple(self._progress))
 
 
 def instability_of(times: np.ndarray, w: np.ndarray) -> float:

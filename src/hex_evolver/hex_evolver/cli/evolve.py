@@ -11,11 +11,13 @@ from pathlib import Path
 import numpy as np
 
 from hex_controller.gait import GenomeError
+from hex_controller.genome_io import load_gait
 from hex_sim.course import CourseError
-
 from hex_sim.dynamics import load_profile
+
 from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.evolution.paper_ea import EAConfig
+from hex_evolver.evolution.repertoire import load_repertoire
 from hex_evolver.evolution.run import PRESETS, Run, RunConfig
 
 
@@ -40,14 +42,17 @@ def _parse(argv):
     p.add_argument("--validation-seeds", type=int, metavar="V",
                    help="held-out seeds that choose the genome among the 3 fittest (default: 2 small, 5 paper; "
                         "0: the fittest)")
-    p.add_argument("--seed", type=int, default=0, help="the EA's random seed (default 0)")
-    p.add_argument("--seed-gait", default="all_terrain", help="gait generation 0 mutates (default all_terrain)")
     p.add_argument("--randomize", nargs="?", const="phantomx-1", metavar="PROFILE",
                    help="draw each trial's friction, masses, servo strength and command latency from PROFILE (a "
                         "shipped profile, default phantomx-1, or a YAML file; docs/randomization.md), with the "
                         "trial's course seed")
+    p.add_argument("--seed", type=int, default=0, help="the EA's random seed (default 0)")
+    p.add_argument("--seed-gait", default="all_terrain", help="gait generation 0 mutates (default all_terrain)")
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="paper",
-                   help="the optimizer (default paper: the paper's EA, two parents per generation)")
+                   help="the optimizer (default paper: the paper's EA, two parents per generation; cmaes; map-elites, "
+                        "which also writes RUN_DIR/repertoire, one gait per obstacle class)")
+    p.add_argument("--seed-from", metavar="REPERTOIRE",
+                   help="start generation 0 from a repertoire's genomes too (a MAP-Elites run's RUN_DIR/repertoire)")
     p.add_argument("--mutation-sigma", type=float, default=0.1, help="Gaussian sigma, fraction of each gene's range")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                    help="local worker graphs started by this run (default: one per core; 0 with --worker)")
@@ -74,6 +79,9 @@ def _parse(argv):
 
 def _config(opts) -> RunConfig:
     preset = PRESETS[opts.preset]
+    seeds = None
+    if opts.seed_from:
+        seeds = [g.tolist() for _, g in load_repertoire(opts.seed_from, load_gait(opts.seed_gait)[1])]
     pick = lambda value, key: preset[key] if value is None else value  # noqa: E731  (0 is refused, not defaulted)
     ea = EAConfig(population=pick(opts.population, "population"), generations=pick(opts.generations, "generations"),
                   mutation_sigma=opts.mutation_sigma, initial_sigma=opts.mutation_sigma, seed=opts.seed)
@@ -83,7 +91,8 @@ def _config(opts) -> RunConfig:
                      max_body_contact=opts.max_body_contact, optimizer=opts.optimizer, train_seeds=opts.train_seeds,
                      resample_seeds=opts.resample_seeds, aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
                      validation_seeds=pick(opts.validation_seeds, "validation_seeds"),
-                     randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None)
+                     randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None,
+                     seed_from=opts.seed_from, seed_genomes=seeds)
 
 
 class Progress:
@@ -171,6 +180,10 @@ def main(argv: list[str] | None = None) -> int:
     code = 0 if opts.no_report else _report(run.folder, max(1, opts.workers))
     print(f"results in {run.folder}/ (best.yaml, chosen.yaml, heldout.json, generations.csv, individuals.jsonl, "
           "trials/*.mcap" + (", report.md)" if (run.folder / "report.md").exists() else ")"))
+    if (run.folder / "repertoire" / "repertoire.json").exists():
+        rep = json.loads((run.folder / "repertoire" / "repertoire.json").read_text())
+        print(f"repertoire: {run.folder}/repertoire/ ({', '.join(rep['classes'])}; archive {100 * rep['coverage']:.0f} % "
+              f"covered); breed from it with --seed-from {run.folder}/repertoire")
     if best.get("trial_file"):
         print(f"watch the best: hex-replay --render {run.folder}/{best['trial_file']} --out best.gif")
     return code

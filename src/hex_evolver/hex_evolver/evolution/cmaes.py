@@ -11,7 +11,8 @@ its range (0..1 between GENE_LOW and GENE_HIGH):
 The decoded genome goes through the paper EA's `repair`, the same domain rules as every
 genome. Fitness is maximised (cma minimises its negative).
 
-Sizes and seeds come from the run's EAConfig: `population` is CMA-ES's lambda,
+The strategy's mean starts at the seed gait; more seed genomes (`--seed-from`) are injected into
+generation 0 as they are. Sizes and seeds come from the run's EAConfig: `population` is CMA-ES's lambda,
 `generations` the budget, `initial_sigma` its step size in range units, `seed` its stream.
 CMA-ES keeps its own random stream (a RandomState given to cma as `randn`, and numpy's
 global state swapped in only while cma runs), so a run is reproducible from its seed and
@@ -61,9 +62,10 @@ class CMAES:
 
     name = "cmaes"
 
-    def __init__(self, config: EAConfig, seed_genome):
+    def __init__(self, config: EAConfig, seed_genome, more_seeds=()):
         self.config = config
         self.seed_genome = validate_genome(seed_genome)
+        more = [encode(validate_genome(g)) for g in more_seeds]
         self.generation = 0
         self._asked: list | None = None
         self._global = np.random.RandomState(config.seed).get_state()  # numpy's global stream, while cma runs
@@ -76,6 +78,8 @@ class CMAES:
         sigma = max(config.initial_sigma, 1e-3)  # CMA-ES needs a positive step size
         with self._numpy_stream():
             self._es = cma.CMAEvolutionStrategy(encode(self.seed_genome), sigma, opts)
+            if more:  # the other seed genomes are walked in generation 0 as they are (cma's injection)
+                self._es.inject(more[:config.population - 1], force=True)
 
     @contextmanager
     def _numpy_stream(self):
@@ -99,7 +103,7 @@ class CMAES:
                 self._asked = [np.array(x) for x in self._es.ask()]
         return [decode(x) for x in self._asked]
 
-    def tell(self, fitnesses) -> None:
+    def tell(self, fitnesses, results=None) -> None:
         if self._asked is None:
             raise RuntimeError("tell() before ask(): evaluate the generation ask() returned first")
         fitnesses = np.asarray(fitnesses, dtype=float)

@@ -1,6 +1,7 @@
 """The paper's evolutionary algorithm as ask/tell, with DEAP's operators (no rclpy).
 
-- Generation 0: `population` Gaussian mutations of the seed gait; the seed itself is not in it.
+- Generation 0: `population` Gaussian mutations of the seed gait; the seed itself is not in it
+  (with several seed genomes, `--seed-from`: mutations of each in turn).
 - Each generation: parent 1 = the fittest of the first half of the population (in the
   order it was created), parent 2 = the fittest of the second half.
 - Each child: with probability `mutation_prob` a Gaussian mutation of the fitter parent
@@ -75,12 +76,13 @@ class PaperEA:
 
     name = "paper"
 
-    def __init__(self, config: EAConfig, seed_genome):
+    def __init__(self, config: EAConfig, seed_genome, more_seeds=()):
         self.config = config
         self.seed_genome = validate_genome(seed_genome)
+        seeds = [self.seed_genome] + [validate_genome(g) for g in more_seeds]
         self._random = random.Random(config.seed)
         self.generation = 0
-        self.population = [self._mutate(self.seed_genome, config.initial_sigma) for _ in range(config.population)]
+        self.population = [self._mutate(seeds[i % len(seeds)], config.initial_sigma) for i in range(config.population)]
         self._asked = False
 
     @property
@@ -93,7 +95,7 @@ class PaperEA:
         self._asked = True
         return [g.copy() for g in self.population]
 
-    def tell(self, fitnesses) -> tuple[int, int]:
+    def tell(self, fitnesses, results=None) -> tuple[int, int]:
         """Breed the next generation from this one's fitnesses; returns the parents' indices."""
         if not self._asked:
             raise RuntimeError("tell() before ask(): evaluate the generation ask() returned first")

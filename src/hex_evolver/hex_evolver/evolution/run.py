@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hex_controller.gait import GaitConfig
+from hex_controller.gait import GaitConfig, validate_genome
 from hex_controller.genome_io import dump_gait, load_gait
 from hex_sim.course import load_course
 from hex_sim.dynamics import Dynamics, draw_for, load_profile
@@ -38,7 +38,7 @@ from hex_common.robot_model import MODEL_VERSION
 
 from hex_evolver.evolution.optimizer import check_optimizer, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
-from hex_evolver.evolution.runfiles import read_csv, versions, write_atomic
+from hex_evolver.evolution.runfiles import first_runs, read_csv, versions, write_atomic
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
@@ -69,6 +69,8 @@ class RunConfig:
     optimizer: str = "paper"  # a key of evolution.optimizer.OPTIMIZERS
     max_body_contact: float | None = None  # [s] unbroken thorax contact that ends a trial; None = off (the paper's)
     model: int = MODEL_VERSION  # the simulated robot's version (hex_common.robot_model.MODEL_VERSION)
+    seed_from: str | None = None  # a repertoire folder whose genomes generation 0 starts from too (evolution.repertoire)
+    seed_genomes: list | None = None  # those genomes, as read when the run started (a resume needs no folder)
     randomize: dict | None = None  # the dynamics profile (hex_sim.dynamics.Profile.as_dict) each trial draws from
     #   with its course seed; None: the nominal robot (the paper's)
 
@@ -81,6 +83,8 @@ class RunConfig:
             build_terrain(course, seed)  # refuses a bad seed now, not per trial
         check_aggregate(self.aggregate)
         genome, gait = load_gait(self.seed_gait)
+        for g in self.seed_genomes or ():
+            validate_genome(g)
         check_optimizer(self.optimizer)
         if self.randomize is not None:
             load_profile(self.randomize)
@@ -132,7 +136,7 @@ class Run:
         folder.mkdir(parents=True, exist_ok=True)
         write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
                                                           "versions": versions()}, indent=2))
-        optimizer = make_optimizer(config.optimizer, config.ea, run.seed_genome)
+        optimizer = make_optimizer(config.optimizer, config.ea, run.seed_genome, config.seed_genomes or ())
         write_atomic(folder / "checkpoint.json", json.dumps(optimizer.state()))
         return run
 
@@ -201,7 +205,7 @@ class Run:
                 genomes = ea.ask()
                 finished_trials = self.finished_trials()
                 have = {i: r for (gen, i), r in finished_trials.items() if gen == g}
-                known = _first_runs(finished_trials)
+                known = first_runs(finished_trials)
                 jobs = []
                 for i, genome in enumerate(genomes):
                     if i in have:
@@ -229,10 +233,14 @@ class Run:
                     finished += 1
                     if progress:
                         progress(g, finished, total, have, time.monotonic() - started, finished - done_at_start)
-                fitness = [have[i]["result"]["fitness"] for i in range(len(genomes))]
+                results = [have[i]["result"] for i in range(len(genomes))]
                 self._write_generation(g, [have[i] for i in range(len(genomes))])
-                ea.tell(fitness)
+                ea.tell([r["fitness"] for r in results], results)
                 write_atomic(self.folder / "checkpoint.json", json.dumps(ea.state()))
+        if ea.name == "map-elites" and not (self.folder / "repertoire" / "repertoire.json").exists():
+            from hex_evolver.evolution.repertoire import write_run_repertoire
+
+            write_run_repertoire(self, ea)
         if not (self.folder / "heldout.json").exists():
             from hex_evolver.evolution.heldout import held_out
 
@@ -304,12 +312,3 @@ class Run:
         return max(self.finished_trials().values(),
                    key=lambda r: (r["result"]["fitness"], -r["generation"], -r["individual"]))
 
-
-def _first_runs(records: dict[tuple, dict]) -> dict[tuple, dict]:
-    """genome -> the earliest trial that ran it (a duplicate names that one)."""
-    first: dict[tuple, dict] = {}
-    for key in sorted(records):
-        r = records[key]
-        if "duplicate_of" not in r:
-            first.setdefault(tuple(r["genome"]), r)
-    return first

@@ -1,4 +1,5 @@
-"""A run folder's file plumbing: atomic replacement, the CSV log, the software versions it ran with."""
+"""A run folder's file plumbing: atomic replacement, the CSV log, the software versions it ran with,
+which trial a repeated genome repeats."""
 from __future__ import annotations
 
 import csv
@@ -11,7 +12,7 @@ def versions() -> dict:
     from importlib.metadata import PackageNotFoundError, version
 
     out = {"python": sys.version.split()[0]}
-    for pkg in ("pybullet", "numpy", "deap", "cma", "mcap", "ros-jazzy-rclpy"):
+    for pkg in ("pybullet", "numpy", "deap", "cma", "ribs", "mcap", "ros-jazzy-rclpy"):
         try:
             out[pkg] = version(pkg)
         except PackageNotFoundError:
@@ -33,3 +34,13 @@ def write_atomic(path: Path, text: str) -> None:
         f.flush()
         os.fsync(f.fileno())
     os.replace(tmp, path)
+
+
+def first_runs(records: dict[tuple, dict]) -> dict[tuple, dict]:
+    """genome -> the earliest trial that ran it (a duplicate names that one)."""
+    first: dict[tuple, dict] = {}
+    for key in sorted(records):
+        r = records[key]
+        if "duplicate_of" not in r:
+            first.setdefault(tuple(r["genome"]), r)
+    return first

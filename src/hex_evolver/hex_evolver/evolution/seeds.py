@@ -73,13 +73,15 @@ def check_disjoint(sets: dict[str, list[int]]) -> None:
 
 
 def combine(results: list[dict], how: str) -> dict:
-    """One genome's result over several seeds: `fitness` aggregated by `how`, every other figure the
-    mean, `end_reason` the commonest (ties: the first seed's), `detail` saying so."""
+    """One genome's result over several seeds: `fitness` aggregated by `how`, `heading` the mean
+    magnitude, every other figure the mean, `end_reason` the commonest (ties: the first seed's),
+    `detail` saying so (`progress` is per seed only, in each trial's result)."""
     out = {}
     for key, value in results[0].items():
         if isinstance(value, (int, float)) and not isinstance(value, bool):
             out[key] = float(np.mean([r[key] for r in results]))
     out["fitness"] = aggregate([r["fitness"] for r in results], how)
+    out["heading"] = float(np.mean([abs(r.get("heading", 0.0)) for r in results]))  # turning either way is turning
     out["end_reason"] = Counter(r["end_reason"] for r in results).most_common(1)[0][0]  # ties: first seen
     out["detail"] = f"{how} fitness over {len(results)} seeds; other figures their mean"
     out["hottest_servo"] = Counter(r.get("hottest_servo", "") for r in results).most_common(1)[0][0]

@@ -104,6 +104,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
         _two_best_section(best, second),
         _unseen_section(seeds, best, run.config.seed_sets()["train"]) if seeds else "",
         _heldout_section(run),
+        _repertoire_section(run, figures),
     ]
     return "\n\n".join(s for s in sections if s) + "\n"
 
@@ -289,3 +290,25 @@ def _heldout_section(run) -> str:
                 "validation distance [m]", "validation fitness"], rows), "",
         _table(["test seed", "distance [m]", "fitness", "ended by"],
                [[str(s), _f(r["distance"]), _f(r["fitness"], 4), r["end_reason"]] for s, r in zip(seeds["test"], h["test"])])])
+
+
+def _repertoire_section(run, figures: Path) -> str:
+    path = run.folder / "repertoire" / "repertoire.json"
+    if not path.exists():
+        return ""
+    from hex_evolver.evolution.map_elites import BINS, MEASURES, RANGES
+
+    from . import figures as fig
+
+    rep = json.loads(path.read_text())
+    fig.archive_heatmap(rep["elites"], BINS, RANGES, MEASURES, figures / "archive.png")
+    rows = [[c, e["file"], _f(e["score"]), f"{e['generation']}/{e['individual']}", _f(e["fitness"], 4)]
+            for c, e in rep["classes"].items()]
+    return "\n".join([
+        "## MAP-Elites archive and repertoire", "",
+        f"The archive keeps the fittest gait per cell of (|yaw| at the end, share of the trial on the thorax): "
+        f"{len(rep['elites'])} cells filled ({100 * rep['coverage']:.0f} %). The repertoire (`repertoire/`) holds the "
+        f"elite that went fastest through each obstacle class; breed from it with `--seed-from`."
+        + (f" No elite made progress on: {', '.join(rep['unreached'])}." if rep.get("unreached") else ""), "",
+        "![archive](report/archive.png)", "",
+        _table(["obstacle class", "file", "speed through it [m/s]", "generation/individual", "fitness"], rows)])

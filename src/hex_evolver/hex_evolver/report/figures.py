@@ -118,3 +118,18 @@ def unseen_seeds(results: list[SeedResult], training_distance: float, training_s
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=8)
     return _save(fig, path)
+
+
+def archive_heatmap(elites: list[dict], bins: tuple[int, int], ranges, names, path: Path) -> Path:
+    """A MAP-Elites archive: each cell's elite's distance over the two behaviour measures."""
+    grid = np.full(bins, np.nan)
+    for e in elites:
+        grid[tuple(e["cell"])] = e["distance"]
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    image = ax.imshow(grid.T, origin="lower", aspect="auto", cmap="viridis",
+                      extent=[ranges[0][0], ranges[0][1], ranges[1][0], ranges[1][1]])
+    fig.colorbar(image, ax=ax, label="distance of the cell's elite [m]")
+    ax.set(xlabel=f"{names[0]}: |yaw| at the end [deg]", ylabel=f"{names[1]}: share of the trial on the thorax",
+           title=f"MAP-Elites archive: {np.isfinite(grid).sum()} of {grid.size} cells filled")
+    return _save(fig, path)
+

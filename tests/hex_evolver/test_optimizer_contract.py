@@ -113,3 +113,22 @@ def test_it_climbs_a_smooth_landscape_and_does_not_touch_numpys_global_stream(na
     if name != "map-elites":  # quality diversity spends its budget on covering behaviours, not on the mean
         assert means[-1] > means[0] + 0.2 * abs(means[0])  # the mean moves up the hill (by 22-38 % with seeds 0-3)
     np.testing.assert_array_equal(np.random.get_state()[1], before)
+
+
+def test_it_searches_the_extended_genes_too(name):
+    from hex_evolver.evolution.genes import GENE_SPACES
+
+    space = GENE_SPACES["extended"]
+    seed = space.join(SEED, load_gait("all_terrain")[1])
+    opt = make_optimizer(name, EAConfig(population=8, generations=2, seed=3, genes="extended"), seed)
+    asked = []
+    while not opt.done:
+        genomes = opt.ask()
+        for g in genomes:
+            np.testing.assert_array_equal(space.validate(g), g)  # 26 genes, each in its domain
+        asked += genomes
+        opt.tell([fitness(g[:24]) for g in genomes], results([g[:24] for g in genomes]))
+    extra = np.array([g[24:] for g in asked])
+    assert len({tuple(e) for e in extra}) > 1  # the gait genes are searched, not held at the seed's
+    restored = restore_optimizer(json.loads(json.dumps(opt.state())))
+    assert restored.space.name == "extended"

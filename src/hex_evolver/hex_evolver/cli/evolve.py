@@ -15,6 +15,7 @@ from hex_controller.genome_io import load_gait
 from hex_sim.course import CourseError
 from hex_sim.dynamics import load_profile
 
+from hex_evolver.evolution.genes import GENE_SPACES
 from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.repertoire import load_repertoire
@@ -51,6 +52,9 @@ def _parse(argv):
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="paper",
                    help="the optimizer (default paper: the paper's EA, two parents per generation; cmaes; map-elites, "
                         "which also writes RUN_DIR/repertoire, one gait per obstacle class)")
+    p.add_argument("--genes", choices=GENE_SPACES, default="paper",
+                   help="what evolves: paper (the 24 femur and tibia genes, default) or extended (those and the gait's "
+                        "frequency and coxa amplitude, bounded so an AX-12A follows the coxa)")
     p.add_argument("--seed-from", metavar="REPERTOIRE",
                    help="start generation 0 from a repertoire's genomes too (a MAP-Elites run's RUN_DIR/repertoire)")
     p.add_argument("--mutation-sigma", type=float, default=0.1, help="Gaussian sigma, fraction of each gene's range")
@@ -84,7 +88,8 @@ def _config(opts) -> RunConfig:
         seeds = [g.tolist() for _, g in load_repertoire(opts.seed_from, load_gait(opts.seed_gait)[1])]
     pick = lambda value, key: preset[key] if value is None else value  # noqa: E731  (0 is refused, not defaulted)
     ea = EAConfig(population=pick(opts.population, "population"), generations=pick(opts.generations, "generations"),
-                  mutation_sigma=opts.mutation_sigma, initial_sigma=opts.mutation_sigma, seed=opts.seed)
+                  mutation_sigma=opts.mutation_sigma, initial_sigma=opts.mutation_sigma, seed=opts.seed,
+                  genes=opts.genes)
     return RunConfig(ea=ea, seed_gait=opts.seed_gait, course=pick(opts.course, "course"),
                      course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
                      record=not opts.no_record, record_rate=opts.record_rate,
@@ -148,7 +153,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"hex-evolve: {err}", file=sys.stderr)
         return 2
     c = run.config
-    print(f"run {run.folder}: {c.optimizer} optimizer, population {c.ea.population} x {c.ea.generations} generations, "
+    print(f"run {run.folder}: {c.optimizer} optimizer" + (f" over the {c.ea.genes} genes" if c.ea.genes != "paper" else "")
+          + f", population {c.ea.population} x {c.ea.generations} generations, "
           f"{c.duration:g} s trials "
           f"on {c.course} (seed {c.course_seed})"
           + (f", dynamics drawn from {c.randomize['name']}" if c.randomize else "") + f", {opts.workers + len(opts.worker) + len(opts.robot)} "

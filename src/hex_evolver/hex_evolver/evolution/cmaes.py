@@ -8,8 +8,8 @@ its range (0..1 between GENE_LOW and GENE_HIGH):
   and the search can walk across the wrap;
 - period multipliers (discrete, {1, 2}): bounded coordinates rounded to the nearest allowed
   value when decoded; CMA-ES sees a step in the fitness where the rounding flips.
-The decoded genome goes through the paper EA's `repair`, the same domain rules as every
-genome. Fitness is maximised (cma minimises its negative).
+The decoded genome goes through the gene space's `repair` (evolution.genes), the same domain
+rules as every genome. Fitness is maximised (cma minimises its negative).
 
 The strategy's mean starts at the seed gait; more seed genomes (`--seed-from`) are injected into
 generation 0 as they are. Sizes and seeds come from the run's EAConfig: `population` is CMA-ES's lambda,
@@ -29,12 +29,8 @@ from contextlib import contextmanager
 import cma
 import numpy as np
 
-from hex_controller.gait import GENE_HIGH, GENE_LOW, GENES, validate_genome
-
-from .paper_ea import EAConfig, repair
-
-_CIRCULAR = np.array([g.circular for g in GENES])
-_SPAN = GENE_HIGH - GENE_LOW
+from .genes import GENE_SPACES, GeneSpace, gene_space
+from .paper_ea import EAConfig
 
 
 class _Normal:
@@ -47,14 +43,15 @@ class _Normal:
         return self.stream.standard_normal(shape)
 
 
-def encode(genome: np.ndarray) -> np.ndarray:
-    return (np.asarray(genome, dtype=float) - GENE_LOW) / _SPAN
+def encode(genome: np.ndarray, space: GeneSpace = GENE_SPACES["paper"]) -> np.ndarray:
+    return (np.asarray(genome, dtype=float) - space.low) / space.span
 
 
-def decode(x) -> np.ndarray:
+def decode(x, space: GeneSpace = GENE_SPACES["paper"]) -> np.ndarray:
     z = np.array(x, dtype=float)
-    z[_CIRCULAR] = np.mod(z[_CIRCULAR], 1.0)
-    return repair(GENE_LOW + z * _SPAN)
+    circular = space.circular
+    z[circular] = np.mod(z[circular], 1.0)
+    return space.repair(space.low + z * space.span)
 
 
 class CMAES:
@@ -64,20 +61,21 @@ class CMAES:
 
     def __init__(self, config: EAConfig, seed_genome, more_seeds=()):
         self.config = config
-        self.seed_genome = validate_genome(seed_genome)
-        more = [encode(validate_genome(g)) for g in more_seeds]
+        self.space = space = gene_space(config.genes)
+        self.seed_genome = space.validate(seed_genome)
+        more = [encode(space.validate(g), space) for g in more_seeds]
         self.generation = 0
         self._asked: list | None = None
         self._global = np.random.RandomState(config.seed).get_state()  # numpy's global stream, while cma runs
-        lower = [None if c else 0.0 for c in _CIRCULAR]
-        upper = [None if c else 1.0 for c in _CIRCULAR]
+        lower = [None if c else 0.0 for c in space.circular]
+        upper = [None if c else 1.0 for c in space.circular]
         opts = {"popsize": config.population, "bounds": [lower, upper], "randn": _Normal(config.seed),
                 "seed": config.seed + 1,  # cma reads 0 as "seed from the clock"; it seeds numpy's global stream
                 "verbose": -9, "verb_log": 0, "verb_disp": 0, "maxiter": np.inf, "tolfun": 0, "tolx": 0,
                 "tolfunhist": 0, "tolstagnation": np.inf, "tolflatfitness": np.inf}
         sigma = max(config.initial_sigma, 1e-3)  # CMA-ES needs a positive step size
         with self._numpy_stream():
-            self._es = cma.CMAEvolutionStrategy(encode(self.seed_genome), sigma, opts)
+            self._es = cma.CMAEvolutionStrategy(encode(self.seed_genome, space), sigma, opts)
             if more:  # the other seed genomes are walked in generation 0 as they are (cma's injection)
                 self._es.inject(more[:config.population - 1], force=True)
 
@@ -101,7 +99,7 @@ class CMAES:
         if self._asked is None:
             with self._numpy_stream():
                 self._asked = [np.array(x) for x in self._es.ask()]
-        return [decode(x) for x in self._asked]
+        return [decode(x, self.space) for x in self._asked]
 
     def tell(self, fitnesses, results=None) -> None:
         if self._asked is None:
@@ -127,7 +125,8 @@ class CMAES:
     def from_state(cls, state: dict) -> "CMAES":
         opt = cls.__new__(cls)
         opt.config = EAConfig(**state["config"])
-        opt.seed_genome = validate_genome(state["seed_genome"])
+        opt.space = gene_space(opt.config.genes)
+        opt.seed_genome = opt.space.validate(state["seed_genome"])
         opt.generation = int(state["generation"])
         kind, keys, pos, has_gauss, cached = state["numpy_state"]
         opt._global = (kind, np.array(keys, dtype=np.uint32), pos, has_gauss, cached)

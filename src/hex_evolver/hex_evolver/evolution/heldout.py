@@ -23,11 +23,11 @@ FINALISTS = 3
 
 
 def finalists(records: list[dict], n: int = FINALISTS) -> list[dict]:
-    """The n fittest distinct genomes by training fitness (of equal ones, the earliest)."""
+    """The n fittest distinct genomes (with an extended run's gait) by training fitness (of equal ones, the earliest)."""
     ranked = sorted(records, key=lambda r: (-r["result"]["fitness"], r["generation"], r["individual"]))
     out, seen = [], set()
     for r in ranked:
-        if (key := tuple(r["genome"])) not in seen:
+        if (key := (tuple(r["genome"]), tuple(sorted((r.get("gait") or {}).items())))) not in seen:
             seen.add(key)
             out.append(r)
         if len(out) == n:
@@ -59,7 +59,7 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
     if not sets["test"]:
         return None
     final = finalists(records)
-    genomes = [r["genome"] for r in final]
+    genomes = [run.vector(r) for r in final]
     validation = _walk(run, evaluator, genomes, sets["validation"], "validation") if sets["validation"] else []
     if validation:
         scores = [(np.mean([v["fitness"] for v in vals]), r["result"]["fitness"]) for vals, r in zip(validation, final)]
@@ -70,6 +70,7 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
     out = {"seeds": sets, "aggregate": run.config.aggregate, "chosen": chosen,
            "chosen_by": "mean validation fitness" if validation else "training fitness (no validation seeds)",
            "finalists": [{"generation": r["generation"], "individual": r["individual"], "genome": r["genome"],
+                          **({"gait": r["gait"]} if "gait" in r else {}),
                           "training": r["result"], "validation": validation[g] if validation else [],
                           "validation_summary": _summary(validation[g]) if validation else None}
                          for g, r in enumerate(final)],
@@ -82,5 +83,5 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
              "validation": {"seeds": sets["validation"], **(out["finalists"][chosen]["validation_summary"] or {})},
              "test": {"seeds": sets["test"], **out["test_summary"]},
              "course": run.config.course}
-    (run.folder / "chosen.yaml").write_text(dump_gait(np.array(c["genome"]), run.gait, extra))
+    (run.folder / "chosen.yaml").write_text(dump_gait(*run.space.split(run.vector(c), run.gait), extra))
     return out

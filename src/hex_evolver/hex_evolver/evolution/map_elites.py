@@ -32,9 +32,8 @@ from ribs.archives import GridArchive
 from ribs.emitters import IsoLineEmitter
 from ribs.schedulers import Scheduler
 
-from hex_controller.gait import validate_genome
-
-from .cmaes import _CIRCULAR, decode, encode
+from .cmaes import decode, encode
+from .genes import gene_space
 from .paper_ea import EAConfig
 
 MEASURES = ("heading", "belly")
@@ -58,19 +57,20 @@ class MAPElites:
 
     def __init__(self, config: EAConfig, seed_genome, more_seeds=()):
         self.config = config
-        self.seeds = [validate_genome(seed_genome)] + [validate_genome(g) for g in more_seeds]
+        self.space = space = gene_space(config.genes)
+        self.seeds = [space.validate(seed_genome)] + [space.validate(g) for g in more_seeds]
         self.seed_genome = self.seeds[0]
         self.generation = 0
         self._asked: np.ndarray | None = None
         sigma = max(config.initial_sigma, 1e-3)
         rng = np.random.default_rng(config.seed)
-        start = np.array([encode(self.seeds[i % len(self.seeds)]) for i in range(config.population)])
+        start = np.array([encode(self.seeds[i % len(self.seeds)], space) for i in range(config.population)])
         self._first = start + rng.normal(0.0, sigma, start.shape)  # generation 0: mutations of the seeds
         archive = GridArchive(solution_dim=len(self.seed_genome), dims=BINS, ranges=RANGES, seed=config.seed,
                               extra_fields={"origin": ((2,), np.int64)})
-        bounds = [(None, None) if c else (0.0, 1.0) for c in _CIRCULAR]
+        bounds = [(None, None) if c else (0.0, 1.0) for c in space.circular]
         emitter = IsoLineEmitter(archive, iso_sigma=max(config.mutation_sigma, 1e-3), line_sigma=LINE_SIGMA,
-                                 x0=encode(self.seed_genome), bounds=bounds, batch_size=config.population,
+                                 x0=encode(self.seed_genome, space), bounds=bounds, batch_size=config.population,
                                  seed=config.seed + 1)
         self._scheduler = Scheduler(archive, [emitter])
 
@@ -87,7 +87,7 @@ class MAPElites:
             raise RuntimeError(f"the run is complete after {self.config.generations} generations")
         if self._asked is None:
             self._asked = self._first if self.generation == 0 else np.array(self._scheduler.ask())
-        return [decode(x) for x in self._asked]
+        return [decode(x, self.space) for x in self._asked]
 
     def tell(self, fitnesses, results=None) -> None:
         if self._asked is None:
@@ -112,7 +112,7 @@ class MAPElites:
         """Every cell's elite: genome, fitness, measures, cell index and origin (generation, individual)."""
         data = self.archive.data()
         order = np.argsort(data["index"])
-        return [{"genome": decode(data["solution"][k]).tolist(), "fitness": float(data["objective"][k]),
+        return [{"genome": decode(data["solution"][k], self.space).tolist(), "fitness": float(data["objective"][k]),
                  "measures": dict(zip(MEASURES, map(float, data["measures"][k]))),
                  "cell": [int(v) for v in self.archive.int_to_grid_index([data["index"][k]])[0]],
                  "generation": int(data["origin"][k][0]), "individual": int(data["origin"][k][1])} for k in order]
@@ -128,7 +128,8 @@ class MAPElites:
     def from_state(cls, state: dict) -> "MAPElites":
         opt = cls.__new__(cls)
         opt.config = EAConfig(**state["config"])
-        opt.seeds = [validate_genome(s) for s in state["seeds"]]
+        opt.space = gene_space(opt.config.genes)
+        opt.seeds = [opt.space.validate(s) for s in state["seeds"]]
         opt.seed_genome = opt.seeds[0]
         opt.generation = int(state["generation"])
         opt._asked = None if state["asked"] is None else np.array(state["asked"])

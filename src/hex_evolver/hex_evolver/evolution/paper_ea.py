@@ -29,11 +29,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from deap import tools
 
-from hex_controller.gait import GENE_HIGH, GENE_LOW, GENES, validate_genome
-
-_CIRCULAR = np.array([g.circular for g in GENES])
-_DISCRETE = [(i, np.array(g.discrete)) for i, g in enumerate(GENES) if g.discrete]
-_SPAN = GENE_HIGH - GENE_LOW
+from .genes import GENE_SPACES, GeneSpace, gene_space
 
 
 @dataclass(frozen=True)
@@ -45,8 +41,10 @@ class EAConfig:
     mutation_sigma: float = 0.1  # [-] Gaussian sigma as a fraction of each gene's range
     initial_sigma: float = 0.1  # [-] the same, for generation 0's mutations of the seed
     seed: int = 0  # the EA's random stream
+    genes: str = "paper"  # what is evolved (evolution.genes): the paper's 24 genes, or "extended"
 
     def __post_init__(self):
+        gene_space(self.genes)
         if isinstance(self.population, bool) or not isinstance(self.population, int) or self.population < 2:
             raise ValueError(f"population must be a whole number of at least 2 (two halves), got {self.population!r}")
         if not isinstance(self.generations, int) or self.generations < 1:
@@ -62,13 +60,9 @@ class EAConfig:
         return asdict(self)
 
 
-def repair(genome: np.ndarray) -> np.ndarray:
+def repair(genome: np.ndarray, space: GeneSpace = GENE_SPACES["paper"]) -> np.ndarray:
     """Put every gene back in its domain (wrap phases, round periods, clip the rest)."""
-    g = np.array(genome, dtype=float)
-    g[_CIRCULAR] = np.mod(g[_CIRCULAR], 2 * math.pi)
-    for i, allowed in _DISCRETE:
-        g[i] = allowed[np.argmin(np.abs(allowed - g[i]))]
-    return np.clip(g, GENE_LOW, GENE_HIGH)
+    return space.repair(genome)
 
 
 class PaperEA:
@@ -78,8 +72,9 @@ class PaperEA:
 
     def __init__(self, config: EAConfig, seed_genome, more_seeds=()):
         self.config = config
-        self.seed_genome = validate_genome(seed_genome)
-        seeds = [self.seed_genome] + [validate_genome(g) for g in more_seeds]
+        self.space = gene_space(config.genes)
+        self.seed_genome = self.space.validate(seed_genome)
+        seeds = [self.seed_genome] + [self.space.validate(g) for g in more_seeds]
         self._random = random.Random(config.seed)
         self.generation = 0
         self.population = [self._mutate(seeds[i % len(seeds)], config.initial_sigma) for i in range(config.population)]
@@ -118,17 +113,17 @@ class PaperEA:
         with self._deap_random():
             # Lists, not arrays: cxTwoPoint's slice swap aliases numpy views.
             child, _ = tools.cxTwoPoint(fitter.tolist(), other.tolist())
-        return repair(child)
+        return self.space.repair(child)
 
     def _mutate(self, genome: np.ndarray, sigma: float) -> np.ndarray:
         with self._deap_random():
-            (mutant,) = tools.mutGaussian(genome.tolist(), mu=0.0, sigma=(sigma * _SPAN).tolist(),
+            (mutant,) = tools.mutGaussian(genome.tolist(), mu=0.0, sigma=(sigma * self.space.span).tolist(),
                                           indpb=self.config.gene_mutation_prob)
-        for i, allowed in _DISCRETE:
+        for i, allowed in self.space.discrete:
             mutant[i] = genome[i]
             if self._random.random() < self.config.gene_mutation_prob:
                 mutant[i] = float(self._random.choice(allowed.tolist()))
-        return repair(mutant)
+        return self.space.repair(mutant)
 
     @contextmanager
     def _deap_random(self):
@@ -151,7 +146,8 @@ class PaperEA:
     def from_state(cls, state: dict) -> "PaperEA":
         ea = cls.__new__(cls)
         ea.config = EAConfig(**state["config"])
-        ea.seed_genome = validate_genome(state["seed_genome"])
+        ea.space = gene_space(ea.config.genes)
+        ea.seed_genome = ea.space.validate(state["seed_genome"])
         version, internal, gauss = state["random_state"]
         ea._random = random.Random()
         ea._random.setstate((version, tuple(internal), gauss))

@@ -98,9 +98,10 @@ def class_scores(record: dict, course: Course) -> dict[str, float]:
 
 
 def write_repertoire(folder: Path, elites: list[dict], records: dict[tuple, dict], course: Course, gait,
-                     run_name: str, coverage: float) -> dict:
+                     run_name: str, coverage: float, split=lambda vector, gait: (np.array(vector), gait)) -> dict:
     """The repertoire of a MAP-Elites archive's `elites` (MAPElites.elites()); `records`:
-    (generation, individual) -> its individuals.jsonl record."""
+    (generation, individual) -> its individuals.jsonl record; `split`: an elite's vector -> (genome,
+    gait config), the run's GeneSpace.split."""
     folder.mkdir(parents=True, exist_ok=True)
     scored = []
     for e in elites:
@@ -121,7 +122,7 @@ def write_repertoire(folder: Path, elites: list[dict], records: dict[tuple, dict
                  "obstacle_class": c, "class_score": best["scores"][c], "fitness": best["fitness"],
                  "distance": best["distance"], "behaviour": best["measures"], "course": course.name,
                  "generation": best["generation"], "individual": best["individual"]}
-        (folder / f"{c}.yaml").write_text(dump_gait(np.array(best["genome"]), gait, extra))
+        (folder / f"{c}.yaml").write_text(dump_gait(*split(best["genome"], gait), extra))
     (folder / "repertoire.json").write_text(json.dumps(summary, indent=1))
     return summary
 
@@ -133,7 +134,7 @@ def write_run_repertoire(run, optimizer) -> dict:
     archive = optimizer.archive
     return write_repertoire(run.folder / "repertoire", optimizer.elites(), run.finished_trials(),
                             load_course(run.config.course), run.gait, run.folder.name,
-                            len(archive) / archive.cells)
+                            len(archive) / archive.cells, run.space.split)
 
 
 def load_repertoire(folder, gait=None) -> list[tuple[str, np.ndarray]]:

@@ -36,9 +36,10 @@ from hex_sim.dynamics import Dynamics, draw_for, load_profile
 from hex_common.contract import CONTROL_RATE, TRIAL_DURATION
 from hex_common.robot_model import MODEL_VERSION
 
+from hex_evolver.evolution.genes import gene_space
 from hex_evolver.evolution.optimizer import check_optimizer, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
-from hex_evolver.evolution.runfiles import first_runs, read_csv, versions, write_atomic
+from hex_evolver.evolution.runfiles import append_line, drop_torn_line, first_runs, read_csv, versions, write_atomic
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
@@ -85,6 +86,7 @@ class RunConfig:
         genome, gait = load_gait(self.seed_gait)
         for g in self.seed_genomes or ():
             validate_genome(g)
+        gene_space(self.ea.genes)
         check_optimizer(self.optimizer)
         if self.randomize is not None:
             load_profile(self.randomize)
@@ -125,6 +127,7 @@ class Run:
         self.folder, self.config = Path(folder), config
         self.seed_genome, seed_gait = config.validate() if gait is None else (None, None)
         self.gait = gait or seed_gait
+        self.space = gene_space(config.ea.genes)
         self._draws: dict[int, Dynamics] = {}
 
     @classmethod
@@ -136,7 +139,8 @@ class Run:
         folder.mkdir(parents=True, exist_ok=True)
         write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
                                                           "versions": versions()}, indent=2))
-        optimizer = make_optimizer(config.optimizer, config.ea, run.seed_genome, config.seed_genomes or ())
+        seeds = [run.space.join(g, run.gait) for g in [run.seed_genome, *(config.seed_genomes or ())]]
+        optimizer = make_optimizer(config.optimizer, config.ea, seeds[0], seeds[1:])
         write_atomic(folder / "checkpoint.json", json.dumps(optimizer.state()))
         return run
 
@@ -151,10 +155,12 @@ class Run:
         gait = data.pop("gait", None)  # runs started before the gait was recorded: read the seed gait again
         return cls(folder, RunConfig.from_dict(data), GaitConfig(**gait) if gait else None)
 
-    def spec(self, genome, seed: int | None = None) -> TrialSpec:
-        """The trial of `genome` on course seed `seed` (default: the first training seed)."""
+    def spec(self, vector, seed: int | None = None) -> TrialSpec:
+        """The trial of an optimizer's `vector` (a genome, with --genes extended and its gait genes) on
+        course seed `seed` (default: the first training seed)."""
         body, seed = self.config.max_body_contact, self.config.course_seed if seed is None else seed
-        return TrialSpec(genome=tuple(genome), gait=self.gait, course=self.config.course, seed=seed,
+        genome, gait = self.space.split(vector, self.gait)
+        return TrialSpec(genome=tuple(genome), gait=gait, course=self.config.course, seed=seed,
                          duration=self.config.duration, max_body_contact=math.inf if body is None else body,
                          dynamics=self._dynamics(seed))
 
@@ -197,7 +203,7 @@ class Run:
         (self.folder / "trials").mkdir(exist_ok=True)
         total = self.config.ea.population * self.config.ea.generations
         started = time.monotonic()
-        self._drop_torn_line()
+        drop_torn_line(self.folder / "individuals.jsonl")
         finished = done_at_start = len(self.finished_trials())
         with open(self.folder / "individuals.jsonl", "a") as log:
             while not ea.done:
@@ -205,7 +211,7 @@ class Run:
                 genomes = ea.ask()
                 finished_trials = self.finished_trials()
                 have = {i: r for (gen, i), r in finished_trials.items() if gen == g}
-                known = first_runs(finished_trials)
+                known = first_runs(finished_trials, lambda r: tuple(self.vector(r)))
                 jobs = []
                 for i, genome in enumerate(genomes):
                     if i in have:
@@ -216,7 +222,7 @@ class Run:
                         continue
                     record = {**original, "generation": g, "individual": i, "wall_time": 0.0,
                               "duplicate_of": [original["generation"], original["individual"]]}
-                    self._append(log, record)  # a deterministic trial need not run twice
+                    append_line(log, record)  # a deterministic trial need not run twice
                     have[i] = record
                     finished += 1
                 waiting: dict[int, dict] = {}  # individual -> {seed: outcome} until all its seeds are in
@@ -228,7 +234,7 @@ class Run:
                     if len(waiting[i]) < self.config.train_seeds:
                         continue
                     record = self._record(g, i, genomes[i], waiting.pop(i))
-                    self._append(log, record)
+                    append_line(log, record)
                     have[i] = record
                     finished += 1
                     if progress:
@@ -247,22 +253,6 @@ class Run:
             held_out(self, evaluator, list(self.finished_trials().values()))
         return self.best()
 
-    @staticmethod
-    def _append(log, record: dict) -> None:
-        log.write(json.dumps(record) + "\n")
-        log.flush()
-        os.fsync(log.fileno())
-
-    def _drop_torn_line(self) -> None:
-        """Cut a last line that a kill left half-written, so appending starts on a fresh line."""
-        path = self.folder / "individuals.jsonl"
-        if not path.exists():
-            return
-        data = path.read_bytes()
-        if data and not data.endswith(b"\n"):
-            with open(path, "r+b") as f:
-                f.truncate(data.rfind(b"\n") + 1)
-
     def _job(self, generation: int, individual: int, genome, seed: int) -> Job:
         name = f"g{generation:03d}_i{individual:03d}" + (f"_s{seed}" if self.config.train_seeds > 1 else "")
         path = self.folder / "trials" / f"{name}.mcap" if self.config.record else None
@@ -278,7 +268,9 @@ class Run:
                    "trial_file": str(o.record_path.relative_to(self.folder)) if o.record_path else None,
                    **({"dynamics": self._dynamics(s).as_dict()} if self.config.randomize else {})}
                   for s, o in sorted(outcomes.items())]
-        record = {"generation": g, "individual": i, "genome": [float(x) for x in genome]}
+        genome, gait = self.space.split(genome, self.gait)
+        record = {"generation": g, "individual": i, "genome": [float(x) for x in genome],
+                  **({"gait": asdict(gait)} if self.space.name != "paper" else {})}
         if len(trials) == 1 and not self.config.resample_seeds:  # the paper's setting: the record as it always was
             return {**record, **{k: v for k, v in trials[0].items() if k != "seed"}}
         return {**record, "result": combine([t["result"] for t in trials], self.config.aggregate),
@@ -305,7 +297,12 @@ class Run:
                          f"individual {best_record['individual']})",
                  "result": best_record["result"], "course": self.config.course, "seed": self.config.course_seed,
                  **({"training_seeds": [t["seed"] for t in best_record["trials"]]} if "trials" in best_record else {})}
-        write_atomic(self.folder / "best.yaml", dump_gait(np.array(best_record["genome"]), self.gait, extra))
+        write_atomic(self.folder / "best.yaml", dump_gait(*self.space.split(self.vector(best_record), self.gait), extra))
+
+    def vector(self, record: dict) -> np.ndarray:
+        """The optimizer's vector of an individuals.jsonl record (its genome, and an extended run's gait)."""
+        gait = GaitConfig(**record["gait"]) if "gait" in record else self.gait
+        return self.space.join(record["genome"], gait)
 
     def best(self) -> dict:
         """The fittest trial; of equal ones the earliest (so 1 or N workers name the same one)."""

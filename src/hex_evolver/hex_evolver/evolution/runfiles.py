@@ -3,6 +3,7 @@ which trial a repeated genome repeats."""
 from __future__ import annotations
 
 import csv
+import json
 import os
 import sys
 from pathlib import Path
@@ -36,11 +37,28 @@ def write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def first_runs(records: dict[tuple, dict]) -> dict[tuple, dict]:
-    """genome -> the earliest trial that ran it (a duplicate names that one)."""
+def first_runs(records: dict[tuple, dict], key=lambda r: tuple(r["genome"])) -> dict[tuple, dict]:
+    """key(record) (the genome, by default) -> the earliest trial that ran it (a duplicate names that one)."""
     first: dict[tuple, dict] = {}
-    for key in sorted(records):
-        r = records[key]
+    for k in sorted(records):
+        r = records[k]
         if "duplicate_of" not in r:
-            first.setdefault(tuple(r["genome"]), r)
+            first.setdefault(key(r), r)
     return first
+
+
+def append_line(log, record: dict) -> None:
+    """One JSON line, flushed and fsynced: a kill loses at most the line being written."""
+    log.write(json.dumps(record) + "\n")
+    log.flush()
+    os.fsync(log.fileno())
+
+
+def drop_torn_line(path: Path) -> None:
+    """Cut a last line that a kill left half-written, so appending starts on a fresh line."""
+    if not path.exists():
+        return
+    data = path.read_bytes()
+    if data and not data.endswith(b"\n"):
+        with open(path, "r+b") as f:
+            f.truncate(data.rfind(b"\n") + 1)

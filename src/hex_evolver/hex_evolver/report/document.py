@@ -75,7 +75,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     fig.fitness_and_distance(stats, figures / "fitness_distance.png")
     fig.stability_and_distance(stats, figures / "stability.png")
     best, second = rp.two_best(records)
-    best_spec = run.spec(best["genome"])
+    best_spec = run.spec(run.vector(best))
     progress("simulating the best gait's front leg over two cycles")
     leg = rp.front_leg_trajectory(best_spec)
     fig.front_leg(leg, figures / "front_leg.png", f"Left front leg of the best gait (generation {best['generation']}, "
@@ -92,7 +92,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     if unseen:
         seed_list = rp.unseen_seeds(run.config.course_seed + run.config.train_seeds - 1, unseen)  # after the training seeds
         progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
-        seeds = rp.evaluate_on_seeds(lambda s: run.spec(best["genome"], s), seed_list, workers)
+        seeds = rp.evaluate_on_seeds(lambda s: run.spec(run.vector(best), s), seed_list, workers)
         fig.unseen_seeds(seeds, best["result"]["distance"], run.config.course_seed, figures / "unseen_seeds.png")
     sections = [
         _header(run, records, complete, partial),

@@ -182,6 +182,31 @@ def test_resuming_with_another_optimizer_is_refused(tmp_path, capsys):
     assert "was started with optimizer 'paper'" in capsys.readouterr().err
 
 
+def _edit(path, change):
+    data = json.loads(path.read_text())
+    change(data)
+    path.write_text(json.dumps(data))
+
+
+@pytest.mark.parametrize("file, change, message", [
+    ("config.json", lambda c: c["ea"].update(population=3),
+     "optimizer settings differ from config.json's (population: 6 in the checkpoint, 3 in config.json)"),
+    ("config.json", lambda c: c["ea"].update(genes="extended"), "genes: 'paper' in the checkpoint, 'extended'"),
+    ("checkpoint.json", lambda c: c.update(generation=99), "is at generation 99, outside the run's 0..2"),
+    ("config.json", lambda c: c.update(course_seed=7), "was trained on seeds [0, 1], config.json says [7, 8]"),
+])
+def test_resuming_a_run_whose_files_no_longer_agree_is_refused_naming_what(tmp_path, capsys, file, change, message):
+    assert evolve([*TINY, "--inproc", "--workers", "1", "--generations", "1", "--train-seeds", "2", "--out",
+                   str(tmp_path), "--name", "r", "--no-record", "--no-report"]) == 0
+    _edit(tmp_path / "r" / "config.json", lambda c: c["ea"].update(generations=2))  # one more to go...
+    _edit(tmp_path / "r" / "checkpoint.json", lambda c: c["config"].update(generations=2))  # ...consistently
+    before = (tmp_path / "r" / "individuals.jsonl").read_text()
+    _edit(tmp_path / "r" / file, change)
+    assert evolve(["--resume", str(tmp_path / "r"), "--inproc", "--workers", "1"]) == 2
+    assert message in capsys.readouterr().err
+    assert (tmp_path / "r" / "individuals.jsonl").read_text() == before  # nothing done is lost
+
+
 def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     reference = Run.create(tmp_path, _config(), "reference")
     reference.execute(InprocEvaluator(1))

@@ -173,16 +173,10 @@ class Run:
         return self._draws[seed]
 
     def check_resumable(self) -> None:
-        """A run continues only on the robot model and with the optimizer it started with."""
-        if self.config.model != MODEL_VERSION:
-            raise ValueError(f"{self.folder} was evolved with robot model {self.config.model}; this hex-evolver "
-                             f"simulates model {MODEL_VERSION}, so its remaining trials would not be comparable: "
-                             f"start a new run (hex-report still reads this one)")
-        started = json.loads((self.folder / "checkpoint.json").read_text()).get("optimizer", "paper")
-        if started != self.config.optimizer:
-            raise ValueError(f"{self.folder} was started with optimizer {started!r} but its config.json names "
-                             f"{self.config.optimizer!r}: a run continues with the optimizer it started with; "
-                             f"put \"optimizer\": \"{started}\" back in config.json, or start a new run")
+        """A run continues only as the run it started as (evolution.resume)."""
+        from hex_evolver.evolution.resume import check_resumable
+
+        check_resumable(self)
 
     def finished_trials(self) -> dict[tuple, dict]:
         """(generation, individual) -> its individuals.jsonl record; a torn last line is ignored."""

@@ -1,0 +1,52 @@
+"""What a resumed run must still be: the run it started as (no rclpy).
+
+`hex-evolve --resume` reads config.json, checkpoint.json and individuals.jsonl. Any of them
+edited, or written by another version, could make the remaining trials those of another run;
+each of these is refused with the file, the values and the fix:
+- the robot model (a trial of another model is not comparable);
+- the optimizer, and its whole configuration (population, budget, seed, operators, genes),
+  between config.json and the checkpoint;
+- the checkpoint's generation beyond the run's budget;
+- the training seeds of every finished multi-seed record against the seeds config.json says
+  that generation trains on.
+"""
+from __future__ import annotations
+
+import json
+
+from hex_common.robot_model import MODEL_VERSION
+
+from hex_evolver.evolution.paper_ea import EAConfig
+
+
+def check_resumable(run) -> None:
+    config, folder = run.config, run.folder
+    if config.model != MODEL_VERSION:
+        raise ValueError(f"{folder} was evolved with robot model {config.model}; this hex-evolver simulates model "
+                         f"{MODEL_VERSION}, so its remaining trials would not be comparable: start a new run "
+                         f"(hex-report still reads this one)")
+    try:
+        state = json.loads((folder / "checkpoint.json").read_text())
+        checkpointed = EAConfig(**state["config"]) if "config" in state else config.ea
+        generation = int(state.get("generation", 0))
+    except (OSError, json.JSONDecodeError, TypeError, ValueError) as err:
+        raise ValueError(f"{folder}/checkpoint.json cannot be read ({err}); the run cannot continue from it") from None
+    started = state.get("optimizer", "paper")
+    if started != config.optimizer:
+        raise ValueError(f"{folder} was started with optimizer {started!r} but its config.json names "
+                         f"{config.optimizer!r}: a run continues with the optimizer it started with; "
+                         f"put \"optimizer\": \"{started}\" back in config.json, or start a new run")
+    if checkpointed != config.ea:
+        differ = {k: (v, getattr(config.ea, k)) for k, v in checkpointed.as_dict().items() if getattr(config.ea, k) != v}
+        raise ValueError(f"{folder}: the checkpoint's optimizer settings differ from config.json's "
+                         f"({', '.join(f'{k}: {a!r} in the checkpoint, {b!r} in config.json' for k, (a, b) in differ.items())}): "
+                         f"put them back, or start a new run")
+    if not 0 <= generation <= config.ea.generations:
+        raise ValueError(f"{folder}/checkpoint.json is at generation {generation}, outside the run's 0..{config.ea.generations}: "
+                         f"the checkpoint is damaged; start a new run")
+    for (g, i), record in run.finished_trials().items():
+        seeds = [t["seed"] for t in record.get("trials", [])]
+        if seeds and seeds != config.training_seeds(g):
+            raise ValueError(f"{folder}/individuals.jsonl: generation {g} individual {i} was trained on seeds {seeds}, "
+                             f"config.json says {config.training_seeds(g)}: a run continues on the seeds it started "
+                             f"with; put course_seed, train_seeds, test_seeds and validation_seeds back")

@@ -99,3 +99,27 @@ def test_parking_that_cannot_finish_in_time_ends_as_timed_out():
     for k in range(1, 10):
         core.step(0.05, 0.05 * k, core.goal)
     assert core.parking is None and core.park_outcome == "timed out"
+
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_ANY = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10, 10), st.booleans(), st.none(),
+                 st.text(max_size=3))
+
+
+@settings(max_examples=3000, deadline=None)
+@given(speed=_ANY, timeout=_ANY)
+def test_limits_are_within_what_the_servo_can_do_or_refused(speed, timeout):
+    """max_speed:=-1 drove servos to their end stops, NaN failed at the first tick, 1e308 removed the limit."""
+    try:
+        limits = DriverLimits(speed, timeout)
+    except ValueError as err:
+        assert "max_speed" in str(err) or "command_timeout" in str(err)
+        return
+    assert 0 < limits.max_speed <= 6.18 + 1e-2 and 0 < limits.command_timeout <= 10.0
+
+
+@pytest.mark.parametrize("speed", [-1.0, 0.0, float("nan"), 1e308, 7.0])
+def test_no_goal_ever_moves_faster_than_the_servo_whatever_the_speed_parameter(speed):
+    with pytest.raises(ValueError, match=r"max_speed must be a speed in \(0, 6.18\] rad/s"):
+        DriverLimits(max_speed=speed)

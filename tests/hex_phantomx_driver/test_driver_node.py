@@ -119,3 +119,34 @@ def test_reset_parks_on_the_control_timer_without_blocking_the_node_then_answers
     cal = load_calibration()
     femur = bus.servos[cal.joints["j_thigh_lf"].servo_id]
     assert cal.to_angle("j_thigh_lf", femur.get(30)) == pytest.approx(0.5, abs=0.01)  # the neutral stance
+
+
+@pytest.mark.parametrize("param, reason", [
+    ("max_speed:=-1.0", "max_speed must be a speed in (0, 6.18] rad/s"),
+    ("max_speed:=1e308", "max_speed must be a speed in (0, 6.18] rad/s"),
+    ("control_rate:=0.0", "control_rate must be in [1, 50] Hz, got 0.0"),
+    ("command_timeout:=.nan", "command_timeout must be in (0, 10] s, got nan"),
+])
+def test_unsafe_parameters_stop_the_driver_before_it_opens_the_bus(start_node, param, reason):
+    with EmulatedBus(range(1, 19)) as bus:
+        p = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}", "-p", param)
+        assert p.proc.wait(30) == 2 and reason in p.log(), p.log()
+        assert not bus.received  # not one packet went out
+
+
+def test_limits_cannot_be_changed_while_the_robot_runs(robot, probe):
+    setter = probe.node.create_client(SetParameters, "hex_phantomx_driver/set_parameters")
+    for name, value in (("max_speed", 6.0), ("control_rate", 40.0)):
+        request = SetParameters.Request(parameters=[Parameter(name, value=value).to_parameter_msg()])
+        result = probe.call(setter, request, timeout=20, resend_after=3.0).results[0]
+        assert not result.successful and "read-only" in result.reason
+
+
+def test_a_serial_port_that_disappears_is_reported_and_the_driver_stays_up(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    bus.close()  # the adapter is unplugged (the event: the pty's other end goes away)
+    statuses.clear()
+    lost = lambda: any(s.level == DiagnosticStatus.ERROR and "serial port" in s.message for s in statuses)  # noqa: E731
+    assert probe.spin_until(lost, 20), [s.message for s in statuses[-3:]]
+    assert driver.proc.poll() is None, driver.log()  # still up, still saying what is wrong

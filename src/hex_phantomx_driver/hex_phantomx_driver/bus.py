@@ -1,6 +1,8 @@
 """The servo bus through dynamixel-sdk (Protocol 1.0): open, ping, sync-write goals, read, torque."""
 from __future__ import annotations
 
+import functools
+
 from dynamixel_sdk import COMM_SUCCESS, GroupSyncWrite, PacketHandler, PortHandler
 
 from .protocol import GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE, \
@@ -9,6 +11,18 @@ from .protocol import GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITION, PRESENT_TEM
 
 class BusError(RuntimeError):
     """The port or a servo failed; the message names the port or the servo id."""
+
+
+def _port_lost(method):
+    """The bus call, with a failing serial port (unplugged adapter, lost power: pyserial's
+    SerialException is an OSError) as a BusError that names the port, like every other bus fault."""
+    @functools.wraps(method)
+    def call(self, *args, **kwargs):
+        try:
+            return method(self, *args, **kwargs)
+        except OSError as err:
+            raise BusError(f"serial port {self.port.getPortName()} failed: {err} (unplugged or unpowered?)") from err
+    return call
 
 
 class ServoBus:
@@ -26,17 +40,22 @@ class ServoBus:
 
     def close(self) -> None:
         if self.port.is_open:
-            self.port.closePort()
+            try:
+                self.port.closePort()
+            except OSError:  # the device is already gone: nothing left to close
+                pass
 
     def _who(self, servo_id: int) -> str:
         return f"servo id {servo_id}" + (f" ({self.names[servo_id]})" if servo_id in self.names else "")
 
+    @_port_lost
     def ping_all(self, ids) -> None:
         missing = [i for i in ids if self.packets.ping(self.port, i)[1] != COMM_SUCCESS]
         if missing:
             raise BusError(f"{', '.join(self._who(i) for i in missing)} did not answer a ping on "
                            f"{self.port.getPortName()}: check power, cabling and ids")
 
+    @_port_lost
     def write_goals(self, ticks: dict[int, int]) -> None:
         """All goals in one SYNC_WRITE: every servo gets its goal in the same packet, or none does."""
         if any(not 0 <= t <= 1023 for t in ticks.values()):
@@ -49,6 +68,7 @@ class ServoBus:
         if result != COMM_SUCCESS:
             raise BusError(f"sync write failed: {self.packets.getTxRxResult(result)}")
 
+    @_port_lost
     def read_state(self, servo_id: int) -> tuple[int, int, int, int, int]:
         """(position ticks, load, voltage [0.1 V], temperature [C], error bits) of one servo."""
         data, result, error = self.packets.readTxRx(self.port, servo_id, PRESENT_POSITION,
@@ -59,6 +79,7 @@ class ServoBus:
         load = data[PRESENT_LOAD - PRESENT_POSITION] | data[PRESENT_LOAD - PRESENT_POSITION + 1] << 8
         return position, load, data[PRESENT_VOLTAGE - PRESENT_POSITION], data[-1], error
 
+    @_port_lost
     def set_torque(self, ids, on: bool) -> None:
         for servo_id in ids:
             result, error = self.packets.write1ByteTxRx(self.port, servo_id, TORQUE_ENABLE, 1 if on else 0)

@@ -11,15 +11,28 @@ from dataclasses import dataclass
 import numpy as np
 
 from hex_common.commands import CommandFilter
-from hex_common.robot_model import JOINT_NAMES, PhantomXModel
+from hex_common.robot_model import JOINT_NAMES, PhantomXModel, ServoSpec
 
 from .calibration import Calibration
+
+
+MAX_COMMAND_TIMEOUT = 10.0  # [s] a robot left walking on a command older than this is not being controlled
 
 
 @dataclass(frozen=True)
 class DriverLimits:
     max_speed: float = 4.0  # [rad/s] goals move no faster; below the AX-12A's 6.18 rad/s no-load speed
     command_timeout: float = 0.5  # [s] no new command for this long: hold where the servos are
+
+    def __post_init__(self):
+        top = ServoSpec().no_load_speed
+        speed, timeout = self.max_speed, self.command_timeout
+        if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not 0 < speed <= top:
+            raise ValueError(f"max_speed must be a speed in (0, {top:.2f}] rad/s (the AX-12A's no-load speed), "
+                             f"got {speed!r}")
+        if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or not 0 < timeout <= MAX_COMMAND_TIMEOUT:
+            raise ValueError(f"command_timeout must be in (0, {MAX_COMMAND_TIMEOUT:g}] s, got {timeout!r}: without a "
+                             f"fresh command for that long the robot holds where it is")
 
 
 class DriverCore:

@@ -16,6 +16,7 @@ import time
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from rclpy.task import Future
@@ -36,28 +37,38 @@ from .driver import DriverCore, DriverLimits
 from .protocol import describe_errors
 
 PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
+MIN_CONTROL_RATE, MAX_CONTROL_RATE = 1.0, 50.0  # [Hz] 18 reads and a sync write take ~10 ms at 1 Mbaud
+_PARAMETERS = (
+    ("port", "/dev/ttyUSB0", "serial device of the servo bus (USB2Dynamixel, U2D2, USB2AX)"),
+    ("baudrate", 1_000_000, "bus baud rate; the AX-12A's factory setting is 1 Mbaud"),
+    ("calibration", str(DEFAULT_CALIBRATION), "calibration YAML: servo ids, zero ticks, directions, ranges"),
+    ("control_rate", 20.0, f"[Hz] read all servos, then write all goals; {MIN_CONTROL_RATE:g}-{MAX_CONTROL_RATE:g}"),
+    ("command_timeout", DriverLimits().command_timeout, "[s] no fresh joint command for this long: hold in place"),
+    ("max_speed", DriverLimits().max_speed, "[rad/s] goals move no faster; at most the AX-12A's 6.18 rad/s"),
+)
 
 
 class DriverNode(Node):
     def __init__(self, **kwargs):
         super().__init__(DRIVER_NODE, **kwargs)
-        self.declare_parameter("port", "/dev/ttyUSB0")
-        self.declare_parameter("baudrate", 1_000_000)
-        self.declare_parameter("calibration", str(DEFAULT_CALIBRATION))
-        self.declare_parameter("control_rate", 20.0)
-        self.declare_parameter("command_timeout", DriverLimits().command_timeout)
-        self.declare_parameter("max_speed", DriverLimits().max_speed)
+        for name, default, description in _PARAMETERS:  # read at start only: refused while running
+            self.declare_parameter(name, default, ParameterDescriptor(description=description, read_only=True))
         get = lambda name: self.get_parameter(name).value  # noqa: E731
+        rate = float(get("control_rate"))
+        if not MIN_CONTROL_RATE <= rate <= MAX_CONTROL_RATE:
+            raise ValueError(f"control_rate must be in [{MIN_CONTROL_RATE:g}, {MAX_CONTROL_RATE:g}] Hz, got {rate}: "
+                             f"one tick reads 18 servos and writes their goals on the bus")
+        limits = DriverLimits(float(get("max_speed")), float(get("command_timeout")))  # refused before the bus opens
         self.calibration = load_calibration(get("calibration"))
         self.ids = [self.calibration.joints[n].servo_id for n in JOINT_NAMES]
         self.bus = ServoBus(get("port"), int(get("baudrate")), self.calibration.ids)
         self.bus.ping_all(self.ids)
-        self.core = DriverCore(self.calibration, DriverLimits(float(get("max_speed")), float(get("command_timeout"))))
+        self.core = DriverCore(self.calibration, limits)
         self.torque = False
         self.errors: dict[str, str] = {}
         self.present = self._read_all()
         self.core.start(self.present)
-        self.period = 1.0 / float(get("control_rate"))
+        self.period = 1.0 / rate
         self._stance = neutral_stance(PhantomXModel(), STANCE_FEMUR, STANCE_CLEARANCE)
         self._parked: Future | None = None
         self.joint_pub = self.create_publisher(JointState, JOINT_STATES, 10)

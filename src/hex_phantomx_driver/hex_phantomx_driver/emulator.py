@@ -62,6 +62,9 @@ class EmulatedBus:
         self._thread.start()
 
     def close(self) -> None:
+        """Stop serving and close the pty (to a driver that has it open: the adapter is gone); twice is fine."""
+        if self._stop.is_set():
+            return
         self._stop.set()
         self._thread.join(2)
         os.close(self.master)

@@ -49,7 +49,8 @@ def test_a_recording_carries_everything_needed_to_run_it_again(small_run):
     record = json.loads((small_run / "individuals.jsonl").read_text().splitlines()[0])
     assert meta["genome"] == record["genome"]
     assert rec.result().as_dict() == record["result"]
-    assert list(rec.topics()) == ["/joint_states", "/odom", "/joint_commands", "/listener/result"]
+    assert set(rec.topics()) == {"/robot_description", "/joint_states", "/odom", "/tf", "/joint_commands",
+                                 "/listener/result"}
 
 
 def test_the_replay_plan_keeps_the_recorded_spacing_scaled_by_the_rate(small_run):
@@ -75,29 +76,33 @@ def test_replayed_messages_arrive_with_the_recorded_count_and_order(small_run, s
 
     from hex_common.contract import TICK_QOS
 
+    from std_msgs.msg import String
+
     rec = load_recording(first_trial(small_run))
-    received = {t: [] for t in rec.topics()}
+    topics = {t: k for t, k in rec.topics().items() if t != "/tf"}  # tf2_msgs is not installed here (no wheel)
+    received = {t: [] for t in topics}
     clock = []
     latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
     for topic, kind, qos in [("/joint_states", JointState, TICK_QOS), ("/odom", Odometry, TICK_QOS),
                              ("/joint_commands", JointTrajectory, TICK_QOS),
-                             ("/listener/result", DiagnosticStatus, latched)]:
+                             ("/listener/result", DiagnosticStatus, latched), ("/robot_description", String, latched)]:
         probe.node.create_subscription(kind, topic, lambda raw, t=topic: received[t].append(raw), qos, raw=True)
     probe.node.create_subscription(Clock, "/clock", lambda m: clock.append(m.clock.sec * 10**9 + m.clock.nanosec),
                                    TICK_QOS)
     proc = start_node("hex_evolver.cli.replay", str(first_trial(small_run)), "--rate", "5",
                       "--wait-for-subscribers", "30")
-    expected = {t: [m.data for m in rec.messages if m.topic == t] for t in rec.topics()}
+    expected = {t: [m.data for m in rec.messages if m.topic == t] for t in topics}
     done = probe.spin_until(lambda: all(len(received[t]) == len(expected[t]) for t in expected)
                             and len(clock) == len(replay_plan(rec.messages)), 60)
     assert done, (proc.log(), {t: len(v) for t, v in received.items()}, len(clock))
-    for topic, type_name in rec.topics().items():  # CDR padding bytes are undefined: compare the messages
+    for topic, type_name in topics.items():  # CDR padding bytes are undefined: compare the messages
         kind = message_class(type_name)
         assert [deserialize_message(r, kind) for r in received[topic]] == \
             [deserialize_message(r, kind) for r in expected[topic]], topic
     assert clock == sorted(set(m.log_time for m in rec.messages))
     assert proc.proc.wait(30) == 0, proc.log()
     assert "published" in proc.log()
+    assert "not replaying /tf: message type tf2_msgs/msg/TFMessage is not installed here" in proc.log()
 
 
 def test_resimulation_reproduces_the_recorded_result_and_poses(small_run, capsys):

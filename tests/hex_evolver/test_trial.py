@@ -198,6 +198,12 @@ def test_hex_trial_records_the_same_trial_in_process_and_through_the_graph(tmp_p
     assert offsets[0] == offsets[1]
     poses = [[(o.pose.pose.position.x, o.pose.pose.orientation.w) for o in r.decoded("/odom")] for r in (inproc, graph)]
     assert poses[0] == poses[1] and len(poses[0]) == 31  # 3 s at 10 Hz, both ends included
+    from mcap_ros2.reader import read_ros2_messages
+
+    frames = [[[(t.header.frame_id, t.child_frame_id, t.transform.translation.x, t.transform.rotation.w)
+                for t in m.ros_msg.transforms] for m in read_ros2_messages(str(tmp_path / f"{name}.mcap"), topics=["/tf"])]
+              for name in ("inproc", "graph")]
+    assert frames[0] == frames[1] and len(frames[0]) == 31  # the same robot in 3D, tick for tick
     assert resimulate(graph).reproduced
     assert trial([*args, "--inproc", "--record", str(tmp_path / "trial.bag")]) == 2
     assert "must be a .mcap file" in capsys.readouterr().err

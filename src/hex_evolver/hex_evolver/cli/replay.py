@@ -150,6 +150,8 @@ def _replay(recording, opts) -> int:
                              f"{', '.join(recording.topics())}")
         recording.messages = [m for m in recording.messages if m.topic not in opts.exclude]
         node = ReplayNode(recording, opts.rate, opts.namespace)
+        for topic, reason in node.skipped.items():
+            print(f"hex-replay: not replaying {topic}: {reason}", file=sys.stderr)
         plan = node.plan
         duration = (plan[-1][0] - plan[0][0]) if plan else 0.0
         if opts.wait_for_subscribers > 0 and not node.wait_for_subscribers(opts.wait_for_subscribers):

@@ -5,7 +5,7 @@ import threading
 from pathlib import Path
 
 from nav_msgs.msg import Odometry
-from rclpy.serialization import serialize_message
+from rclpy.serialization import deserialize_message, serialize_message
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
@@ -65,6 +65,11 @@ class GraphRecording:
             last_command = topic == JOINT_COMMANDS and stamp == end_ns  # the trial had ended: not part of it
             if start_ns <= stamp <= end_ns and recorder.wants(tick) and not last_command:
                 recorder.write(f"/{topic}", raw, stamp)
+                if topic == ODOM:  # the tick's frames, as the in-process recording writes them
+                    joints = deserialize_message(unique[(JOINT_STATES, stamp)], JointState).position
+                    pose = deserialize_message(raw, Odometry).pose.pose
+                    p, q = pose.position, pose.orientation
+                    recorder.write_frames(stamp, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w), joints)
         recorder.write(RESULT_TOPIC, serialize_message(result_status(result, client.trial_start)), end_ns)
         return recorder.finish(metadata)
 

@@ -31,6 +31,7 @@ class InprocRecording:
         stamp = time_msg(ns)
         self.recorder.write(STATES_TOPIC, serialize_message(joint_state_msg(state, stamp)), ns)
         self.recorder.write(ODOM_TOPIC, serialize_message(odometry_msg(state, stamp)), ns)
+        self.recorder.write_frames(ns, state.base_position, state.base_orientation, state.joint_positions)
         if command is not None:
             self.recorder.write(COMMANDS_TOPIC, serialize_message(command_msg(command, stamp)), ns)
 

@@ -6,35 +6,70 @@ is always complete and readable; an interrupted trial leaves only a `.part` file
 
 What is recorded, every `decimation`-th control tick from the trial's first tick to its
 last: /joint_commands (trajectory_msgs/JointTrajectory), /joint_states
-(sensor_msgs/JointState), /odom (nav_msgs/Odometry); and the listener's result
-(diagnostic_msgs/DiagnosticStatus) on /listener/result. A metadata record `hex_trial`
-names run, generation, individual, genome, gait, course, seed, duration and the result.
+(sensor_msgs/JointState), /odom (nav_msgs/Odometry), /tf (tf2_msgs/TFMessage: odom ->
+base_link and every joint's parent -> child, from hex_common.frames); once, at the first
+tick, the robot's URDF on /robot_description (std_msgs/String, latched), so a viewer draws the
+robot in 3D; and the listener's result (diagnostic_msgs/DiagnosticStatus, latched) on
+/listener/result. A metadata record `hex_trial` names run, generation, individual, genome,
+gait, course, seed, duration and the result.
 """
 from __future__ import annotations
 
 import json
 import os
 import struct
+from functools import lru_cache
 from pathlib import Path
 
 from mcap.writer import CompressionType, Writer
 
 from hex_common import contract
+from hex_common.frames import link_transforms
 from hex_common.timebase import NS_PER_S
+from hex_common.urdf import urdf
 
 from hex_evolver.recording.msgdefs import schema_text
 
 COMMANDS_TOPIC, STATES_TOPIC = "/" + contract.JOINT_COMMANDS, "/" + contract.JOINT_STATES
 ODOM_TOPIC, RESULT_TOPIC = "/" + contract.ODOM, "/" + contract.LISTENER_RESULT
+TF_TOPIC, DESCRIPTION_TOPIC = "/tf", "/" + contract.ROBOT_DESCRIPTION
 TOPICS = {  # the recorded topics (absolute, as a worker's namespace is not part of the trial) and their types
     COMMANDS_TOPIC: "trajectory_msgs/msg/JointTrajectory",
     STATES_TOPIC: "sensor_msgs/msg/JointState",
     ODOM_TOPIC: "nav_msgs/msg/Odometry",
     RESULT_TOPIC: "diagnostic_msgs/msg/DiagnosticStatus",
+    TF_TOPIC: "tf2_msgs/msg/TFMessage",
+    DESCRIPTION_TOPIC: "std_msgs/msg/String",
 }
-_QOS = ("- history: 3\n  depth: 0\n  reliability: 1\n  durability: 2\n  deadline: {sec: 2147483647, nsec: 4294967295}\n"
-        "  lifespan: {sec: 2147483647, nsec: 4294967295}\n  liveliness: 1\n"
-        "  liveliness_lease_duration: {sec: 2147483647, nsec: 4294967295}\n  avoid_ros_namespace_conventions: false\n")
+LATCHED = (RESULT_TOPIC, DESCRIPTION_TOPIC)  # transient local live (contract.LATCHED_QOS): recorded as such
+
+
+def _qos(durability: int) -> str:
+    """rosbag2's offered_qos_profiles of a reliable topic; durability 1 transient local, 2 volatile."""
+    return (f"- history: 3\n  depth: 0\n  reliability: 1\n  durability: {durability}\n"
+            "  deadline: {sec: 2147483647, nsec: 4294967295}\n  lifespan: {sec: 2147483647, nsec: 4294967295}\n"
+            "  liveliness: 1\n  liveliness_lease_duration: {sec: 2147483647, nsec: 4294967295}\n"
+            "  avoid_ros_namespace_conventions: false\n")
+
+
+@lru_cache(maxsize=None)
+def _encoder(type_name: str):
+    from mcap_ros2._dynamic import serialize_dynamic
+
+    return serialize_dynamic(type_name.replace("/msg/", "/"), schema_text(type_name))[type_name.replace("/msg/", "/")]
+
+
+def tf_message(stamp_ns: int, base_position, base_orientation, joint_positions) -> bytes:
+    """CDR of the TFMessage of one tick: odom -> base_link, then every joint of the robot."""
+    stamp = {"sec": stamp_ns // NS_PER_S, "nanosec": stamp_ns % NS_PER_S}
+
+    def transform(parent, child, t, q):
+        return {"header": {"stamp": stamp, "frame_id": parent}, "child_frame_id": child,
+                "transform": {"translation": dict(zip("xyz", map(float, t))), "rotation": dict(zip("xyzw", map(float, q)))}}
+
+    transforms = [transform(contract.ODOM_FRAME, contract.BASE_FRAME, base_position, base_orientation)]
+    transforms += [transform(*link) for link in link_transforms(joint_positions)]
+    return _encoder(TOPICS[TF_TOPIC])({"transforms": transforms})
 
 
 def header_stamp_ns(cdr: bytes) -> int:
@@ -58,15 +93,24 @@ class TrialRecorder:
             schema = self._writer.register_schema(name=type_name, encoding="ros2msg",
                                                   data=schema_text(type_name).encode())
             self._channels[topic] = self._writer.register_channel(
-                topic=topic, message_encoding="cdr", schema_id=schema, metadata={"offered_qos_profiles": _QOS})
+                topic=topic, message_encoding="cdr", schema_id=schema,
+                metadata={"offered_qos_profiles": _qos(1 if topic in LATCHED else 2)})
         self.messages = 0
+        self._described = False
 
     def wants(self, tick: int) -> bool:
         return tick % self.decimation == 0
 
     def write(self, topic: str, cdr: bytes, stamp_ns: int) -> None:
+        if not self._described:  # the robot's description first, at the first tick
+            self._described = True
+            self.write(DESCRIPTION_TOPIC, _encoder(TOPICS[DESCRIPTION_TOPIC])({"data": urdf()}), stamp_ns)
         self._writer.add_message(self._channels[topic], log_time=stamp_ns, data=cdr, publish_time=stamp_ns)
         self.messages += 1
+
+    def write_frames(self, stamp_ns: int, base_position, base_orientation, joint_positions) -> None:
+        """/tf of one recorded tick."""
+        self.write(TF_TOPIC, tf_message(stamp_ns, base_position, base_orientation, joint_positions), stamp_ns)
 
     def finish(self, metadata: dict) -> Path:
         """Write the trial's metadata, close the file and give it its final name."""

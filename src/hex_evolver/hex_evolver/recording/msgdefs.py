@@ -22,6 +22,13 @@ def _share_dirs() -> list[Path]:
     return [Path(p) / "share" for p in prefixes]
 
 
+_BUNDLED = {
+    # tf2_msgs (ros2/geometry2) has no wheel on the package index; its one message, as in tf2_msgs/msg/TFMessage.msg
+    "tf2_msgs/TFMessage": "geometry_msgs/TransformStamped[] transforms\n",
+}
+"""Definitions of messages whose package is not installed here (an installed one takes precedence)."""
+
+
 @lru_cache(maxsize=None)
 def msg_file_text(full_type: str) -> str:
     """The .msg text of `pkg/Type` (or `pkg/msg/Type`)."""
@@ -30,6 +37,8 @@ def msg_file_text(full_type: str) -> str:
         path = share / pkg / "msg" / f"{name}.msg"
         if path.exists():
             return path.read_text()
+    if f"{pkg}/{name}" in _BUNDLED:
+        return _BUNDLED[f"{pkg}/{name}"]
     raise FileNotFoundError(f"no definition of {full_type} under {[str(d) for d in _share_dirs()]}")
 
 

@@ -3,7 +3,9 @@
 Messages go out as the recorded CDR bytes (nothing is re-serialised), each stamp's group
 after a /clock message carrying that stamp, at the recorded sim-time spacing divided by
 the rate factor. Per-tick topics use the live graph's QoS (reliable, depth 1000); the
-listener's result is latched, as the listener publishes it.
+listener's result and the robot description are latched, as the live graph publishes them. A
+topic whose message type is not installed here (/tf: tf2_msgs has no wheel) is not replayed,
+and said so.
 """
 from __future__ import annotations
 
@@ -15,7 +17,8 @@ from rosgraph_msgs.msg import Clock
 from hex_common.messages import time_msg
 from hex_common.contract import CLOCK, LATCHED_QOS, REPLAY_NODE, TICK_QOS
 
-from hex_evolver.recording.replay import RESULT_TOPIC, Recording, message_class, replay_plan
+from hex_evolver.recording.mcap_file import LATCHED
+from hex_evolver.recording.replay import Recording, RecordingError, message_class, replay_plan
 
 
 
@@ -25,9 +28,15 @@ class ReplayNode(Node):
         self.plan = replay_plan(recording.messages, rate)
         self.clock_pub = self.create_publisher(Clock, CLOCK, TICK_QOS)
         self.publishers_by_topic = {}
+        self.skipped: dict[str, str] = {}  # topic -> why it is not replayed (its message type is not installed)
         for topic, type_name in recording.topics().items():
-            qos = LATCHED_QOS if topic == RESULT_TOPIC else TICK_QOS
-            self.publishers_by_topic[topic] = self.create_publisher(message_class(type_name), topic.lstrip("/"), qos)
+            try:
+                kind = message_class(type_name)
+            except RecordingError as err:  # /tf without tf2_msgs (no wheel; a full ROS install has it)
+                self.skipped[topic] = str(err)
+                continue
+            qos = LATCHED_QOS if topic in LATCHED else TICK_QOS
+            self.publishers_by_topic[topic] = self.create_publisher(kind, topic.lstrip("/"), qos)
         self.published = 0
 
     def wait_for_subscribers(self, timeout: float) -> bool:
@@ -50,8 +59,9 @@ class ReplayNode(Node):
                 break
             self.clock_pub.publish(Clock(clock=time_msg(stamp_ns)))
             for m in group:
-                self.publishers_by_topic[m.topic].publish(m.data)
-                self.published += 1
+                if m.topic in self.publishers_by_topic:
+                    self.publishers_by_topic[m.topic].publish(m.data)
+                    self.published += 1
             if progress:
                 progress(stamp_ns, self.published)
         return self.published

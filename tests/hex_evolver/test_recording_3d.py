@@ -1,0 +1,84 @@
+"""Recordings a 3D viewer draws: /robot_description and /tf, checked against the simulated links (issue 16, item 1)."""
+import numpy as np
+import pybullet as pb
+import pytest
+from mcap.reader import make_reader
+from mcap_ros2.reader import read_ros2_messages
+
+from hex_common.frames import link_poses, quaternion_multiply, rotate
+from hex_common.urdf import urdf
+from hex_controller.genome_io import load_gait
+from hex_evolver.recording.inproc import InprocRecording
+from hex_evolver.spec import TrialSpec
+from hex_evolver.trials.inproc import run_inproc
+from hex_sim.world import make_world
+
+
+@pytest.fixture(scope="module")
+def recorded(tmp_path_factory):
+    """An in-process trial recorded at 10 Hz, with every link's world frame taken from PyBullet at each recorded tick."""
+    genome, gait = load_gait("all_terrain")
+    spec = TrialSpec(genome=tuple(genome), gait=gait, course="step_field", seed=4, duration=4.0)
+    path = tmp_path_factory.mktemp("rec") / "trial.mcap"
+    recording = InprocRecording(path, 4, spec)
+    truth = []
+    with make_world(physics=spec.physics) as world:
+        def observe(tick, state, command):
+            recording.observe(tick, state, command)
+            if tick % 4 == 0:
+                c, robot = world.client, world.robot
+                links = {}
+                for i in range(pb.getNumJoints(robot, physicsClientId=c)):
+                    child = pb.getJointInfo(robot, i, physicsClientId=c)[12].decode()
+                    ls = pb.getLinkState(robot, i, computeForwardKinematics=1, physicsClientId=c)
+                    links[child] = (np.array(ls[4]), np.array(ls[5]))
+                truth.append(links)
+
+        result = run_inproc(spec, world, observe)
+    recording.finish(result, {"run": "test"})
+    return path, truth
+
+
+def test_every_recorded_tick_has_every_links_transform_and_they_put_the_links_where_the_sim_had_them(recorded):
+    path, truth = recorded
+    frames = [m.ros_msg for m in read_ros2_messages(str(path), topics=["/tf"])]
+    states = [m.ros_msg for m in read_ros2_messages(str(path), topics=["/joint_states"])]
+    assert len(frames) == len(states) == len(truth) == 41  # 4 s at 10 Hz, both ends
+    for tf, js, links in zip(frames, states, truth):
+        assert {t.header.stamp.sec * 10**9 + t.header.stamp.nanosec for t in tf.transforms} == \
+            {js.header.stamp.sec * 10**9 + js.header.stamp.nanosec}
+        poses = {"odom": (np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))}
+        for t in tf.transforms:  # parents come first: compose them as a viewer does
+            p, q = poses[t.header.frame_id]
+            tr, rot = t.transform.translation, t.transform.rotation
+            poses[t.child_frame_id] = (p + rotate(q, [tr.x, tr.y, tr.z]), quaternion_multiply(q, [rot.x, rot.y, rot.z, rot.w]))
+        assert set(links) <= set(poses) and len(tf.transforms) == 1 + len(links)
+        for name, (position, orientation) in links.items():
+            np.testing.assert_allclose(poses[name][0], position, atol=1e-6)
+            assert min(np.abs(poses[name][1] - orientation).max(), np.abs(poses[name][1] + orientation).max()) < 1e-6
+
+
+def test_the_robot_description_is_the_urdf_once_and_latched_like_the_result(recorded):
+    path, _ = recorded
+    descriptions = [m.ros_msg.data for m in read_ros2_messages(str(path), topics=["/robot_description"])]
+    assert descriptions == [urdf()]
+    with open(path, "rb") as f:
+        summary = make_reader(f).get_summary()
+    durability = {c.topic: c.metadata["offered_qos_profiles"].split("durability: ")[1][0] for c in summary.channels.values()}
+    assert durability == {"/robot_description": "1", "/listener/result": "1", "/joint_states": "2", "/odom": "2",
+                          "/tf": "2", "/joint_commands": "2"}  # 1 transient local, as live; 2 volatile
+
+
+def test_link_poses_from_the_joint_angles_match_the_engine():
+    with make_world() as world:
+        from hex_sim.course import load_course
+
+        state = world.reset(load_course("flat"), 0)
+        for k in range(20):
+            state = world.step(world.stance + 0.4 * np.sin(0.3 * k + np.arange(18)))
+        poses = link_poses(state.base_position, state.base_orientation, state.joint_positions)
+        c, robot = world.client, world.robot
+        for i in range(pb.getNumJoints(robot, physicsClientId=c)):
+            child = pb.getJointInfo(robot, i, physicsClientId=c)[12].decode()
+            np.testing.assert_allclose(poses[child][0], pb.getLinkState(robot, i, computeForwardKinematics=1,
+                                                                        physicsClientId=c)[4], atol=1e-6)

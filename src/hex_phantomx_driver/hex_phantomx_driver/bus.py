@@ -9,6 +9,9 @@ from .protocol import GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITION, PRESENT_TEM
     TORQUE_ENABLE, describe_errors
 
 
+PING_ATTEMPTS = 3
+
+
 class BusError(RuntimeError):
     """The port or a servo failed; the message names the port or the servo id."""
 
@@ -49,8 +52,11 @@ class ServoBus:
         return f"servo id {servo_id}" + (f" ({self.names[servo_id]})" if servo_id in self.names else "")
 
     @_port_lost
-    def ping_all(self, ids) -> None:
-        missing = [i for i in ids if self.packets.ping(self.port, i)[1] != COMM_SUCCESS]
+    def ping_all(self, ids, attempts: int = PING_ATTEMPTS) -> None:
+        """Every servo answers a ping (each asked up to `attempts` times: a single lost status packet, or a reply
+        later than the SDK's packet timeout, is not a missing servo)."""
+        missing = [i for i in ids
+                   if not any(self.packets.ping(self.port, i)[1] == COMM_SUCCESS for _ in range(attempts))]
         if missing:
             raise BusError(f"{', '.join(self._who(i) for i in missing)} did not answer a ping on "
                            f"{self.port.getPortName()}: check power, cabling and ids")

@@ -85,8 +85,8 @@ def test_no_new_pose_ends_the_trial_with_a_timeout(listener):
 
 def test_bad_limits_are_refused_with_the_reason(listener):
     _, _, set_params, _ = listener
-    (result,) = set_params(duration=-5.0)
-    assert not result.successful and "'duration' must be a positive number" in result.reason
+    (result,) = set_params(duration=-5.0)  # outside its declared range: rclpy refuses it, naming it
+    assert not result.successful and "Parameter duration out of range Min: 0.001" in result.reason
 
 
 def test_a_physics_blow_up_reported_by_the_sim_ends_the_trial_at_the_last_good_pose(listener):

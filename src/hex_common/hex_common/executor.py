@@ -20,6 +20,7 @@ import sys
 import time
 
 import rclpy
+from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # private rclpy API
 from rclpy.signals import SignalHandlerGuardCondition  # private rclpy API
@@ -88,7 +89,7 @@ def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (Va
         spin(nodes, [sub for node in nodes for sub in node.hot_subscriptions])
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except user_errors as err:
+    except (*user_errors, ParameterException) as err:  # ParameterException: a value outside its declared range
         print(f"{prog}: {err}", file=sys.stderr)
         return 2
     finally:

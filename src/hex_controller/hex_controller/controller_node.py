@@ -18,6 +18,7 @@ from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
 
 from hex_common import contract as c
+from hex_common.parameters import describe
 from hex_common.executor import run_nodes
 from hex_common.messages import command_msg
 from hex_common.timebase import seconds_to_ns, stamp_to_ns, trial_time
@@ -35,12 +36,15 @@ class ControllerNode(Node):
         genome, config = load_gait(_DEFAULT_GAIT)
         self.declare_parameter("genome", genome.tolist(), ParameterDescriptor(
             description="24 genes: front/middle/rear x femur/tibia x period, phase, range, shift"))
-        self.declare_parameter("frequency", config.frequency, ParameterDescriptor(description="[Hz] coxa cycles"))
-        self.declare_parameter("coxa_amplitude", config.coxa_amplitude, ParameterDescriptor(description="[rad]"))
-        self.declare_parameter(c.TRIAL_START, c.DISARMED, ParameterDescriptor(
-            description="[s sim time] gait time zero; negative = disarmed"))
-        self.declare_parameter("clock_source", "sim", ParameterDescriptor(description="sim | wall"))
-        self.declare_parameter("control_rate", c.CONTROL_RATE, ParameterDescriptor(description="[Hz] wall mode only"))
+        self.declare_parameter("frequency", config.frequency, describe("[Hz] coxa cycles per second", 0.01, 10.0))
+        self.declare_parameter("coxa_amplitude", config.coxa_amplitude, describe(
+            "[rad] peak coxa swing either side of the mount direction", 0.0, math.pi / 2))
+        self.declare_parameter(c.TRIAL_START, c.DISARMED, describe(
+            "[s] gait time zero on the node's clock; negative = disarmed", c.DISARMED, 1e12))
+        self.declare_parameter("clock_source", "sim", describe("sim (a command per /clock tick) or wall (a timer)",
+                                                               read_only=True))
+        self.declare_parameter("control_rate", c.CONTROL_RATE, describe("[Hz] wall mode only", 1.0, 1000.0,
+                                                                        read_only=True))
         self.genome, self.config = genome, config
         self.start_ns: int | None = None  # None = disarmed
         self._load_gait_parameters()

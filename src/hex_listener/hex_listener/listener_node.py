@@ -23,6 +23,7 @@ from std_srvs.srv import Trigger
 from hex_common import contract as c
 from hex_common.diagnostics import Diagnostics
 from hex_common.executor import run_nodes
+from hex_common.parameters import describe
 from hex_common.messages import tick_report_from_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns, stamp_to_ns
 
@@ -41,6 +42,18 @@ _LIMIT_PARAMETERS = {  # parameter -> (TrialLimits field, scale to SI)
     "instability_scale": ("instability_scale", 1.0),
     "max_body_contact": ("max_body_contact", 1.0),
 }
+_LIMIT_RANGES = {  # parameter -> (low, high, description); 1e9 stands for "off"
+    "duration": (0.001, 1e9, "[s] trial time limit"),
+    "finish_x": (-1e9, 1e9, "[m] the trial ends when the base passes this x (the course length)"),
+    "max_roll_deg": (0.001, 180.0, "[deg] roll beyond this ends the trial"),
+    "max_pitch_deg": (0.001, 180.0, "[deg] pitch beyond this ends the trial"),
+    "max_yaw_deg": (0.001, 180.0, "[deg] yaw from the course direction beyond this ends the trial"),
+    "max_backwards": (0.001, 1e9, "[m] this far behind the furthest x reached ends the trial"),
+    "stability_weight": (0.0, 0.999, "share of stability in the fitness"),
+    "instability_scale": (1e-9, 1e9, "[1/s] mean |dw/dt| at which the stability score is 0.5"),
+    "max_body_contact": (0.001, 1e9, "[s] unbroken thorax contact that ends the trial; 1e9 = off"),
+}
+MAX_TIME = 1e12  # [s] later than any clock a trial runs on (sim time from 1 s, or epoch seconds on a robot)
 _STATUS_PERIOD = 0.5  # [s wall]
 
 
@@ -50,11 +63,16 @@ class ListenerNode(Node):
         defaults = TrialLimits()
         for name, (field_name, scale) in _LIMIT_PARAMETERS.items():
             value = getattr(defaults, field_name) / scale
-            self.declare_parameter(name, 1e9 if math.isinf(value) else value)
-        self.declare_parameter(c.TRIAL_START, c.DISARMED)
-        self.declare_parameter("tick_timeout", 5.0)
-        self.declare_parameter("control_rate", c.CONTROL_RATE)  # 0: poses at their own rate (a real robot)
-        self.declare_parameter("tick_reports", True)  # pair each pose with sim/tick_report (False: a real robot)
+            low, high, what = _LIMIT_RANGES[name]
+            self.declare_parameter(name, 1e9 if math.isinf(value) else value, describe(what, low, high))
+        self.declare_parameter(c.TRIAL_START, c.DISARMED, describe(
+            "[s] the trial's first tick on the node's clock; -1 = disarmed", c.DISARMED, MAX_TIME))
+        self.declare_parameter("tick_timeout", 5.0, describe("[s wall] no new pose this long ends the trial (timeout)",
+                                                             0.01, 3600.0))
+        self.declare_parameter("control_rate", c.CONTROL_RATE, describe(
+            "[Hz] the sim's; 0: poses at their own rate (a real robot)", 0.0, 1000.0))
+        self.declare_parameter("tick_reports", True, describe(
+            "pair each pose with sim/tick_report (false: a real robot, which has none)"))
         self.result_pub = self.create_publisher(DiagnosticStatus, c.LISTENER_RESULT, c.LATCHED_QOS)
         self.status_pub = self.create_publisher(DiagnosticStatus, c.LISTENER_STATUS, 10)
         self.diagnostics = Diagnostics(self)

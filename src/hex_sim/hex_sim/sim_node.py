@@ -28,6 +28,7 @@ from hex_common import contract as c
 from hex_common.commands import CommandFilter, CommandRejected
 from hex_common.diagnostics import Diagnostics
 from hex_common.executor import run_nodes
+from hex_common.parameters import describe
 from hex_common.messages import joint_state_msg, odometry_msg, tick_report_msg, time_msg
 from hex_common.urdf import urdf
 from hex_common.timebase import NS_PER_S, control_period_ns, stamp_to_ns
@@ -44,15 +45,20 @@ class SimNode(Node):
     def __init__(self, **kwargs):
         super().__init__(c.SIM_NODE, **kwargs)
         p = PhysicsConfig()
-        self.declare_parameter("course", "paper")  # a shipped course name or a YAML file on this machine
-        self.declare_parameter("course_yaml", "")  # the course as YAML text: used instead of `course` when set
-        self.declare_parameter("seed", 0)
-        self.declare_parameter("dynamics", "")  # a trial's drawn dynamics as JSON (hex_sim.dynamics); "" = nominal
-        self.declare_parameter("mode", "lockstep")
-        self.declare_parameter("physics_rate", p.physics_rate)
-        self.declare_parameter("control_rate", p.control_rate)
-        self.declare_parameter("solver_iterations", p.solver_iterations)
-        self.declare_parameter("command_timeout", 2.0)
+        for name, default, descriptor in [
+            ("course", "paper", describe("a shipped course name (paper, flat, step_field) or a course YAML on this "
+                                         "machine; applied on sim/reset")),
+            ("course_yaml", "", describe("the course as YAML text, used instead of the file `course` names when set")),
+            ("seed", 0, describe("course seed: the random step field's instance; applied on sim/reset")),
+            ("dynamics", "", describe("a trial's drawn dynamics as JSON (hex_sim.dynamics.Dynamics); empty: nominal")),
+            ("mode", "lockstep", describe("lockstep (one control period per awaited command) or realtime (wall clock)",
+                                          read_only=True)),
+            ("physics_rate", p.physics_rate, describe("[Hz] physics steps; a whole multiple of control_rate", 1.0, 20000.0)),
+            ("control_rate", p.control_rate, describe("[Hz] control ticks", 1.0, 1000.0)),
+            ("solver_iterations", p.solver_iterations, describe("PyBullet solver iterations per step", 1, 1000, True)),
+            ("command_timeout", 2.0, describe("[s wall] lockstep: no awaited command this long is an error", 0.01, 3600.0)),
+        ]:
+            self.declare_parameter(name, default, descriptor)
         self.mode = self.get_parameter("mode").value
         if self.mode not in ("lockstep", "realtime"):
             raise ValueError(f"parameter 'mode' must be 'lockstep' or 'realtime', got {self.mode!r}")

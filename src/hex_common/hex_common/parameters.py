@@ -1,0 +1,21 @@
+"""Parameter descriptors: what `ros2 param describe` says, and the ranges rclpy enforces (no node here).
+
+A parameter declared with a range refuses any value outside it (NaN and infinities included)
+with "out of range" before a node's own checks run; at start-up the node exits with code 2 and
+the reason (executor.run_nodes counts rclpy's ParameterException as bad input).
+"""
+from __future__ import annotations
+
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+
+
+def describe(description: str, low: float | None = None, high: float | None = None, integer: bool = False,
+             read_only: bool = False) -> ParameterDescriptor:
+    """A descriptor with `description` and, if `low`/`high` are given, the closed range [low, high]."""
+    d = ParameterDescriptor(description=description, read_only=read_only)
+    if low is not None or high is not None:
+        if integer:
+            d.integer_range = [IntegerRange(from_value=int(low), to_value=int(high), step=1)]
+        else:
+            d.floating_point_range = [FloatingPointRange(from_value=float(low), to_value=float(high), step=0.0)]
+    return d

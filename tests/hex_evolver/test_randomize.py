@@ -12,9 +12,10 @@ from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.run import Run, RunConfig
 from hex_evolver.recording.replay import load_recording
 from hex_evolver.spec import TrialSpec
-from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
+from hex_evolver.trials.inproc import run_inproc
 from hex_sim.course import load_course
 from hex_sim.dynamics import PROFILES, draw_for
+from runs import run_to_end
 
 
 def _spec(seed=3, **kw) -> TrialSpec:
@@ -34,13 +35,7 @@ def test_a_randomised_graph_trial_equals_the_in_process_trial_to_the_bit():
 def randomised_run(tmp_path_factory):
     config = RunConfig(ea=EAConfig(population=3, generations=2, seed=4), course="step_field", duration=3.0,
                        train_seeds=2, test_seeds=2, validation_seeds=1, randomize=PROFILES["phantomx-1"].as_dict())
-    run = Run.create(tmp_path_factory.mktemp("runs"), config, "randomised")
-    evaluator = InprocEvaluator(2)
-    try:
-        run.execute(evaluator)
-    finally:
-        evaluator.close()
-    return run
+    return run_to_end(tmp_path_factory.mktemp("runs"), config, "randomised")
 
 
 def test_every_trial_stores_the_dynamics_its_seed_drew_in_the_log_and_the_recording(randomised_run):

@@ -12,6 +12,7 @@ from hex_evolver.evolution.run import Run, RunConfig
 from hex_evolver.evolution.seeds import aggregate, check_aggregate, check_disjoint, combine, seed_sets
 from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
 from interrupting import StopAfter
+from runs import run_to_end
 
 
 def records(folder):
@@ -54,13 +55,7 @@ CONFIG = dict(ea=EAConfig(population=4, generations=2, seed=3), course="step_fie
 
 @pytest.fixture(scope="module")
 def multi_seed_run(tmp_path_factory):
-    run = Run.create(tmp_path_factory.mktemp("runs"), RunConfig(**CONFIG), "multi")
-    evaluator = InprocEvaluator(2)
-    try:
-        run.execute(evaluator)
-    finally:
-        evaluator.close()
-    return run
+    return run_to_end(tmp_path_factory.mktemp("runs"), RunConfig(**CONFIG), "multi")
 
 
 def test_every_genome_is_scored_on_each_training_seed_and_its_fitness_is_the_aggregate(multi_seed_run):

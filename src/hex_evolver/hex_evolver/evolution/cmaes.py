@@ -22,13 +22,12 @@ you made).
 """
 from __future__ import annotations
 
-import base64
-import pickle
 from contextlib import contextmanager
 
 import cma
 import numpy as np
 
+from .budget import Budget, pickled, unpickled
 from .genes import GENE_SPACES, GeneSpace, gene_space
 from .paper_ea import EAConfig
 
@@ -54,7 +53,7 @@ def decode(x, space: GeneSpace = GENE_SPACES["paper"]) -> np.ndarray:
     return space.repair(space.low + z * space.span)
 
 
-class CMAES:
+class CMAES(Budget):
     """ask() the genomes of the current generation, tell() their fitnesses, repeat (an Optimizer)."""
 
     name = "cmaes"
@@ -89,13 +88,8 @@ class CMAES:
             self._global = np.random.get_state()
             np.random.set_state(saved)
 
-    @property
-    def done(self) -> bool:
-        return self.generation >= self.config.generations
-
     def ask(self) -> list[np.ndarray]:
-        if self.done:
-            raise RuntimeError(f"the run is complete after {self.config.generations} generations")
+        self._refuse_when_done()
         if self._asked is None:
             with self._numpy_stream():
                 self._asked = [np.array(x) for x in self._es.ask()]
@@ -119,7 +113,7 @@ class CMAES:
                 "seed_genome": self.seed_genome.tolist(),
                 "numpy_state": [kind, keys.tolist(), int(pos), int(has_gauss), float(cached)],
                 "asked": None if self._asked is None else [x.tolist() for x in self._asked],
-                "strategy": base64.b64encode(pickle.dumps(self._es)).decode("ascii")}
+                "strategy": pickled(self._es)}
 
     @classmethod
     def from_state(cls, state: dict) -> "CMAES":
@@ -131,5 +125,5 @@ class CMAES:
         kind, keys, pos, has_gauss, cached = state["numpy_state"]
         opt._global = (kind, np.array(keys, dtype=np.uint32), pos, has_gauss, cached)
         opt._asked = None if state["asked"] is None else [np.array(x) for x in state["asked"]]
-        opt._es = pickle.loads(base64.b64decode(state["strategy"]))
+        opt._es = unpickled(state["strategy"])
         return opt

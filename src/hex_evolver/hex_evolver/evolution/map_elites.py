@@ -24,14 +24,13 @@ from run folders you made), with the emitter's and archive's random streams in i
 """
 from __future__ import annotations
 
-import base64
-import pickle
 
 import numpy as np
 from ribs.archives import GridArchive
 from ribs.emitters import IsoLineEmitter
 from ribs.schedulers import Scheduler
 
+from .budget import Budget, pickled, unpickled
 from .cmaes import decode, encode
 from .genes import gene_space
 from .paper_ea import EAConfig
@@ -50,7 +49,7 @@ def measures(result: dict) -> tuple[float, float]:
     return heading, min(max(belly, 0.0), 1.0)
 
 
-class MAPElites:
+class MAPElites(Budget):
     """ask() the genomes of the current generation, tell() their fitnesses and results (an Optimizer)."""
 
     name = "map-elites"
@@ -78,13 +77,8 @@ class MAPElites:
     def archive(self) -> GridArchive:
         return self._scheduler.archive
 
-    @property
-    def done(self) -> bool:
-        return self.generation >= self.config.generations
-
     def ask(self) -> list[np.ndarray]:
-        if self.done:
-            raise RuntimeError(f"the run is complete after {self.config.generations} generations")
+        self._refuse_when_done()
         if self._asked is None:
             self._asked = self._first if self.generation == 0 else np.array(self._scheduler.ask())
         return [decode(x, self.space) for x in self._asked]
@@ -122,7 +116,7 @@ class MAPElites:
                 "seed_genome": self.seed_genome.tolist(), "seeds": [s.tolist() for s in self.seeds],
                 "asked": None if self._asked is None else self._asked.tolist(),
                 "first": self._first.tolist() if self.generation == 0 else None,
-                "scheduler": base64.b64encode(pickle.dumps(self._scheduler)).decode("ascii")}
+                "scheduler": pickled(self._scheduler)}
 
     @classmethod
     def from_state(cls, state: dict) -> "MAPElites":
@@ -134,5 +128,5 @@ class MAPElites:
         opt.generation = int(state["generation"])
         opt._asked = None if state["asked"] is None else np.array(state["asked"])
         opt._first = None if state["first"] is None else np.array(state["first"])
-        opt._scheduler = pickle.loads(base64.b64decode(state["scheduler"]))
+        opt._scheduler = unpickled(state["scheduler"])
         return opt

@@ -29,6 +29,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from deap import tools
 
+from .budget import Budget
 from .genes import GENE_SPACES, GeneSpace, gene_space
 
 
@@ -65,7 +66,7 @@ def repair(genome: np.ndarray, space: GeneSpace = GENE_SPACES["paper"]) -> np.nd
     return space.repair(genome)
 
 
-class PaperEA:
+class PaperEA(Budget):
     """ask() the genomes of the current generation, tell() their fitnesses, repeat (an Optimizer)."""
 
     name = "paper"
@@ -80,13 +81,8 @@ class PaperEA:
         self.population = [self._mutate(seeds[i % len(seeds)], config.initial_sigma) for i in range(config.population)]
         self._asked = False
 
-    @property
-    def done(self) -> bool:
-        return self.generation >= self.config.generations
-
     def ask(self) -> list[np.ndarray]:
-        if self.done:
-            raise RuntimeError(f"the run is complete after {self.config.generations} generations")
+        self._refuse_when_done()
         self._asked = True
         return [g.copy() for g in self.population]
 

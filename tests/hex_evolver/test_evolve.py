@@ -268,3 +268,11 @@ def test_a_worker_already_running_elsewhere_is_found_by_namespace(tmp_path, ros_
     strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
     assert strip(records(tmp_path / "remote")) == strip(records(tmp_path / "reference"))
     assert {r["worker"] for r in records(tmp_path / "remote").values()} == {"/robot1"}
+
+
+@pytest.mark.parametrize("name", ["../../escaped", "/tmp/absolute-run", "a/b", "..", ""])
+def test_a_run_name_that_would_leave_out_is_refused(tmp_path, capsys, name):
+    out = tmp_path / "out"
+    assert evolve([*TINY, "--inproc", "--out", str(out), "--name", name]) == 2
+    assert "a run's name is one folder name inside --out" in capsys.readouterr().err
+    assert not any(tmp_path.rglob("config.json")) and not (tmp_path.parent / "escaped").exists()

@@ -15,6 +15,7 @@ conventions of hex_common.robot_model: coxa + forward, femur + up, tibia + out.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -55,8 +56,17 @@ class GenomeError(ValueError):
     """A genome is malformed or out of bounds; the message names the gene."""
 
 
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+
+
 def validate_genome(values) -> np.ndarray:
     """A copy of `values` as a float array, or GenomeError naming the first bad gene."""
+    if not (isinstance(values, np.ndarray) and values.dtype.kind in "fiu"):  # a list from YAML, JSON, a parameter
+        sequence = isinstance(values, Iterable) and not isinstance(values, (str, bytes, dict))
+        items = list(values) if sequence else [values]  # a parameter's doubles arrive as an array.array
+        if not all(_is_number(v) for v in items):  # "1.0" or true is not a gene value, however float() reads it
+            raise GenomeError(f"a genome is {len(GENES)} numbers, got {values!r:.80}")
     try:
         genome = np.array(values, dtype=float).ravel()
     except (TypeError, ValueError) as err:

@@ -34,11 +34,19 @@ def _named_genes(genes, source: str) -> np.ndarray:
 
 
 def gait_config_from_mapping(data) -> GaitConfig:
-    gait = (data or {}).get("gait", {}) if isinstance(data, dict) else {}
-    unknown = set(gait) - {"frequency", "coxa_amplitude"}
+    gait = data.get("gait", {}) if isinstance(data, dict) else {}
+    if not isinstance(gait, dict):
+        raise GenomeError(f"'gait' must be a mapping of frequency [Hz] and coxa_amplitude [rad], got {gait!r}")
+    unknown = set(map(str, gait)) - {"frequency", "coxa_amplitude"}
     if unknown:
         raise GenomeError(f"unknown gait field(s) {sorted(unknown)}; allowed: frequency, coxa_amplitude")
-    return GaitConfig(**{k: float(v) for k, v in gait.items()})
+    for key, value in gait.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise GenomeError(f"gait {key} must be a number, got {value!r}")
+    try:
+        return GaitConfig(**{k: float(v) for k, v in gait.items()})
+    except ValueError as err:
+        raise GenomeError(str(err)) from None
 
 
 def load_gait(name_or_path: str | Path) -> tuple[np.ndarray, GaitConfig]:
@@ -51,6 +59,8 @@ def load_gait(name_or_path: str | Path) -> tuple[np.ndarray, GaitConfig]:
     except OSError as err:
         shipped = ", ".join(sorted(p.stem for p in GAITS_DIR.glob("*.yaml")))
         raise GenomeError(f"cannot read genome file {path}: {err.strerror} (shipped gaits: {shipped})") from err
+    except UnicodeDecodeError:
+        raise GenomeError(f"genome file {path} is not text (a genome is a YAML file)") from None
     except yaml.YAMLError as err:
         raise GenomeError(f"genome file {path} is not valid YAML: {err}") from err
     return genome_from_mapping(data, str(path)), gait_config_from_mapping(data)

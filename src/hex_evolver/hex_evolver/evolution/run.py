@@ -132,6 +132,9 @@ class Run:
 
     @classmethod
     def create(cls, parent: Path, config: RunConfig, name: str | None = None) -> "Run":
+        if name is not None and (not name or Path(name).name != name or name in (".", "..")):
+            raise ValueError(f"--name {name!r}: a run's name is one folder name inside --out (no '/', no '..'); "
+                             f"put the parent folder in --out")
         folder = Path(parent) / (name or datetime.now().strftime("evolve-%Y%m%d-%H%M%S"))
         if (folder / "config.json").exists():
             raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")

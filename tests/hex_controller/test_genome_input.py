@@ -1,0 +1,54 @@
+"""Genome files from anywhere: read or refused with a GenomeError naming what is wrong (issue 12, item 5)."""
+import numpy as np
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from hex_controller.gait import GenomeError, validate_genome
+from hex_controller.genome_io import dump_gait, load_gait
+
+_scalar = st.one_of(st.none(), st.booleans(), st.integers(-5, 5), st.floats(allow_nan=True, allow_infinity=True),
+                    st.text(max_size=4))
+_value = st.recursive(_scalar, lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner,
+                                                                                           max_size=3), max_leaves=10)
+
+
+@settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(gait=_value, genome=st.one_of(_value, st.lists(_scalar, min_size=24, max_size=24)))
+def test_any_yaml_genome_file_loads_or_is_refused_with_a_genome_error(tmp_path, gait, genome):
+    path = tmp_path / "g.yaml"
+    path.write_text(yaml.safe_dump({"gait": gait, "genome": genome}))
+    try:
+        values, config = load_gait(str(path))
+    except GenomeError:
+        return
+    np.testing.assert_array_equal(validate_genome(values), values)  # what loads is a valid genome and gait
+    assert config.frequency > 0
+
+
+@pytest.mark.parametrize("content, message", [
+    (b"\xff\xfe\x00binary", "is not text"),
+    ("gait: null\ngenome: []\n", "a genome has 24 genes"),
+    ("gait: [1, 2]\n", "'gait' must be a mapping"),
+    ("gait: {frequency: fast}\n", "gait frequency must be a number, got 'fast'"),
+    ("gait: {frequency: -1}\n", "gait frequency must be a positive number"),
+])
+def test_bad_genome_files_are_named(tmp_path, content, message):
+    genome, gait = load_gait("all_terrain")
+    path = tmp_path / "g.yaml"
+    if isinstance(content, bytes):
+        path.write_bytes(content)
+    else:
+        text = yaml.safe_load(dump_gait(genome, gait))
+        text.update(yaml.safe_load(content))
+        path.write_text(yaml.safe_dump(text))
+    with pytest.raises(GenomeError, match=message):
+        load_gait(str(path))
+
+
+def test_strings_and_booleans_are_not_genes_however_float_reads_them():
+    genome, _ = load_gait("all_terrain")
+    for bad in (["1.0"] * 24, [True] * 24, "1" * 24):
+        with pytest.raises(GenomeError, match="a genome is 24 numbers"):
+            validate_genome(bad)
+    np.testing.assert_array_equal(validate_genome(list(genome)), genome)

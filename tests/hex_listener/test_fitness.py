@@ -69,3 +69,18 @@ def test_bad_limits_are_refused_by_name():
         TrialLimits(duration=0)
     with pytest.raises(ValueError, match="stability_weight must be below 1"):
         TrialLimits(stability_weight=1.0)
+
+
+def test_a_non_finite_pose_ends_the_trial_with_the_figures_of_the_last_good_one():
+    """NaN odometry (a motion-capture dropout) used to give a NaN fitness that a report then named best."""
+    import math as _math
+
+    from hex_listener.fitness import FitnessMonitor, TrialLimits
+
+    monitor = FitnessMonitor(TrialLimits(duration=10.0))
+    q = (0.0, 0.0, 0.0, 1.0)
+    assert monitor.update(0.0, (0.0, 0.0, 0.1), q) is None
+    assert monitor.update(0.025, (0.01, 0.0, 0.1), q) is None
+    result = monitor.update(0.05, (_math.nan, 0.0, 0.1), q)
+    assert result.end_reason == "blow_up" and "non-finite pose at t=0.050 s" in result.detail
+    assert _math.isfinite(result.fitness) and result.distance == 0.01 and result.elapsed == 0.025

@@ -120,6 +120,9 @@ class FitnessMonitor:
         returns the result once the trial has ended."""
         if self.result is not None:
             return self.result
+        if not (np.all(np.isfinite(position)) and np.all(np.isfinite(orientation_xyzw))):
+            # a broken pose source (motion capture, a diverged engine): the trial ends as of the last good pose
+            return self.end("blow_up", f"non-finite pose at t={t:.3f} s: position {tuple(position)}")
         x, w = float(position[0]), float(orientation_xyzw[3])
         if self._start_x is None:
             self._start_x, self._t0 = x, t

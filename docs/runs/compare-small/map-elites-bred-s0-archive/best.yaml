@@ -1,0 +1,130 @@
+name: map-elites-bred-s0-archive best (generation 0, individual 15)
+result:
+  fitness: 5.604631662922941
+  distance: 5.892335933355188
+  velocity: 0.1342217752472708
+  stability: 0.13825052471024987
+  instability: 0.06233245603196327
+  elapsed: 43.9
+  end_reason: pitch
+  detail: pitch -72.8 deg beyond 70
+  non_foot_load_share: 0.20511839939693188
+  body_contact_time: 7.00833333333336
+  peak_servo_temperature: 47.61717872247405
+  hottest_servo: j_thigh_rr
+  heading: -0.5223257515549767
+  progress:
+  - 0.675
+  - 1.15
+  - 1.375
+  - 1.975
+  - 2.525
+  - 2.675
+  - 3.275
+  - 3.85
+  - 4.475
+  - 5.075
+  - 5.525
+  - 5.775
+  - 6.4
+  - 6.85
+  - 7.6
+  - 8.15
+  - 8.75
+  - 8.925
+  - 9.4
+  - 9.95
+  - 10.575
+  - 10.8
+  - 11.3
+  - 11.5
+  - 12.3
+  - 13.2
+  - 13.7
+  - 14.375
+  - 14.75
+  - 15.075
+  - 15.75
+  - 16.825
+  - 17.6
+  - 19.925
+  - 20.6
+  - 20.8
+  - 22.525
+  - 23.675
+  - 23.875
+  - 24.55
+  - 25.05
+  - 25.65
+  - 26.3
+  - 27.45
+  - 28.3
+  - 28.7
+  - 28.925
+  - 29.525
+  - 30.65
+  - 33.2
+  - 33.725
+  - 34.65
+  - 34.825
+  - 35.6
+  - 36.15
+  - 36.75
+  - 37.05
+  - 38.325
+  - 41.475
+course: paper
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 0.9724976338886121
+  front_femur_range: 0.6909664699592564
+  front_femur_shift: 0.44415978759736974
+  front_tibia_period: 1.0
+  front_tibia_phase: 1.3511515332585662
+  front_tibia_range: 0.370974334387951
+  front_tibia_shift: 0.04039674116207448
+  middle_femur_period: 1.0
+  middle_femur_phase: 0.22654086857181338
+  middle_femur_range: 0.591976448450475
+  middle_femur_shift: 0.4410857483152577
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 2.8191493294155197
+  middle_tibia_range: 0.16393562685296018
+  middle_tibia_shift: 0.04934162317155044
+  rear_femur_period: 1.0
+  rear_femur_phase: 0.168538372806866
+  rear_femur_range: 0.5685388055944587
+  rear_femur_shift: 0.7524842375116916
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 1.0306302895555959
+  rear_tibia_range: 0.2026937492629273
+  rear_tibia_shift: 0.19450881910720796
+genome:
+- 1.0
+- 0.9724976338886121
+- 0.6909664699592564
+- 0.44415978759736974
+- 1.0
+- 1.3511515332585662
+- 0.370974334387951
+- 0.04039674116207448
+- 1.0
+- 0.22654086857181338
+- 0.591976448450475
+- 0.4410857483152577
+- 1.0
+- 2.8191493294155197
+- 0.16393562685296018
+- 0.04934162317155044
+- 1.0
+- 0.168538372806866
+- 0.5685388055944587
+- 0.7524842375116916
+- 1.0
+- 1.0306302895555959
+- 0.2026937492629273
+- 0.19450881910720796

@@ -1,0 +1,131 @@
+name: map-elites-bred-s0 best (generation 4, individual 15)
+result:
+  fitness: 5.779783182442835
+  distance: 6.080051531881555
+  velocity: 0.07331988582311191
+  stability: 0.07468454310716018
+  instability: 0.12389651437850568
+  elapsed: 82.925
+  end_reason: servo_shutdown
+  detail: j_thigh_rr overheating at t=82.908 s (70.0 C; Alarm Shutdown cut its torque)
+  non_foot_load_share: 0.34636695482131735
+  body_contact_time: 25.52916666666628
+  peak_servo_temperature: 70.00813970543794
+  hottest_servo: j_thigh_rr
+  heading: -0.4989220432485301
+  progress:
+  - 0.725
+  - 0.925
+  - 1.8
+  - 2.075
+  - 3.2
+  - 3.475
+  - 3.975
+  - 4.45
+  - 5.075
+  - 5.75
+  - 6.45
+  - 6.95
+  - 7.675
+  - 8.3
+  - 8.9
+  - 9.1
+  - 9.6
+  - 10.75
+  - 11.375
+  - 12.0
+  - 12.55
+  - 13.3
+  - 13.975
+  - 14.6
+  - 15.25
+  - 15.9
+  - 16.575
+  - 17.775
+  - 18.425
+  - 20.175
+  - 20.8
+  - 21.575
+  - 22.075
+  - 22.575
+  - 22.85
+  - 23.8
+  - 24.05
+  - 24.55
+  - 25.1
+  - 25.55
+  - 26.225
+  - 26.775
+  - 27.35
+  - 27.675
+  - 28.275
+  - 28.95
+  - 29.65
+  - 30.7
+  - 32.1
+  - 32.975
+  - 33.425
+  - 34.875
+  - 35.9
+  - 36.6
+  - 37.1
+  - 37.725
+  - 38.275
+  - 38.9
+  - 40.875
+  - 42.275
+course: paper
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 6.030413293921462
+  front_femur_range: 0.5402433277539912
+  front_femur_shift: 0.7426132404968171
+  front_tibia_period: 2.0
+  front_tibia_phase: 1.514858163475998
+  front_tibia_range: 0.04753218585870228
+  front_tibia_shift: 0.16447150117085146
+  middle_femur_period: 1.0
+  middle_femur_phase: 6.048939324992287
+  middle_femur_range: 0.7506381994009389
+  middle_femur_shift: 0.7167048496619255
+  middle_tibia_period: 2.0
+  middle_tibia_phase: 4.094165609348347
+  middle_tibia_range: 0.058715295546067185
+  middle_tibia_shift: 0.14179546697739553
+  rear_femur_period: 1.0
+  rear_femur_phase: 5.215757631132281
+  rear_femur_range: 0.4851307367119758
+  rear_femur_shift: 0.8922922842186292
+  rear_tibia_period: 2.0
+  rear_tibia_phase: 1.976507583127725
+  rear_tibia_range: 0.2067201480114714
+  rear_tibia_shift: 0.2868566961542822
+genome:
+- 1.0
+- 6.030413293921462
+- 0.5402433277539912
+- 0.7426132404968171
+- 2.0
+- 1.514858163475998
+- 0.04753218585870228
+- 0.16447150117085146
+- 1.0
+- 6.048939324992287
+- 0.7506381994009389
+- 0.7167048496619255
+- 2.0
+- 4.094165609348347
+- 0.058715295546067185
+- 0.14179546697739553
+- 1.0
+- 5.215757631132281
+- 0.4851307367119758
+- 0.8922922842186292
+- 2.0
+- 1.976507583127725
+- 0.2067201480114714
+- 0.2868566961542822

@@ -1,0 +1,129 @@
+name: paper-s0 best (generation 3, individual 1)
+result:
+  fitness: 5.499249585320478
+  distance: 5.779620315886394
+  velocity: 0.06421800350984883
+  stability: 0.17220570456809545
+  instability: 0.04807008557051425
+  elapsed: 90.0
+  end_reason: time_limit
+  detail: 90 s
+  non_foot_load_share: 0.38610962365505774
+  body_contact_time: 32.212499999999245
+  peak_servo_temperature: 62.450380584718005
+  hottest_servo: j_thigh_rr
+  heading: -0.17255328972842235
+  progress:
+  - 0.825
+  - 1.35
+  - 1.95
+  - 2.5
+  - 3.075
+  - 3.35
+  - 3.95
+  - 4.525
+  - 5.65
+  - 6.125
+  - 6.975
+  - 7.525
+  - 8.4
+  - 8.9
+  - 9.45
+  - 10.0
+  - 10.225
+  - 10.7
+  - 11.275
+  - 11.525
+  - 12.475
+  - 12.7
+  - 13.45
+  - 13.925
+  - 14.85
+  - 15.225
+  - 15.7
+  - 17.05
+  - 17.8
+  - 19.05
+  - 19.525
+  - 20.2
+  - 20.625
+  - 20.9
+  - 21.95
+  - 22.625
+  - 23.875
+  - 24.575
+  - 25.225
+  - 25.675
+  - 26.9
+  - 27.15
+  - 28.05
+  - 28.3
+  - 30.2
+  - 30.7
+  - 31.425
+  - 32.05
+  - 35.25
+  - 55.6
+  - 56.325
+  - 56.475
+  - 56.825
+  - 57.1
+  - 58.35
+  - 58.95
+  - 59.45
+  - 63.25
+course: paper
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 5.954054989413835
+  front_femur_range: 0.53
+  front_femur_shift: 0.52
+  front_tibia_period: 1.0
+  front_tibia_phase: 1.96
+  front_tibia_range: 0.09690019947110468
+  front_tibia_shift: 0.13588877123748766
+  middle_femur_period: 1.0
+  middle_femur_phase: 0.25951977983450725
+  middle_femur_range: 0.53
+  middle_femur_shift: 0.8407971355575501
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 2.221722457705673
+  middle_tibia_range: 0.3055301043635175
+  middle_tibia_shift: -0.0015152470256428185
+  rear_femur_period: 1.0
+  rear_femur_phase: 6.0
+  rear_femur_range: 0.5387969592633883
+  rear_femur_shift: 0.654489557208383
+  rear_tibia_period: 2.0
+  rear_tibia_phase: 2.440741032381872
+  rear_tibia_range: 0.35
+  rear_tibia_shift: 0.17
+genome:
+- 1.0
+- 5.954054989413835
+- 0.53
+- 0.52
+- 1.0
+- 1.96
+- 0.09690019947110468
+- 0.13588877123748766
+- 1.0
+- 0.25951977983450725
+- 0.53
+- 0.8407971355575501
+- 1.0
+- 2.221722457705673
+- 0.3055301043635175
+- -0.0015152470256428185
+- 1.0
+- 6.0
+- 0.5387969592633883
+- 0.654489557208383
+- 2.0
+- 2.440741032381872
+- 0.35
+- 0.17

@@ -1,10 +1,13 @@
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pybullet as pb
 import pytest
 
-from hex_sim.course import CourseError, available_courses, build_terrain, load_course, parse_course, terrain_mesh
+from hex_sim.course import CourseError, available_courses, build_terrain, load_course, parse_course
+from hex_sim.terrain_mesh import terrain_mesh
 from hex_sim.pybullet_world import PyBulletWorld
 
 MINIMAL = {"name": "t", "length": 2.0, "width": 1.0, "start_x": 0.0,
@@ -98,3 +101,23 @@ def test_missing_and_unknown_course_files(tmp_path):
 def test_course_seed_must_be_a_non_negative_integer():
     with pytest.raises(CourseError, match="non-negative integer"):
         build_terrain(load_course("paper"), -1)
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"cell_size": 1e-6}, "'cell_size' 1e-06 m is below 0.05 m"),  # was a MemoryError in the sim node
+    ({"cell_size": 0.01}, "'cell_size' 0.01 m is below 0.05 m"),  # was a PyBullet collision-shape failure
+    ({"length": 1e4, "segments": [{"kind": "step_field", "start": 0.0, "end": 1e4, "max_height": 0.05}]},
+     "the segments span 10000 m, more than 50 m"),  # was 1.35 GB accepted
+    ({"width": 40.0}, "'width' 40.0 m is more than 10 m"),
+    ({"cell_size": 0.05, "width": 10.0, "length": 40.0,
+      "segments": [{"kind": "step_field", "start": 0.0, "end": 40.0, "max_height": 0.05}]},
+     "1.6e+05 step cells are more than 20,000: raise 'cell_size'"),
+    ({"segments": [{"kind": ["step_field"], "start": 0.0, "end": 3.0}]}, "unknown kind ['step_field']"),
+])
+def test_a_course_the_sim_could_not_build_is_refused_naming_the_field(change, message):
+    import yaml
+
+    data = {**yaml.safe_load((Path(__file__).resolve().parents[2] / "src" / "hex_sim" / "hex_sim" / "courses" /
+                              "step_field.yaml").read_text()), **change}
+    with pytest.raises(CourseError, match=re.escape(message)):
+        parse_course(data, "test")

@@ -215,3 +215,16 @@ def test_bad_dynamics_are_refused_at_the_reset_with_the_reason_and_the_sim_keeps
     reset = s.probe.call(s.reset_client, Trigger.Request())
     assert reset.success and json.loads(reset.message)["seed"] == 0
     assert s.probe.spin_until(lambda: s.status_values().get("dynamics") == "lab", 5)
+
+
+def test_a_course_the_sim_could_not_build_is_refused_at_the_reset_and_the_sim_keeps_running(sim):
+    from hex_sim.course import course_text
+
+    _, s = sim()
+    setter = s.probe.parameter_setter("hex_sim")
+    tiny = course_text("step_field").replace("cell_size: 0.2", "cell_size: 0.000001")
+    assert all(r.successful for r in setter(course_yaml=tiny))
+    reset = s.probe.call(s.reset_client, Trigger.Request())  # answered: it used to die of a MemoryError
+    assert not reset.success and "'cell_size' 1e-06 m is below 0.05 m" in reset.message, reset.message
+    assert all(r.successful for r in setter(course="flat"))
+    assert s.probe.call(s.reset_client, Trigger.Request()).success

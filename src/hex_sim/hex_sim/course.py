@@ -78,7 +78,7 @@ def _segment(where: str, raw: Any) -> Segment:
         raise CourseError(f"{where}: a segment must be a mapping with a 'kind' "
                           f"(one of {', '.join(_SEGMENT_FIELDS)})")
     kind = raw["kind"]
-    if kind not in _SEGMENT_FIELDS:
+    if not isinstance(kind, str) or kind not in _SEGMENT_FIELDS:
         raise CourseError(f"{where}: unknown kind {kind!r}; use one of {', '.join(_SEGMENT_FIELDS)}")
     required, optional = _SEGMENT_FIELDS[kind]
     where = f"{where} ({kind})"
@@ -104,7 +104,25 @@ def _segment(where: str, raw: Any) -> Segment:
                    angle_deg=v.get("angle_deg", 0.0), top_length=v.get("top_length", 0.5))
 
 
+MIN_CELL, MAX_EXTENT, MAX_WIDTH, MAX_CELLS = 0.05, 50.0, 10.0, 20_000
+"""[m] a step cell at least 5 cm (2.5 feet across), courses at most 50 m long (a PhantomX walks under
+0.3 m/s) and 10 m wide, at most 20,000 step cells: beyond, building the terrain takes gigabytes."""
+
+
+def _check_size(where: str, course: Course) -> None:
+    extent = max(s.end for s in course.segments) - min(s.start for s in course.segments)
+    cells = sum((s.end - s.start) / math.cos(math.radians(s.angle_deg)) * course.width / course.cell_size ** 2
+                for s in course.segments if s.kind in ("step_field", "incline") and s.max_height > 0)
+    for bad, text in ((course.cell_size < MIN_CELL, f"'cell_size' {course.cell_size} m is below {MIN_CELL} m"),
+                      (extent > MAX_EXTENT, f"the segments span {extent:g} m, more than {MAX_EXTENT:g} m"),
+                      (course.width > MAX_WIDTH, f"'width' {course.width} m is more than {MAX_WIDTH:g} m"),
+                      (cells > MAX_CELLS, f"{cells:.3g} step cells are more than {MAX_CELLS:,}: raise 'cell_size'")):
+        if bad:
+            raise CourseError(f"{where}: {text}; a course must fit what a trial can walk and the sim can build")
+
+
 def _check_layout(where: str, course: Course) -> None:
+    _check_size(where, course)
     order = sorted(course.segments, key=lambda s: s.start)
     for a, b in zip(order, order[1:]):
         if b.start < a.end - 1e-9:
@@ -288,32 +306,3 @@ def _walls(course: Course) -> list[TerrainBox]:
             walls.append(TerrainBox((land, side * y, (rise + h) / 2), (incline.top_length / 2, t, (rise + h) / 2),
                                     role="wall"))
     return walls
-
-
-_BOX_CORNERS = np.array([[-1, -1, -1], [1, -1, -1], [1, 1, -1], [-1, 1, -1],
-                         [-1, -1, 1], [1, -1, 1], [1, 1, 1], [-1, 1, 1]], dtype=float)
-_BOX_FACES = np.array([[0, 2, 1], [0, 3, 2], [4, 5, 6], [4, 6, 7], [0, 1, 5], [0, 5, 4],
-                       [1, 2, 6], [1, 6, 5], [2, 3, 7], [2, 7, 6], [3, 0, 4], [3, 4, 7]])
-_PRISM_FACES = np.array([[0, 1, 2], [3, 5, 4], [0, 3, 4], [0, 4, 1], [1, 4, 5], [1, 5, 2],
-                         [0, 2, 5], [0, 5, 3]])
-
-
-def box_vertices(box: TerrainBox) -> np.ndarray:
-    c, s = math.cos(box.pitch), math.sin(box.pitch)
-    rot = np.array([[c, 0, -s], [0, 1, 0], [s, 0, c]])
-    return (_BOX_CORNERS * box.half_extents) @ rot.T + box.centre
-
-
-def solid_mesh(boxes: list[TerrainBox], prisms: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """(vertices N x 3 [m], triangle indices M x 3) of boxes and prisms, outward-facing."""
-    parts = [(box_vertices(b), _BOX_FACES) for b in boxes] + [(p, _PRISM_FACES) for p in prisms]
-    if not parts:
-        return np.zeros((0, 3)), np.zeros((0, 3), dtype=int)
-    offsets = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
-    return (np.concatenate([v for v, _ in parts]),
-            np.concatenate([f + o for (_, f), o in zip(parts, offsets)]))
-
-
-def terrain_mesh(terrain: Terrain) -> tuple[np.ndarray, np.ndarray]:
-    """The whole solid terrain of a course instance as one triangle mesh."""
-    return solid_mesh(terrain.boxes, terrain.prisms)

@@ -6,7 +6,8 @@ from pathlib import Path
 import numpy as np
 import pybullet as pb
 
-from .course import Course, Terrain, TerrainBox, solid_mesh
+from .course import Course, Terrain, TerrainBox
+from .terrain_mesh import solid_mesh
 from .pybullet_world import PyBulletWorld
 
 _HEIGHT_COLOURS = np.array([[0.80, 0.72, 0.52], [0.70, 0.55, 0.35], [0.55, 0.40, 0.25], [0.40, 0.28, 0.18]])

@@ -107,12 +107,13 @@ def write_repertoire(folder: Path, elites: list[dict], records: dict[tuple, dict
     for e in elites:
         record = records[(e["generation"], e["individual"])]
         scored.append({**e, "distance": record["result"]["distance"], "scores": class_scores(record, course)})
+    regions = obstacle_regions(course)
     summary = {"course": course.name, "run": run_name, "coverage": coverage, "elites": scored, "classes": {},
                "unreached": []}
     for c in OBSTACLE_CLASSES:
         ranked = [e for e in scored if e["scores"].get(c, 0.0) > 0]
         if not ranked:  # the course has no such obstacle, or no elite made progress on it
-            if c in obstacle_regions(course) and obstacle_regions(course)[c]:
+            if regions[c]:
                 summary["unreached"].append(c)
             continue
         best = max(ranked, key=lambda e: (e["scores"][c], e["fitness"]))

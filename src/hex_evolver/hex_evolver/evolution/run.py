@@ -86,7 +86,6 @@ class RunConfig:
         genome, gait = load_gait(self.seed_gait)
         for g in self.seed_genomes or ():
             validate_genome(g)
-        gene_space(self.ea.genes)
         check_optimizer(self.optimizer)
         if self.randomize is not None:
             load_profile(self.randomize)

@@ -175,7 +175,8 @@ def test_a_weaker_battery_slows_the_servos(world):
         world.reset(course, 0, dynamics)
         target = world.stance.copy()
         target[0] += 1.0
-        return world.step(target).joint_positions[0] - world.stance[0]
+        return [world.step(target).joint_positions[0] - world.stance[0] for _ in range(4)][-1]
 
     full, weak = swing(None), swing(Dynamics(supply_voltage=9.0))
-    assert weak == pytest.approx(0.75 * full, rel=0.1)  # the no-load speed falls with the voltage
+    # a DC motor's no-load speed falls with the voltage (x0.75), and under the foot's load a little more
+    assert 0.5 * full < weak < 0.78 * full

@@ -25,7 +25,7 @@ def _walk(world, ticks: int, seed: int = 0) -> list[WorldState]:
 
 def test_an_engine_is_a_world_with_the_robot_and_physics_it_was_made_with(world):
     assert isinstance(world, World)
-    assert world.physics == PhysicsConfig() and world.stance.shape == (N,)
+    assert world.physics == PhysicsConfig(engine=world.engine) and world.stance.shape == (N,)
     assert world.course is None and world.terrain is None  # nothing loaded before the first reset
 
 
@@ -81,5 +81,7 @@ def test_divergence_is_a_physics_blow_up(engine):
 
 
 def test_an_unknown_engine_is_refused_with_the_list():
-    with pytest.raises(ValueError, match="unknown physics engine 'ode'; engines: pybullet"):
+    with pytest.raises(ValueError, match="unknown physics engine 'ode'; engines: pybullet, mujoco"):
         make_world("ode")
+    with pytest.raises(ValueError, match="unknown physics engine 'ode'"):
+        PhysicsConfig(engine="ode")

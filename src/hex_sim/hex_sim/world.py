@@ -12,17 +12,20 @@ from __future__ import annotations
 
 import importlib
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from hex_common.contacts import TickReport
+from hex_common.contacts import ContactSample, TickReport
 from hex_common.contract import CONTROL_RATE
-from hex_common.robot_model import STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel
+from hex_common.robot_model import (JOINT_NAMES, LEG_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel,
+                                    foot_position, neutral_stance)
 
-from .course import Course, Terrain
+from .course import Course, Terrain, build_terrain
 from .dynamics import Dynamics
+from .materials import engine_coefficients
+from .servo import ServoBank
 
 
 class PhysicsBlowUp(RuntimeError):
@@ -31,6 +34,7 @@ class PhysicsBlowUp(RuntimeError):
 
 @dataclass(frozen=True)
 class PhysicsConfig:
+    engine: str = "pybullet"  # [-] the engine of ENGINES that runs the physics (PyBullet: the user's choice)
     physics_rate: float = 240.0  # [Hz] PyBullet fixed time step = 1 / physics_rate
     control_rate: float = CONTROL_RATE  # [Hz] goals held for 1 / control_rate; fits one AX-12 bus cycle
     solver_iterations: int = 10  # [-] see BENCHMARKS.md for its effect on a gait
@@ -46,6 +50,7 @@ class PhysicsConfig:
     self_collision: bool = True  # legs collide with each other (links joined by a joint excepted)
 
     def __post_init__(self):
+        check_engine(self.engine)
         for name in ("physics_rate", "control_rate", "gravity", "settle_time", "servo_tracking_time"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0) or (value == 0 and name.endswith("rate")):
@@ -112,14 +117,167 @@ class World(Protocol):
     def __exit__(self, *exc) -> None: ...
 
 
-ENGINES = {"pybullet": "hex_sim.pybullet_world:PyBulletWorld"}
+ENGINES = {"pybullet": "hex_sim.pybullet_world:PyBulletWorld", "mujoco": "hex_sim.mujoco_world:MuJoCoWorld"}
 """Engine name -> the class that implements World (imported only when asked for)."""
 
 
-def make_world(engine: str = "pybullet", *, model: PhantomXModel | None = None,
-               physics: PhysicsConfig | None = None) -> World:
-    """A World of the named engine."""
+def check_engine(engine: str) -> str:
+    """`engine` if it is one of ENGINES; ValueError naming the engines otherwise."""
     if engine not in ENGINES:
         raise ValueError(f"unknown physics engine {engine!r}; engines: {', '.join(ENGINES)}")
-    module, name = ENGINES[engine].split(":")
-    return getattr(importlib.import_module(module), name)(model=model, physics=physics)
+    return engine
+
+
+def engine_version(engine: str) -> str:
+    """The installed version of an engine's package ("" if it is not installed)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(check_engine(engine))
+    except PackageNotFoundError:
+        return ""
+
+
+def make_world(engine: str | None = None, *, model: PhantomXModel | None = None,
+               physics: PhysicsConfig | None = None) -> World:
+    """A World of the named engine (default: the one `physics` names, PyBullet unless set)."""
+    physics = physics or PhysicsConfig()
+    if engine is not None and engine != physics.engine:
+        physics = replace(physics, engine=check_engine(engine))
+    module, name = ENGINES[physics.engine].split(":")
+    try:
+        cls = getattr(importlib.import_module(module), name)
+    except ImportError as err:
+        raise ValueError(f"physics engine {physics.engine!r} is not installed here ({err}); "
+                         f"pip install -r requirements.txt") from err
+    return cls(model=model, physics=physics)
+
+
+class EngineWorld:
+    """The engine-neutral half of every World: the servo bank, the control period, the drawn
+    dynamics, the state and the sanity check. An engine adds `_build` (everything of one reset,
+    the robot standing at `stance`), `_physics_step` (one step with the servo's setpoint, rate and
+    torque limit, then `_position`, `_velocity`, `_effort` and the contact ledger brought up to
+    date), `_base` (pose and twist) and `_feet_down` (a bool per leg)."""
+
+    engine = ""  # its name in ENGINES
+
+    def __init__(self, *, model: PhantomXModel | None = None, physics: PhysicsConfig | None = None):
+        self.model = model or PhantomXModel()
+        self.physics = physics or PhysicsConfig(engine=self.engine)
+        if self.physics.engine != self.engine:
+            raise ValueError(f"physics name engine {self.physics.engine!r}, not {self.engine!r}")
+        self.stance = neutral_stance(self.model, self.physics.stance_femur, self.physics.stance_clearance)
+        limits = self.model.joint_limits()
+        self.lower = np.array([limits[n][0] for n in JOINT_NAMES])
+        self.upper = np.array([limits[n][1] for n in JOINT_NAMES])
+        self.servos = ServoBank(self.model.servo, self.lower, self.upper, 1.0 / self.physics.physics_rate)
+        self.course: Course | None = None
+        self.terrain: Terrain | None = None
+        self.dynamics: Dynamics | None = None
+        self._latency_steps = 0
+        self.time = 0.0
+        self._steps = 0
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    @property
+    def clamped_goals(self) -> int:
+        return self.servos.clamped_goals
+
+    def reset(self, course: Course, seed: int, dynamics: Dynamics | None = None) -> WorldState:
+        self.course, self.terrain = course, build_terrain(course, seed)
+        self._build(course, self._apply_dynamics(dynamics))
+        self.servos.reset(self.stance)
+        n = len(JOINT_NAMES)
+        self._position, self._velocity, self._effort = self.stance.copy(), np.zeros(n), np.zeros(n)
+        p = self.physics
+        self.time, self._steps = 0.0, 0
+        self._hold(self.stance, round(p.settle_time * p.physics_rate))
+        self.time, self._steps = 0.0, 0
+        self.servos.start_counting()
+        settled = self.state()  # its contacts are the settling's: not part of any trial
+        report = TickReport(ContactSample.zero(), settled.report.servo_temperatures, settled.report.shutdown)
+        return WorldState(**{**vars(settled), "report": report})
+
+    def step(self, targets: np.ndarray) -> WorldState:
+        """Hold `targets` [rad, JOINT_NAMES order] for one control period."""
+        targets = np.asarray(targets, dtype=float)
+        if targets.shape != (len(JOINT_NAMES),) or not np.all(np.isfinite(targets)):
+            raise ValueError(f"targets must be {len(JOINT_NAMES)} finite joint angles [rad]")
+        n, late = self.physics.substeps, min(self._latency_steps, self.physics.substeps)
+        if late:  # the command is still on its way: the servos hold the previous goal
+            self._hold(None, late)
+        self._hold(targets, n - late)
+        state = self.state()
+        self._check_sane(state)
+        return state
+
+    def _apply_dynamics(self, dynamics: Dynamics | None) -> PhantomXModel:
+        """The robot of this reset (`dynamics`' masses and servo strength); its servo bank made."""
+        model = dynamics.model(self.model) if dynamics is not None else self.model
+        if model.servo != self.servos.spec:
+            clamped = self.servos.clamped_goals
+            self.servos = ServoBank(model.servo, self.lower, self.upper, 1.0 / self.physics.physics_rate)
+            self.servos.clamped_goals = clamped
+        self.dynamics = dynamics
+        self._latency_steps = dynamics.latency_steps(self.physics.physics_rate) if dynamics is not None else 0
+        return model
+
+    def link_friction(self, kind: str) -> float:
+        """The Coulomb coefficient of a link kind's material on the loaded course: the course's own
+        `friction` if it sets one, else the drawn dynamics' value, else the materials table."""
+        course, material = self.course, self.model.material(kind)
+        drawn = self.dynamics.friction_of(material) if self.dynamics is not None and course.friction is None else None
+        return engine_coefficients(material, course.surface, course.friction if drawn is None else drawn)[0]
+
+    def _hold(self, targets: np.ndarray | None, n: int) -> None:
+        """`n` physics steps towards `targets` (None: the goal already set)."""
+        servos = self.servos
+        if targets is not None:
+            servos.set_goal(targets)
+        for _ in range(n):
+            self._physics_step(*servos.step(self._position, self._velocity))
+            servos.account(self._effort)
+        self._steps += n
+        self.time = self._steps / self.physics.physics_rate
+
+    def state(self) -> WorldState:
+        pos, orn, lin, ang = self._base()
+        return WorldState(
+            time=self.time,
+            joint_positions=self._position.copy(), joint_velocities=self._velocity.copy(),
+            joint_efforts=self._effort.copy(),  # as read after the last physics step
+            base_position=np.array(pos), base_orientation=np.array(orn),
+            base_linear_velocity=np.array(lin), base_angular_velocity=np.array(ang),
+            foot_contacts=self._feet_down(),
+            report=TickReport(self._ledger.take(), self.servos.temperature.copy(), self._shutdown_text()),
+        )
+
+    def _shutdown_text(self) -> str:
+        down = self.servos.shut_down
+        if not down:
+            return ""
+        a = down[0]
+        return (f"{JOINT_NAMES[a.servo]} {a.reason} at t={a.time:.3f} s "
+                f"({a.temperature:.1f} C; Alarm Shutdown cut its torque)")
+
+    def _check_sane(self, state: WorldState) -> None:
+        values = np.concatenate([state.base_position, state.base_linear_velocity, state.joint_positions])
+        speed = float(np.linalg.norm(state.base_linear_velocity))
+        if not np.all(np.isfinite(values)) or speed > self.physics.max_base_speed:
+            raise PhysicsBlowUp(
+                f"physics diverged at t={state.time:.3f} s (base speed {speed:.3g} m/s, "
+                f"position {state.base_position}); raise physics_rate or solver_iterations")
+
+    def _stance_feet(self) -> list[tuple[float, float, float]]:
+        """The lowest point of each foot in base_link [m], in the neutral stance."""
+        feet = []
+        for leg, angles in zip(LEG_NAMES, self.stance.reshape(len(LEG_NAMES), 3)):
+            x, y, z = foot_position(self.model, leg, *angles)
+            feet.append((x, y, z - self.model.foot_radius))
+        return feet

@@ -44,8 +44,9 @@ def rewrite(src, dst, drop=(), **metadata_changes):
 def test_a_recording_carries_everything_needed_to_run_it_again(small_run):
     rec = load_recording(first_trial(small_run))
     meta = rec.metadata
-    assert meta["format"] == 4 and meta["dynamics"] is None and meta["model"] == MODEL_VERSION and meta["course"] == "paper" and meta["seed"] == 0
+    assert meta["format"] == 5 and meta["dynamics"] is None and meta["model"] == MODEL_VERSION and meta["course"] == "paper" and meta["seed"] == 0
     assert "step_field" in meta["course_yaml"] and meta["physics"]["physics_rate"] == 240.0
+    assert meta["physics"]["engine"] == "pybullet" and meta["engine_version"] == "3.2.7"
     record = json.loads((small_run / "individuals.jsonl").read_text().splitlines()[0])
     assert meta["genome"] == record["genome"]
     assert rec.result().as_dict() == record["result"]

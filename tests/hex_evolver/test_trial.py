@@ -10,6 +10,7 @@ from hex_evolver.cli.trial import run_graph
 from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.trials.launcher import Graph
 from hex_evolver.spec import TrialFailed, TrialSpec
+from hex_sim.world import PhysicsConfig
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 
@@ -19,9 +20,10 @@ def spec(gait: str, course: str = "paper", **kw) -> TrialSpec:
     return TrialSpec(genome=tuple(genome), gait=config, course=course, **kw)
 
 
-@pytest.mark.parametrize("single_process", [False, True], ids=["three processes", "one process"])
-def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process):
-    s = spec("all_terrain", "step_field", seed=3, duration=12.0)
+@pytest.mark.parametrize("single_process, engine", [(False, "pybullet"), (True, "pybullet"), (True, "mujoco")],
+                         ids=["three processes", "one process", "one process, mujoco"])
+def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process, engine):
+    s = spec("all_terrain", "step_field", seed=3, duration=12.0, physics=PhysicsConfig(engine=engine))
     assert run_graph(s, single_process=single_process) == run_inproc(s)
 
 

@@ -54,7 +54,7 @@ TRIAL_START = "trial_start"  # [s sim time] of the trial's first tick; DISARMED 
 CONTROLLER_TRIAL_PARAMETERS = ("genome", "frequency", "coxa_amplitude", TRIAL_START)
 LISTENER_TRIAL_PARAMETERS = ("duration", "finish_x", "max_body_contact", "tick_reports", "control_rate",
                              TRIAL_START)
-SIM_TRIAL_PARAMETERS = ("course", "course_yaml", "seed", "dynamics", "physics_rate", "control_rate",
+SIM_TRIAL_PARAMETERS = ("course", "course_yaml", "seed", "dynamics", "engine", "physics_rate", "control_rate",
                         "solver_iterations")
 
 # -- QoS -------------------------------------------------------------------------------------

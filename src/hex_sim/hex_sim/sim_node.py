@@ -36,7 +36,7 @@ from hex_common.timebase import NS_PER_S, control_period_ns, stamp_to_ns
 from .course import CourseError, build_terrain, load_course, parse_course_text
 from .dynamics import Dynamics
 from .lockstep import Lockstep
-from .world import PhysicsBlowUp, PhysicsConfig, World, make_world
+from .world import ENGINES, PhysicsBlowUp, PhysicsConfig, World, make_world
 
 _RETRANSMIT_PERIOD = 0.1  # [s wall] re-publish the awaited tick for late joiners
 
@@ -53,6 +53,7 @@ class SimNode(Node):
             ("dynamics", "", describe("a trial's drawn dynamics as JSON (hex_sim.dynamics.Dynamics); empty: nominal")),
             ("mode", "lockstep", describe("lockstep (one control period per awaited command) or realtime (wall clock)",
                                           read_only=True)),
+            ("engine", p.engine, describe(f"physics engine ({', '.join(ENGINES)}); applied on sim/reset")),
             ("physics_rate", p.physics_rate, describe("[Hz] physics steps; a whole multiple of control_rate", 1.0, 20000.0)),
             ("control_rate", p.control_rate, describe("[Hz] control ticks", 1.0, 1000.0)),
             ("solver_iterations", p.solver_iterations, describe("PyBullet solver iterations per step", 1, 1000, True)),
@@ -95,7 +96,8 @@ class SimNode(Node):
 
     def _physics(self) -> PhysicsConfig:
         get = lambda name: self.get_parameter(name).value  # noqa: E731
-        return PhysicsConfig(physics_rate=float(get("physics_rate")), control_rate=float(get("control_rate")),
+        return PhysicsConfig(engine=str(get("engine")), physics_rate=float(get("physics_rate")),
+                             control_rate=float(get("control_rate")),
                              solver_iterations=int(get("solver_iterations")))
 
     def _reset_world(self) -> None:
@@ -200,7 +202,8 @@ class SimNode(Node):
     def _publish_status(self) -> None:
         level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK
         values = {"mode": self.mode, "sim_time": f"{self.sim_time:.9f}", "trial_start": f"{self.trial_start_ns / NS_PER_S:.9f}",
-                  "course": self.world.course.name, "seed": str(self.world.terrain.seed),
+                  "engine": self.world.physics.engine, "course": self.world.course.name,
+                  "seed": str(self.world.terrain.seed),
                   "dynamics": self.world.dynamics.profile if self.world.dynamics else "nominal",
                   "rejected_commands": str(self.commands.rejected), "late_commands": str(self.lockstep.late_commands),
                   "clamped_goals": str(self.world.clamped_goals),

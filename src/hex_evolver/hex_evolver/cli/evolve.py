@@ -14,6 +14,7 @@ from hex_controller.gait import GenomeError
 from hex_controller.genome_io import load_gait
 from hex_sim.course import CourseError
 from hex_sim.dynamics import load_profile
+from hex_sim.world import ENGINES
 
 from hex_evolver.evolution.genes import GENE_SPACES
 from hex_evolver.evolution.optimizer import OPTIMIZERS
@@ -47,6 +48,8 @@ def _parse(argv):
                    help="draw each trial's friction, masses, servo strength and command latency from PROFILE (a "
                         "shipped profile, default phantomx-1, or a YAML file; docs/randomization.md), with the "
                         "trial's course seed")
+    p.add_argument("--engine", choices=ENGINES, default="pybullet",
+                   help="the physics engine of every trial: pybullet (default) or mujoco (docs/seams/world.md)")
     p.add_argument("--seed", type=int, default=0, help="the EA's random seed (default 0)")
     p.add_argument("--seed-gait", default="all_terrain", help="gait generation 0 mutates (default all_terrain)")
     p.add_argument("--optimizer", choices=OPTIMIZERS, default="paper",
@@ -97,7 +100,7 @@ def _config(opts) -> RunConfig:
                      resample_seeds=opts.resample_seeds, aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
                      validation_seeds=pick(opts.validation_seeds, "validation_seeds"),
                      randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None,
-                     seed_from=opts.seed_from, seed_genomes=seeds)
+                     seed_from=opts.seed_from, seed_genomes=seeds, engine=opts.engine)
 
 
 class Progress:

@@ -11,6 +11,8 @@ import bisect
 import sys
 import time
 
+from hex_sim.world import ENGINES, engine_version
+
 from hex_evolver.recording.replay import load_recording, recorded_poses
 from hex_evolver.trials.rerun import resimulate
 
@@ -34,6 +36,9 @@ def _parse(argv):
                         help="keep the node up S s after the last message so it is delivered (default 1)")
     parser.add_argument("--tolerance", type=float, default=0.0,
                         help="--resimulate: largest accepted difference of a figure (default 0: to the bit)")
+    parser.add_argument("--engine", choices=ENGINES,
+                        help="--resimulate in this physics engine instead of the recording's own (a transfer check: "
+                             "expect differences)")
     parser.add_argument("--out", help="--render: output file, .gif or .mp4")
     parser.add_argument("--speed", type=float, default=1.0, help="--render: playback speed (default 1, real time)")
     parser.add_argument("--fps", type=float, default=10.0, help="--render: frames per second of the video (default 10)")
@@ -51,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         recording = load_recording(opts.recording)
         if opts.resimulate:
-            return _resimulate(recording, opts.tolerance)
+            return _resimulate(recording, opts.tolerance, opts.engine)
         if opts.render:
             return _render(recording, opts)
         return _replay(recording, opts)
@@ -60,10 +65,15 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
 
-def _resimulate(recording, tolerance: float) -> int:
-    outcome = resimulate(recording, tolerance)
-    r = outcome.rerun
-    print(f"re-run: {r.end_reason} after {r.elapsed:.2f} s, distance {r.distance:.4f} m, fitness {r.fitness:.6f}")
+def _resimulate(recording, tolerance: float, engine: str | None = None) -> int:
+    outcome = resimulate(recording, tolerance, engine)
+    r, engine = outcome.rerun, outcome.engine
+    recorded_engine = recording.metadata.get("physics", {}).get("engine", "pybullet")
+    version = recording.metadata.get("engine_version")
+    if engine == recorded_engine and version and version != engine_version(engine):
+        print(f"note: recorded with {engine} {version}, re-run with {engine_version(engine)}: a different engine "
+              f"version may not reproduce it to the bit", file=sys.stderr)
+    print(f"re-run in {engine}: {r.end_reason} after {r.elapsed:.2f} s, distance {r.distance:.4f} m, fitness {r.fitness:.6f}")
     if outcome.reproduced:
         same = "identical" if tolerance == 0 else f"within {tolerance:g}"
         poses = (f", and so are all {outcome.poses_compared} recorded base poses" if outcome.poses_compared

@@ -15,6 +15,7 @@ from hex_controller.genome_io import load_gait
 from hex_listener.fitness import TrialResult
 from hex_sim.course import CourseError, load_course
 from hex_sim.dynamics import draw_for
+from hex_sim.world import ENGINES, PhysicsConfig
 
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
@@ -37,6 +38,8 @@ def _parse(argv):
     parser.add_argument("--randomize", metavar="PROFILE",
                         help="draw the trial's friction, masses, servo strength and latency from PROFILE (phantomx-1 "
                              "or a YAML file) with --seed, as hex-evolve --randomize does")
+    parser.add_argument("--engine", choices=ENGINES, default="pybullet",
+                        help="the physics engine: pybullet (default) or mujoco")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
     parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
@@ -100,7 +103,8 @@ def main(argv: list[str] | None = None) -> int:
         course = load_course(opts.course)
         dynamics = draw_for(opts.randomize, opts.seed, course) if opts.randomize else None
         spec = TrialSpec(genome=tuple(genome), gait=gait, course=opts.course, seed=opts.seed, duration=opts.duration,
-                         max_body_contact=opts.max_body_contact, dynamics=dynamics)
+                         max_body_contact=opts.max_body_contact, dynamics=dynamics,
+                         physics=PhysicsConfig(engine=opts.engine))
         record = _record_path(opts.record)
         wall = time.perf_counter()
         result = (run_recorded_inproc(spec, record) if opts.inproc

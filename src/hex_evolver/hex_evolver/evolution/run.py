@@ -33,6 +33,7 @@ from hex_controller.gait import GaitConfig, validate_genome
 from hex_controller.genome_io import dump_gait, load_gait
 from hex_sim.course import load_course
 from hex_sim.dynamics import Dynamics, draw_for, load_profile
+from hex_sim.world import PhysicsConfig, check_engine
 from hex_common.contract import CONTROL_RATE, TRIAL_DURATION
 from hex_common.robot_model import MODEL_VERSION
 
@@ -74,6 +75,7 @@ class RunConfig:
     seed_genomes: list | None = None  # those genomes, as read when the run started (a resume needs no folder)
     randomize: dict | None = None  # the dynamics profile (hex_sim.dynamics.Profile.as_dict) each trial draws from
     #   with its course seed; None: the nominal robot (the paper's)
+    engine: str = "pybullet"  # the physics engine of every trial (hex_sim.world.ENGINES)
 
     def validate(self) -> tuple[np.ndarray, GaitConfig]:
         """The seed gait, after checking everything that can be checked before a run starts."""
@@ -87,6 +89,7 @@ class RunConfig:
         for g in self.seed_genomes or ():
             validate_genome(g)
         check_optimizer(self.optimizer)
+        check_engine(self.engine)
         if self.randomize is not None:
             load_profile(self.randomize)
         if not (math.isfinite(self.duration) and self.duration > 0):
@@ -128,6 +131,7 @@ class Run:
         self.gait = gait or seed_gait
         self.space = gene_space(config.ea.genes)
         self._draws: dict[int, Dynamics] = {}
+        self._physics = PhysicsConfig(engine=config.engine)
 
     @classmethod
     def create(cls, parent: Path, config: RunConfig, name: str | None = None) -> "Run":
@@ -164,7 +168,7 @@ class Run:
         genome, gait = self.space.split(vector, self.gait)
         return TrialSpec(genome=tuple(genome), gait=gait, course=self.config.course, seed=seed,
                          duration=self.config.duration, max_body_contact=math.inf if body is None else body,
-                         dynamics=self._dynamics(seed))
+                         dynamics=self._dynamics(seed), physics=self._physics)
 
     def _dynamics(self, seed: int) -> Dynamics | None:
         """The dynamics of course seed `seed`'s trials (the same for every genome on that seed)."""
@@ -266,7 +270,8 @@ class Run:
                   for s, o in sorted(outcomes.items())]
         genome, gait = self.space.split(genome, self.gait)
         record = {"generation": g, "individual": i, "genome": [float(x) for x in genome],
-                  **({"gait": asdict(gait)} if self.space.name != "paper" else {})}
+                  **({"gait": asdict(gait)} if self.space.name != "paper" else {}),
+                  **({"engine": self.config.engine} if self.config.engine != "pybullet" else {})}
         if len(trials) == 1 and not self.config.resample_seeds:  # the paper's setting: the record as it always was
             return {**record, **{k: v for k, v in trials[0].items() if k != "seed"}}
         return {**record, "result": combine([t["result"] for t in trials], self.config.aggregate),

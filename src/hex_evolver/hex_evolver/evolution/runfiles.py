@@ -13,7 +13,7 @@ def versions() -> dict:
     from importlib.metadata import PackageNotFoundError, version
 
     out = {"python": sys.version.split()[0]}
-    for pkg in ("pybullet", "numpy", "deap", "cma", "ribs", "mcap", "ros-jazzy-rclpy"):
+    for pkg in ("pybullet", "mujoco", "numpy", "deap", "cma", "ribs", "mcap", "ros-jazzy-rclpy"):
         try:
             out[pkg] = version(pkg)
         except PackageNotFoundError:

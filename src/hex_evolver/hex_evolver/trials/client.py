@@ -32,7 +32,7 @@ from hex_evolver.spec import TrialFailed, TrialSpec
 
 def _sim_physics(physics: PhysicsConfig) -> dict:
     """The physics settings the sim node takes as parameters; any other must be the default."""
-    exposed = {"physics_rate": float(physics.physics_rate), "control_rate": float(physics.control_rate),
+    exposed = {"engine": physics.engine, "physics_rate": float(physics.physics_rate), "control_rate": float(physics.control_rate),
                "solver_iterations": int(physics.solver_iterations)}
     default = PhysicsConfig()
     if other := [f for f in vars(physics) if f not in exposed and getattr(physics, f) != getattr(default, f)]:

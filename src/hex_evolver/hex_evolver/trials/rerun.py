@@ -3,12 +3,13 @@ base poses compared with the re-run, to the bit or within a tolerance."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
 from hex_common.timebase import control_period_ns, stamp_to_ns
 from hex_listener.fitness import TrialResult
+from hex_sim.world import check_engine
 
 from hex_evolver.recording.mcap_file import ODOM_TOPIC
 from hex_evolver.recording.replay import Recording
@@ -22,15 +23,19 @@ class Resimulation:
     rerun: TrialResult
     mismatches: list[str]  # empty when the trial reproduced
     poses_compared: int  # recorded base poses checked against the re-run
+    engine: str = "pybullet"  # the engine of the re-run
 
     @property
     def reproduced(self) -> bool:
         return not self.mismatches
 
 
-def resimulate(recording: Recording, tolerance: float = 0.0) -> Resimulation:
-    """Run the recorded trial again and compare result figures and recorded poses (|a - b| <= tolerance)."""
+def resimulate(recording: Recording, tolerance: float = 0.0, engine: str | None = None) -> Resimulation:
+    """Run the recorded trial again (in its own engine, or in `engine`) and compare result figures and
+    recorded poses (|a - b| <= tolerance)."""
     spec = recording.spec()
+    if engine is not None:
+        spec = replace(spec, physics=replace(spec.physics, engine=check_engine(engine)))
     recorded = recording.result()
     period_ns = control_period_ns(spec.physics.control_rate)
     odom = recording.decoded(ODOM_TOPIC)
@@ -47,7 +52,7 @@ def resimulate(recording: Recording, tolerance: float = 0.0) -> Resimulation:
     divergence = first_divergence(recorded_poses, poses, tolerance, spec.physics.control_rate)
     if divergence:
         mismatches.append(divergence)
-    return Resimulation(recorded, rerun, mismatches, len(recorded_poses))
+    return Resimulation(recorded, rerun, mismatches, len(recorded_poses), spec.physics.engine)
 
 
 def compare_results(recorded: TrialResult, rerun: TrialResult, tolerance: float = 0.0) -> list[str]:

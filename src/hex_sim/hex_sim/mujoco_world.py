@@ -156,7 +156,7 @@ class MuJoCoWorld(EngineWorld):
         m.actuator_forcerange[:, 0] = -live
         m.actuator_forcerange[:, 1] = live
         slope = self.servos.spec.compliance_slope  # the duty saturates a slope away from the goal
-        d.ctrl[:] = q + np.clip(self.servos.goal - q, -slope, slope)
+        d.ctrl[:] = q + np.minimum(np.maximum(self.servos.goal - q, -slope), slope)
         mujoco.mj_step(m, d)
         self._account_contacts()
         self._position = d.qpos[self._qadr]

@@ -84,16 +84,16 @@ class ServoBank:
         (setpoint [rad], setpoint rate [rad/s], torque limit [N*m])."""
         spec = self.spec
         w0, tau = spec.no_load_speed, spec.stall_torque
-        max_move = w0 * self.dt
-        move = np.clip(self.goal - self.setpoint, -max_move, max_move)
+        max_move = w0 * self.dt  # (np.minimum(np.maximum(...)) is np.clip for finite values, at a third of its cost)
+        move = np.minimum(np.maximum(self.goal - self.setpoint, -max_move), max_move)
         self.setpoint = self.setpoint + move
         driving = move * velocity > 0
-        speed_margin = np.clip(1.0 - np.abs(velocity) / w0, 0.0, 1.0)
+        speed_margin = np.minimum(np.maximum(1.0 - np.abs(velocity) / w0, 0.0), 1.0)
         self.available = np.where(self.enabled, np.where(driving, tau * speed_margin, tau), 0.0)
         # the error this step will end with: evaluated at the start, the torque lags the joint by a step and
         # a held leg trembles at 240 Hz; this semi-implicit form holds it still at every rate
         error = np.abs(self.goal - (np.asarray(position, dtype=float) + np.asarray(velocity, dtype=float) * self.dt))
-        compliance = tau * np.clip(error / spec.compliance_slope, 0.0, 1.0)
+        compliance = tau * np.minimum(np.maximum(error / spec.compliance_slope, 0.0), 1.0)
         self.torque_limit = np.minimum(self.available, compliance)
         return self.setpoint, move / self.dt, self.torque_limit
 
@@ -113,6 +113,9 @@ class ServoBank:
         self.steps += 1
         self.steps_at_limit += at_limit
         self._at_limit_run = np.where(at_limit, self._at_limit_run + dt, 0.0)
+        hot, overloaded = self.temperature >= spec.temperature_limit, self._at_limit_run >= spec.overload_time - 1e-12
+        if not (self.enabled & (hot | overloaded)).any():  # nothing to raise (the common case: no Python loop)
+            return []
         time = self.steps * dt
         raised = []
         for i in np.flatnonzero(self.enabled):

@@ -24,6 +24,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from scipy.stats import spearmanr
 
 from hex_controller.genome_io import load_gait
 from hex_evolver.trials.evaluator import Job
@@ -40,16 +41,7 @@ REFERENCE = PhysicsConfig(physics_rate=960.0, solver_iterations=50)
 
 def spearman(a, b) -> float:
     """Spearman's rho with average ranks for ties."""
-    def ranks(x):
-        x = np.asarray(x, dtype=float)
-        order = np.argsort(x, kind="stable")
-        r = np.empty(len(x))
-        r[order] = np.arange(len(x), dtype=float)
-        for v in np.unique(x):  # ties share their mean rank
-            r[x == v] = r[x == v].mean()
-        return r
-    ra, rb = ranks(a), ranks(b)
-    return float(np.corrcoef(ra, rb)[0, 1])
+    return float(spearmanr(a, b).statistic)
 
 
 def _physics(text: str) -> PhysicsConfig:

@@ -4,7 +4,7 @@
 FROM ros:jazzy-ros-base
 
 RUN apt-get update && apt-get install -y --no-install-recommends \
-        python3-pip python3-numpy python3-yaml python3-matplotlib python3-pytest python3-colcon-common-extensions \
+        python3-pip python3-numpy python3-scipy python3-yaml python3-matplotlib python3-pytest python3-colcon-common-extensions \
     && rm -rf /var/lib/apt/lists/*
 # Not packaged for Jazzy's Ubuntu (24.04) in apt: from PyPI, pinned as in requirements.txt.
 RUN pip3 install --no-cache-dir --break-system-packages \

@@ -22,6 +22,7 @@
   <exec_depend>python-deap-pip</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-pil</exec_depend>
   <!-- from PyPI only (no rosdep key): cma, ribs, mcap, mcap-ros2-support; pinned in requirements.txt, see ros2_ws/README.md -->
   <test_depend>python3-pytest</test_depend>

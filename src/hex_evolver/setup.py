@@ -12,6 +12,7 @@ entry_points = {
     "worker": "hex_evolver.trials.worker:main", "hex-worker": "hex_evolver.trials.worker:main",
     "replay": "hex_evolver.cli.replay:main", "hex-replay": "hex_evolver.cli.replay:main",
     "report": "hex_evolver.cli.report:main", "hex-report": "hex_evolver.cli.report:main",
+    "transfer": "hex_evolver.cli.transfer:main", "hex-transfer": "hex_evolver.cli.transfer:main",
 }
 
 setup(

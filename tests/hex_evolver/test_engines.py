@@ -7,6 +7,7 @@ import pytest
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.cli.replay import main as replay
 from hex_evolver.cli.trial import main as trial
+from hex_evolver.cli.transfer import main as transfer
 from hex_evolver.recording.replay import load_recording
 from hex_sim.world import engine_version
 
@@ -55,3 +56,44 @@ def test_an_unknown_engine_is_refused_with_exit_2_naming_the_engines(main, args,
         main([*args, "--engine", "ode"])
     err = capsys.readouterr().err
     assert exit_.value.code == 2 and "invalid choice: 'ode'" in err and "'pybullet', 'mujoco'" in err
+
+
+def test_hex_transfer_scores_a_run_and_a_gait_in_both_engines_with_the_runs_transfer_ratio(mujoco_run, tmp_path,
+                                                                                           capsys):
+    out = tmp_path / "transfer.json"
+    assert transfer([str(mujoco_run), "--gait", "all_terrain", "--seeds", "100-101", "--duration", "3",
+                     "--workers", "1", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "| mj chosen | mujoco | pybullet |" in text and "| all_terrain | - | mujoco |" in text
+    data = json.loads(out.read_text())
+    rows = {(r["subject"], r["engine"]): r for r in data["rows"]}
+    assert set(rows) == {(s, e) for s in ("mj chosen", "all_terrain") for e in ("pybullet", "mujoco")}
+    assert all(len(r["distances"]) == 2 for r in rows.values())
+    (ratio,) = data["transfer"]  # only the evolved gait has a home engine
+    assert ratio["from"] == "mujoco" and ratio["to"] == "pybullet"
+    assert ratio["ratio"] == pytest.approx(rows[("mj chosen", "pybullet")]["distance_mean"]
+                                           / rows[("mj chosen", "mujoco")]["distance_mean"])
+
+
+def test_hex_transfer_ranks_one_generation_in_both_engines(mujoco_run, capsys):
+    assert transfer([str(mujoco_run), "--generation", "1", "--genomes", "3", "--seeds", "100", "--duration", "3",
+                     "--workers", "1"]) == 0
+    line = capsys.readouterr().out
+    rho = float(line.rsplit(" ", 1)[1])
+    assert "3 genomes of generation 1, course seed 100" in line and -1.0 <= rho <= 1.0
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--seeds", "0-3"], "--seeds [0] were training seeds of mj chosen"),
+    (["--engines", "pybullet"], "--engines needs two engines or more"),
+    (["--engines", "pybullet,ode"], "unknown physics engine 'ode'"),
+    (["--seeds", "9-3"], "need 0 <= A <= B"),
+    (["--generation", "7"], "has 0 genomes in generation 7")])
+def test_hex_transfer_refuses_bad_input_with_exit_2_and_the_reason(mujoco_run, args, message, capsys):
+    assert transfer([str(mujoco_run), *args]) == 2
+    assert message in capsys.readouterr().err
+
+
+def test_hex_transfer_refuses_a_folder_that_is_no_run(tmp_path, capsys):
+    assert transfer([str(tmp_path)]) == 2
+    assert "is not a run folder" in capsys.readouterr().err

@@ -1,0 +1,101 @@
+"""hex-transfer (ros2 run hex_evolver transfer): score gaits in every physics engine, on the same unseen seeds.
+
+  hex-transfer RUN_DIR ... [--gait NAME ...]      each run's chosen gait (else best) and each named gait,
+                                                  in each of --engines, on --seeds; the transfer ratio of
+                                                  each run's gait from the engine it was evolved in
+  hex-transfer RUN_DIR --generation G --genomes K the rank agreement (Spearman) of K genomes of
+                                                  generation G between the engines
+
+Prints a Markdown table; --json writes every trial's figures.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from hex_controller.gait import GenomeError
+from hex_sim.course import CourseError
+from hex_sim.world import ENGINES, check_engine
+
+from hex_evolver.report.transfer import (check_seeds, gait_subject, generation_genomes, rank_agreement, run_subject,
+                                         score, table, transfer_ratios)
+
+
+def _parse(argv):
+    p = argparse.ArgumentParser(prog="hex-transfer", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("runs", nargs="*", metavar="RUN_DIR", help="run folders written by hex-evolve")
+    p.add_argument("--gait", action="append", default=[], metavar="NAME",
+                   help="also a shipped gait (all_terrain, flat_tripod) or a genome YAML (repeatable)")
+    p.add_argument("--engines", default=",".join(ENGINES), help=f"comma-separated (default {','.join(ENGINES)})")
+    p.add_argument("--seeds", default="100-109", metavar="A-B",
+                   help="course seeds A..B, none a training seed of a run (default 100-109)")
+    p.add_argument("--course", default="paper", help="course (default paper)")
+    p.add_argument("--duration", type=float, default=90.0, help="trial time limit [s] (default 90)")
+    p.add_argument("--generation", type=int, metavar="G", help="rank agreement of this generation of the one RUN_DIR")
+    p.add_argument("--genomes", type=int, default=50, metavar="K", help="with --generation: its first K genomes")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="trial processes (default: one per core)")
+    p.add_argument("--json", metavar="FILE", help="write every figure to FILE")
+    return p.parse_args(argv)
+
+
+def _seeds(text: str) -> list[int]:
+    a, _, b = text.partition("-")
+    try:
+        first, last = int(a), int(b or a)
+    except ValueError:
+        raise ValueError(f"--seeds must be A-B such as 100-109, got {text!r}") from None
+    if not 0 <= first <= last:
+        raise ValueError(f"--seeds {text}: need 0 <= A <= B")
+    return list(range(first, last + 1))
+
+
+def main(argv: list[str] | None = None) -> int:
+    from hex_evolver.trials.inproc import InprocEvaluator
+
+    opts = _parse(sys.argv[1:] if argv is None else argv)
+    try:
+        engines = [check_engine(e.strip()) for e in opts.engines.split(",") if e.strip()]
+        if len(engines) < 2:
+            raise ValueError(f"--engines needs two engines or more, got {opts.engines!r}")
+        if opts.workers < 1 or not opts.duration > 0:
+            raise ValueError("--workers must be at least 1 and --duration positive")
+        seeds = _seeds(opts.seeds)
+        if opts.generation is not None:
+            if len(opts.runs) != 1 or opts.gait:
+                raise ValueError("--generation takes exactly one RUN_DIR and no --gait")
+            genomes = generation_genomes(Path(opts.runs[0]), opts.generation, opts.genomes)
+            subjects = []
+        else:
+            subjects = [run_subject(Path(r)) for r in opts.runs] + [gait_subject(g) for g in opts.gait]
+            if not subjects:
+                raise ValueError("name a RUN_DIR or a --gait to score")
+            check_seeds(subjects, seeds)
+    except (ValueError, FileNotFoundError, GenomeError, CourseError) as err:
+        print(f"hex-transfer: {err}", file=sys.stderr)
+        return 2
+    evaluator = InprocEvaluator(workers=opts.workers)
+    try:
+        if opts.generation is not None:
+            out = rank_agreement(genomes, engines, seeds[0], evaluator, opts.course, opts.duration)
+            print(f"{out['genomes']} genomes of generation {opts.generation}, course seed {out['seed']}: Spearman's "
+                  "rho of their fitness, " + ", ".join(f"{engines[0]} vs {e} {rho:.2f}" for e, rho in out["spearman"].items()))
+        else:
+            rows = score(subjects, engines, seeds, evaluator, opts.course, opts.duration)
+            out = {"rows": rows, "transfer": transfer_ratios(rows)}
+            print(table(rows, out["transfer"]), end="")
+    except RuntimeError as err:
+        print(f"hex-transfer: {err}", file=sys.stderr)
+        return 1
+    finally:
+        evaluator.close()
+    if opts.json:
+        Path(opts.json).write_text(json.dumps(out, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,145 @@
+"""Which engine's gaits transfer: the same genomes scored in several physics engines (no rclpy).
+
+The paper's future work asks which rigid-body engine evolves the most transferable gaits. Here a
+gait is scored in each engine of hex_sim.world.ENGINES on the same course seeds (none of them a
+training seed of the run it came from), and a run's best in the engine it was evolved in is set
+against the same gait in the others: the transfer ratio is the mean distance in the other engine
+over the mean distance at home. The rank agreement of one generation's genomes between engines
+(Spearman's rho of their fitness) says whether the engines would select the same gaits at all.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.stats import spearmanr
+
+from hex_controller.gait import GaitConfig
+from hex_controller.genome_io import load_gait
+from hex_sim.world import PhysicsConfig, check_engine
+
+from hex_evolver.spec import TrialSpec
+from hex_evolver.trials.evaluator import Job
+
+INCLINE_FOOT = 5.9  # [m] of progress on `paper`: the foot of the incline (issue 15's goal line)
+
+
+@dataclass(frozen=True)
+class Subject:
+    name: str
+    genome: tuple[float, ...]
+    gait: GaitConfig
+    home: str | None = None  # the engine it was evolved in (None: a hand-made gait)
+    training_seeds: tuple[int, ...] = ()  # course seeds its selection saw
+
+
+def run_subject(run_dir: Path) -> Subject:
+    """A run's chosen genome (chosen.yaml, picked on validation seeds), else its best.yaml."""
+    run_dir = Path(run_dir)
+    try:
+        config = json.loads((run_dir / "config.json").read_text())
+    except FileNotFoundError:
+        raise FileNotFoundError(f"{run_dir} is not a run folder (no config.json)") from None
+    except json.JSONDecodeError as err:
+        raise ValueError(f"{run_dir}/config.json is not JSON: {err}") from None
+    for name in ("chosen.yaml", "best.yaml"):
+        if (run_dir / name).exists():
+            genome, gait = load_gait(run_dir / name)
+            seed, n = int(config.get("course_seed", 0)), int(config.get("train_seeds", 1))
+            return Subject(f"{run_dir.name} {name[:-5]}", tuple(genome), gait, config.get("engine", "pybullet"),
+                           tuple(range(seed, seed + n)))
+    raise FileNotFoundError(f"{run_dir} has neither chosen.yaml nor best.yaml: let the run finish first")
+
+
+def gait_subject(name: str) -> Subject:
+    genome, gait = load_gait(name)
+    return Subject(name, tuple(genome), gait)
+
+
+def check_seeds(subjects: list[Subject], seeds: list[int]) -> None:
+    for s in subjects:
+        if overlap := sorted(set(seeds) & set(s.training_seeds)):
+            raise ValueError(f"--seeds {overlap} were training seeds of {s.name}: score on unseen seeds "
+                             f"(e.g. --seeds 100-109)")
+
+
+def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluator, course: str = "paper",
+          duration: float = 90.0) -> list[dict]:
+    """One row per subject and engine: every seed's distance, their summary and the incline count."""
+    engines = [check_engine(e) for e in engines]
+    jobs = [Job((i, e, k), TrialSpec(genome=s.genome, gait=s.gait, course=course, seed=seed, duration=duration,
+                                     physics=PhysicsConfig(engine=e)))
+            for i, s in enumerate(subjects) for e in engines for k, seed in enumerate(seeds)]
+    results = {}
+    for outcome in evaluator.run(jobs):
+        if outcome.result is None:
+            raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
+        results[outcome.key] = outcome.result
+    rows = []
+    for i, s in enumerate(subjects):
+        for e in engines:
+            trials = [results[(i, e, k)] for k in range(len(seeds))]
+            d = np.array([t.distance for t in trials])
+            rows.append({"subject": s.name, "home": s.home, "engine": e, "seeds": list(seeds),
+                         "distances": d.tolist(), "end_reasons": [t.end_reason for t in trials],
+                         "distance_mean": float(d.mean()), "distance_sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
+                         "at_incline": int((d >= INCLINE_FOOT).sum())})
+    return rows
+
+
+def transfer_ratios(rows: list[dict]) -> list[dict]:
+    """Per evolved subject and other engine: mean distance there over mean distance at home."""
+    by = {(r["subject"], r["engine"]): r for r in rows}
+    out = []
+    for r in rows:
+        home = by.get((r["subject"], r["home"]))
+        if r["home"] and home and r["engine"] != r["home"] and home["distance_mean"] > 0:
+            out.append({"subject": r["subject"], "from": r["home"], "to": r["engine"],
+                        "ratio": r["distance_mean"] / home["distance_mean"]})
+    return out
+
+
+def generation_genomes(run_dir: Path, generation: int, k: int) -> list[tuple[tuple, GaitConfig]]:
+    """The first k distinct individuals of one generation of a run, with the run's gait."""
+    run_dir = Path(run_dir)
+    config = json.loads((run_dir / "config.json").read_text())
+    default_gait = GaitConfig(**config["gait"]) if "gait" in config else load_gait(config["seed_gait"])[1]
+    rows = [json.loads(line) for line in (run_dir / "individuals.jsonl").read_text().splitlines() if line.strip()]
+    rows = sorted((r for r in rows if r["generation"] == generation and not r.get("duplicate_of")),
+                  key=lambda r: r["individual"])
+    if len(rows) < 3:
+        raise ValueError(f"{run_dir} has {len(rows)} genomes in generation {generation}; need at least 3")
+    return [(tuple(r["genome"]), GaitConfig(**r["gait"]) if r.get("gait") else default_gait) for r in rows[:k]]
+
+
+def rank_agreement(genomes, engines: list[str], seed: int, evaluator, course: str = "paper",
+                   duration: float = 90.0) -> dict:
+    """Spearman's rho between the first engine's fitness of `genomes` and each other engine's."""
+    a, *others = [check_engine(e) for e in engines]
+    jobs = [Job((e, j), TrialSpec(genome=g, gait=gait, course=course, seed=seed, duration=duration,
+                                  physics=PhysicsConfig(engine=e)))
+            for e in (a, *others) for j, (g, gait) in enumerate(genomes)]
+    fitness = {}
+    for outcome in evaluator.run(jobs):
+        if outcome.result is None:
+            raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
+        fitness[outcome.key] = outcome.result.fitness
+    base = [fitness[(a, j)] for j in range(len(genomes))]
+    return {"genomes": len(genomes), "seed": seed, "engines": [a, *others],
+            "spearman": {e: float(spearmanr(base, [fitness[(e, j)] for j in range(len(genomes))]).statistic)
+                         for e in others}}
+
+
+def table(rows: list[dict], ratios: list[dict]) -> str:
+    seeds = rows[0]["seeds"] if rows else []
+    lines = [f"Distance [m] over course seeds {seeds[0]}-{seeds[-1]} (mean +- sd; seeds at x >= {INCLINE_FOOT} m)"
+             if seeds else "", "", "| gait | evolved in | engine | distance | at the incline |", "|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['subject']} | {r['home'] or '-'} | {r['engine']} | {r['distance_mean']:.2f} +- "
+                     f"{r['distance_sd']:.2f} | {r['at_incline']} of {len(r['seeds'])} |")
+    if ratios:
+        lines += ["", "| gait | transfer | ratio |", "|---|---|---|"]
+        lines += [f"| {t['subject']} | {t['from']} -> {t['to']} | {t['ratio']:.2f} |" for t in ratios]
+    return "\n".join(lines) + "\n"

@@ -2,6 +2,7 @@
 import csv
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -136,7 +137,7 @@ def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path, optimizer):
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     args = [sys.executable, "-m", "hex_evolver.cli.evolve", "--population", "6", "--generations", "2", "--duration", "4",
             "--course", "step_field", "--inproc", "--workers", "1", "--out", str(tmp_path), "--name", "k",
-            "--optimizer", optimizer]
+            "--optimizer", optimizer, "--test-seeds", "0", "--validation-seeds", "0"]
     proc = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
     lines = []
@@ -188,6 +189,17 @@ def _edit(path, change):
     path.write_text(json.dumps(data))
 
 
+@pytest.fixture(scope="module")
+def one_generation_run(tmp_path_factory):
+    """A run with one of its two generations done (two training seeds), to be damaged by a copy of it."""
+    out = tmp_path_factory.mktemp("resumable")
+    assert evolve([*TINY, "--inproc", "--workers", "1", "--generations", "1", "--train-seeds", "2", "--out",
+                   str(out), "--name", "r", "--no-record", "--no-report"]) == 0
+    _edit(out / "r" / "config.json", lambda c: c["ea"].update(generations=2))  # one more to go...
+    _edit(out / "r" / "checkpoint.json", lambda c: c["config"].update(generations=2))  # ...consistently
+    return out / "r"
+
+
 @pytest.mark.parametrize("file, change, message", [
     ("config.json", lambda c: c["ea"].update(population=3),
      "optimizer settings differ from config.json's (population: 6 in the checkpoint, 3 in config.json)"),
@@ -195,11 +207,9 @@ def _edit(path, change):
     ("checkpoint.json", lambda c: c.update(generation=99), "is at generation 99, outside the run's 0..2"),
     ("config.json", lambda c: c.update(course_seed=7), "was trained on seeds [0, 1], config.json says [7, 8]"),
 ])
-def test_resuming_a_run_whose_files_no_longer_agree_is_refused_naming_what(tmp_path, capsys, file, change, message):
-    assert evolve([*TINY, "--inproc", "--workers", "1", "--generations", "1", "--train-seeds", "2", "--out",
-                   str(tmp_path), "--name", "r", "--no-record", "--no-report"]) == 0
-    _edit(tmp_path / "r" / "config.json", lambda c: c["ea"].update(generations=2))  # one more to go...
-    _edit(tmp_path / "r" / "checkpoint.json", lambda c: c["config"].update(generations=2))  # ...consistently
+def test_resuming_a_run_whose_files_no_longer_agree_is_refused_naming_what(one_generation_run, tmp_path, capsys,
+                                                                           file, change, message):
+    shutil.copytree(one_generation_run, tmp_path / "r")
     before = (tmp_path / "r" / "individuals.jsonl").read_text()
     _edit(tmp_path / "r" / file, change)
     assert evolve(["--resume", str(tmp_path / "r"), "--inproc", "--workers", "1"]) == 2
@@ -260,7 +270,7 @@ def test_a_worker_already_running_elsewhere_is_found_by_namespace(tmp_path, ros_
     with Graph(namespace="/robot1", domain_id=ros_domain) as remote:
         monkeypatch.setenv("ROS_DOMAIN_ID", str(ros_domain))
         assert evolve([*TINY, "--workers", "0", "--worker", "/robot1", "--out", str(tmp_path), "--name", "remote",
-                       "--no-report"]) == 0
+                       "--no-report", "--no-record"]) == 0
         assert not remote.dead()
     reference = Run.create(tmp_path, RunConfig(ea=EAConfig(population=6, generations=2), course="step_field",
                                                duration=3.0, record=False, test_seeds=0), "reference")

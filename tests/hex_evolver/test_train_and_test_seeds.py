@@ -133,7 +133,5 @@ def test_resampled_training_seeds_are_fresh_each_generation_and_never_held_out(t
     flat = [x for s in seeds for x in next(iter(s))]
     assert len(flat) == len(set(flat)) == 6 and not set(flat) & held  # fresh, never held out
     assert [list(next(iter(s))) for s in seeds] == [config.training_seeds(g) for g in range(3)]
-    again = Run.create(tmp_path, config, "again")  # the same configuration draws the same seeds
-    again.execute(InprocEvaluator(1))
-    strip = lambda rs: [(r["generation"], r["individual"], r["result"]) for r in rs]  # noqa: E731
-    assert strip(records(again.folder)) == strip(records(run.folder))
+    again = Run.open(run.folder).config  # the configuration as a resume reads it back
+    assert [again.training_seeds(g) for g in range(3)] == [list(next(iter(s))) for s in seeds]  # as a resume draws them

@@ -1,11 +1,13 @@
 """The physics engine as configuration: chosen per run and per trial, stored with every trial, and
 resimulated in the engine it was recorded with (docs/seams/world.md)."""
 import json
+import sys
 
 import pytest
 
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.cli.replay import main as replay
+from hex_evolver.cli.report import main as report
 from hex_evolver.cli.trial import main as trial
 from hex_evolver.cli.transfer import main as transfer
 from hex_evolver.recording.replay import load_recording
@@ -97,3 +99,17 @@ def test_hex_transfer_refuses_bad_input_with_exit_2_and_the_reason(mujoco_run, a
 def test_hex_transfer_refuses_a_folder_that_is_no_run(tmp_path, capsys):
     assert transfer([str(tmp_path)]) == 2
     assert "is not a run folder" in capsys.readouterr().err
+
+
+def test_the_report_of_a_mujoco_run_says_so_and_reruns_its_best_in_mujoco(mujoco_run):
+    assert report([str(mujoco_run), "--unseen", "0", "--workers", "1"]) == 0
+    text = (mujoco_run / "report.md").read_text()
+    assert "in mujoco, EA seed" in text and "--duration 3 --engine mujoco`" in text
+
+
+def test_a_recording_whose_engine_is_not_installed_is_refused_naming_it(mujoco_run, monkeypatch, capsys):
+    first = next(iter(sorted((mujoco_run / "trials").glob("*.mcap"))))
+    monkeypatch.setitem(sys.modules, "mujoco", None)  # import mujoco now raises ImportError
+    monkeypatch.delitem(sys.modules, "hex_sim.mujoco_world", raising=False)
+    assert replay([str(first), "--resimulate"]) == 2
+    assert "physics engine 'mujoco' is not installed here" in capsys.readouterr().err

@@ -123,14 +123,15 @@ def _header(run, records, complete, partial) -> str:
     best = rp.two_best(records)[0]
     lines = [f"# Report of run `{run.folder.name}`", "",
              f"{c.ea.population} individuals x {c.ea.generations} generations of {c.duration:g} s trials on course "
-             f"`{c.course}` (seed {c.course_seed}), EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
+             f"`{c.course}` (seed {c.course_seed}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
              f"{len(records) + partial} trials finished: generations {complete[0]}-{complete[-1]} complete"
              + (f", {partial} trials of the next one (left out of this report)." if partial else "."),
              "",
              f"Best: generation {best['generation']}, individual {best['individual']}: distance "
              f"{best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, ended by "
              f"`{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s "
-             f"(`hex-trial --genome best.yaml --course {c.course} --seed {c.course_seed} --duration {c.duration:g}` "
+             f"(`hex-trial --genome best.yaml --course {c.course} --seed {c.course_seed} --duration {c.duration:g}"
+             + (f" --engine {c.engine}" if c.engine != "pybullet" else "") + "` "
              f"in the run folder runs it again).",
              "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
              "generation 23, fitness about 6 for 6.2 m."]

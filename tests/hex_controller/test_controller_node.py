@@ -56,7 +56,7 @@ def test_commands_follow_the_clock_once_armed_stamped_with_the_tick(controller):
     probe, commands, set_params, _, tick = controller
     flat, config = load_gait("flat_tripod")
     assert all(r.successful for r in set_params(genome=flat.tolist(), frequency=config.frequency,
-                                                coxa_amplitude=config.coxa_amplitude))
+                                                coxa_amplitude=config.coxa_amplitude, horizon=1))
     tick(5.0)
     probe.spin_until(lambda: False, 0.3)
     assert commands == []  # disarmed
@@ -74,3 +74,36 @@ def test_commands_follow_the_clock_once_armed_stamped_with_the_tick(controller):
     tick(5.0 + 0.075)  # a re-sent tick is answered again, with the same command
     assert probe.spin_until(lambda: len(commands) == before + 4, 5)
     assert commands[-1] == last
+
+
+def test_with_a_horizon_one_command_covers_that_many_ticks_and_the_next_goes_out_when_it_runs_out(controller):
+    probe, commands, set_params, _, tick = controller
+    gait, config = load_gait("all_terrain")
+    assert all(r.successful for r in set_params(genome=gait.tolist(), horizon=5, control_rate=40.0))
+    assert set_params(trial_start=2.0)[0].successful
+    assert probe.spin_until(lambda: (tick(2.0), len(commands) >= 1)[1], 5)
+    first = commands[0]
+    assert (first.header.stamp.sec, first.header.stamp.nanosec) == (2, 0) and len(first.points) == 5
+    for j, point in enumerate(first.points):  # point j: tick j, j periods on, the gait's angles then
+        assert point.time_from_start.sec * 10**9 + point.time_from_start.nanosec == j * 25_000_000
+        assert np.array(point.positions) == pytest.approx(joint_angles(gait, j * 0.025, config), abs=1e-12)
+    probe.spin_until(lambda: False, 0.2)
+    before = len(commands)
+    for k in range(1, 5):  # ticks it covered: no command
+        tick(2.0 + k * 0.025)
+    probe.spin_until(lambda: False, 0.3)
+    assert len(commands) == before
+    tick(2.125)  # the first tick it did not cover
+    assert probe.spin_until(lambda: len(commands) == before + 1, 5)
+    assert (commands[-1].header.stamp.sec, commands[-1].header.stamp.nanosec) == (2, 125_000_000)
+    assert np.array(commands[-1].points[0].positions) == pytest.approx(joint_angles(gait, 0.125, config), abs=1e-12)
+    tick(2.125)  # sent again by a waiting sim: the command is sent again
+    assert probe.spin_until(lambda: len(commands) == before + 2, 5)
+
+
+@pytest.mark.parametrize("values, reason", [({"horizon": 0}, "horizon"), ({"horizon": 3601}, "horizon"),
+                                            ({"control_rate": 30.0}, "whole number of nanoseconds")])
+def test_a_horizon_or_control_rate_it_cannot_keep_is_refused(controller, values, reason):
+    _, _, set_params, _, _ = controller
+    (result,) = set_params(**values)
+    assert not result.successful and reason in result.reason

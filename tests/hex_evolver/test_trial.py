@@ -20,23 +20,28 @@ def spec(gait: str, course: str = "paper", **kw) -> TrialSpec:
     return TrialSpec(genome=tuple(genome), gait=config, course=course, **kw)
 
 
-@pytest.mark.parametrize("single_process, engine", [(False, "pybullet"), (True, "pybullet"), (True, "mujoco")],
-                         ids=["three processes", "one process", "one process, mujoco"])
-def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process, engine):
+@pytest.mark.parametrize("single_process, engine, horizon", [
+    (False, "pybullet", 1), (True, "pybullet", 1), (True, "mujoco", 1), (False, "pybullet", 40), (True, "pybullet", 7)],
+    ids=["three processes", "one process", "one process, mujoco", "three processes, horizon 40",
+         "one process, horizon 7"])
+def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process, engine, horizon):
+    """For every horizon: the sim steps point j of a command at the j-th tick, so the same goals at the same ticks."""
     s = spec("all_terrain", "step_field", seed=3, duration=12.0, physics=PhysicsConfig(engine=engine))
-    assert run_graph(s, single_process=single_process) == run_inproc(s)
+    assert run_graph(s, single_process=single_process, horizon=horizon) == run_inproc(s)
 
 
 TIPPING = {"course": str(DATA / "boulders.yaml"), "seed": 2}  # 25 cm cells: the seed gait rolls over at once
 
 
-@pytest.mark.parametrize("gait, where, reason", [
-    ("all_terrain", TIPPING, "roll"),
-    (str(DATA / "overloading.yaml"), {"course": "paper"}, "servo_shutdown")])
-def test_graph_and_in_process_agree_when_the_trial_ends_early(gait, where, reason):
-    """Also when the sim's tick report ends it: a servo's Alarm Shutdown, with the contact figures."""
+@pytest.mark.parametrize("gait, where, reason, horizon", [
+    ("all_terrain", TIPPING, "roll", 1),
+    ("all_terrain", TIPPING, "roll", 400),
+    (str(DATA / "overloading.yaml"), {"course": "paper"}, "servo_shutdown", 1)])
+def test_graph_and_in_process_agree_when_the_trial_ends_early(gait, where, reason, horizon):
+    """Also when the sim's tick report ends it (a servo's Alarm Shutdown, with the contact figures), and
+    in the middle of a horizon: the listener ends the trial at its tick, whatever the sim stepped beyond."""
     s = spec(gait, duration=30.0, **where)
-    graph, inproc = run_graph(s), run_inproc(s)
+    graph, inproc = run_graph(s, horizon=horizon), run_inproc(s)
     assert graph == inproc and graph.end_reason == reason
     assert graph.non_foot_load_share > 0 and graph.peak_servo_temperature > 25.0 and graph.hottest_servo
 
@@ -191,7 +196,7 @@ def test_hex_trial_records_the_same_trial_in_process_and_through_the_graph(tmp_p
 
     args = ["--genome", "all_terrain", "--course", "step_field", "--seed", "2", "--duration", "3"]
     assert trial([*args, "--inproc", "--record", str(tmp_path / "inproc.mcap")]) == 0
-    assert trial([*args, "--single-process", "--record", str(tmp_path / "graph.mcap")]) == 0
+    assert trial([*args, "--single-process", "--horizon", "9", "--record", str(tmp_path / "graph.mcap")]) == 0
     assert "recorded" in capsys.readouterr().err
     inproc, graph = load_recording(tmp_path / "inproc.mcap"), load_recording(tmp_path / "graph.mcap")
     assert inproc.result() == graph.result()

@@ -132,6 +132,52 @@ def test_bad_commands_are_rejected_with_a_reason_and_never_step_the_sim(sim):
     assert s.now == before
 
 
+def _horizon(s, goals, offsets_ns=None, names=JOINT_NAMES):
+    """A multi-tick command from the current tick: point j's time_from_start offsets_ns[j] (default j periods)."""
+    msg = JointTrajectory(joint_names=list(names), header=s.joints[-1].header)
+    for j, goal in enumerate(goals):
+        ns = j * 25_000_000 if offsets_ns is None else offsets_ns[j]
+        point = JointTrajectoryPoint(positions=list(goal))
+        point.time_from_start.sec, point.time_from_start.nanosec = ns // 1_000_000_000, ns % 1_000_000_000
+        msg.points.append(point)
+    s.commands.publish(msg)
+
+
+def test_a_horizon_steps_its_ticks_at_once_as_the_same_single_ticks_would(sim):
+    _, s = sim("seed:=4", "course:=step_field")
+    with PyBulletWorld() as world:
+        world.reset(load_course("step_field"), 4)
+        targets = [world.stance + 0.3 * np.sin(2 * math.pi * k / 40 + np.arange(18)) for k in range(30)]
+        expected = [world.step(t) for t in targets]
+    start = s.now
+    _horizon(s, targets[:20])  # one message: 20 ticks
+    assert s.probe.spin_until(lambda: s.now == pytest.approx(start + 20 / 40) and len(s.odom) and
+                              seconds(s.odom[-1].header.stamp) == s.now, 5)
+    stamps = [seconds(o.header.stamp) for o in s.odom]
+    assert all(any(t == pytest.approx(start + k / 40) for t in stamps) for k in range(1, 21))  # a state per tick
+    _horizon(s, targets[20:])
+    assert s.probe.spin_until(lambda: s.now == pytest.approx(start + 30 / 40) and
+                              seconds(s.odom[-1].header.stamp) == s.now, 5)
+    pose = s.odom[-1].pose.pose
+    assert np.array_equal([pose.position.x, pose.position.y, pose.position.z], expected[-1].base_position)
+
+
+@pytest.mark.parametrize("offsets, names, reason", [
+    ([0, 50_000_000, 25_000_000], JOINT_NAMES, "trajectory point 1 is off its tick"),
+    ([0, 25_000_000, 25_000_000], JOINT_NAMES, "trajectory point 2 is out of order"),
+    ([-25_000_000, 0, 25_000_000], JOINT_NAMES, "trajectory point 0 is in the past"),
+    ([0, 25_000_000, 50_000_000], JOINT_NAMES[:17], "17 joint names but 18 positions"),
+])
+def test_a_bad_horizon_is_refused_whole_with_the_reason_and_never_steps(sim, offsets, names, reason):
+    _, s = sim()
+    before, stance = s.now, np.array(s.joints[-1].position)
+    _horizon(s, [stance] * 3, offsets, names)
+    assert s.probe.spin_until(lambda: s.status_values()["rejected_commands"] == "1", 5)
+    assert reason in s.status_values()["last_rejection"]
+    s.probe.spin_until(lambda: False, 0.3)
+    assert s.now == before
+
+
 def test_reset_service_restarts_the_trial_with_monotonic_sim_time(sim):
     _, s = sim()
     first = s.odom[-1].pose.pose.position

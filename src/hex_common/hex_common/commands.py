@@ -32,6 +32,26 @@ class CommandFilter:
             self.last_reason = str(err)
             raise
 
+    def validate_trajectory(self, names, points: list[tuple[int, list[float]]], period_ns: int) -> list[int]:
+        """Check a multi-tick command, `points` as (time_from_start [ns], positions): point j must be for
+        the j-th tick from the stamp (time_from_start j periods), every point well-formed. The joint
+        indices, or CommandRejected (counted) with the reason; nothing of a refused trajectory is used."""
+        try:
+            if not points:
+                raise CommandRejected("command has no trajectory point")
+            for j, (offset, positions) in enumerate(points):
+                if len(points) > 1 and offset != j * period_ns:  # (one point: the tick the stamp names)
+                    what = ("in the past" if offset < 0 else "out of order" if j and offset <= points[j - 1][0]
+                            else "off its tick")
+                    raise CommandRejected(f"trajectory point {j} is {what}: its time_from_start is {offset} ns, "
+                                          f"a horizon's point j must be at j control periods ({j * period_ns} ns)")
+                indices = self._check(list(names), list(positions))
+            return indices
+        except CommandRejected as err:
+            self.rejected += 1
+            self.last_reason = str(err)
+            raise
+
     def apply(self, names, positions) -> np.ndarray:
         """The new goals [rad] after `names`/`positions`, or CommandRejected with the reason."""
         indices = self.validate(names, positions)

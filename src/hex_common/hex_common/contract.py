@@ -51,7 +51,19 @@ BASE_FRAME = "base_link"  # the thorax
 
 # -- the trial protocol's parameters, per node (the trial client sets these, nothing else) ----
 TRIAL_START = "trial_start"  # [s sim time] of the trial's first tick; DISARMED between trials
-CONTROLLER_TRIAL_PARAMETERS = ("genome", "frequency", "coxa_amplitude", TRIAL_START)
+CONTROLLER_TRIAL_PARAMETERS = ("genome", "frequency", "coxa_amplitude", "control_rate", "horizon", TRIAL_START)
+HORIZON = 40  # control ticks per controller command by default: one second of gait (BENCHMARKS.md, section 3:
+#   the graph trial at 1.3x the in-process one, against 1.55-2.3x with a command per tick; longer horizons were no
+#   faster, and a trial that ends early has stepped at most this many ticks too many; docs/interfaces.md "Horizons")
+MAX_HORIZON = 3600  # [ticks] a 90 s trial at 40 Hz
+
+
+def check_horizon(horizon) -> int:
+    """`horizon` if it is a whole number of ticks in 1..MAX_HORIZON; ValueError naming the range otherwise."""
+    if isinstance(horizon, bool) or not isinstance(horizon, int) or not 1 <= horizon <= MAX_HORIZON:
+        raise ValueError(f"--horizon must be a whole number of control ticks in 1..{MAX_HORIZON} (a 90 s trial at "
+                         f"40 Hz), got {horizon!r}")
+    return horizon
 LISTENER_TRIAL_PARAMETERS = ("duration", "finish_x", "max_body_contact", "tick_reports", "control_rate",
                              TRIAL_START)
 SIM_TRIAL_PARAMETERS = ("course", "course_yaml", "seed", "dynamics", "engine", "physics_rate", "control_rate",

@@ -67,7 +67,22 @@ def odometry_msg(s: RobotState, stamp: Time) -> Odometry:
 
 
 def command_msg(angles: np.ndarray, stamp: Time) -> JointTrajectory:
+    """The goals of one control tick, the tick `stamp` names."""
     msg = JointTrajectory(joint_names=_NAMES, points=[JointTrajectoryPoint(positions=angles.tolist())])
+    msg.header.stamp = stamp
+    return msg
+
+
+def trajectory_msg(angles, stamp: Time, period_ns: int) -> JointTrajectory:
+    """The goals of len(angles) consecutive control ticks from the tick `stamp` names: point j is for
+    tick stamp + j periods, its time_from_start j periods (the horizon contract, docs/interfaces.md)."""
+    points = []
+    for j, goal in enumerate(angles):
+        ns = j * period_ns
+        point = JointTrajectoryPoint(positions=np.asarray(goal).tolist())
+        point.time_from_start.sec, point.time_from_start.nanosec = ns // NS_PER_S, ns % NS_PER_S
+        points.append(point)
+    msg = JointTrajectory(joint_names=_NAMES, points=points)
     msg.header.stamp = stamp
     return msg
 

@@ -1,9 +1,11 @@
-"""The controller node: the genome as a parameter, one joint command per control tick.
+"""The controller node: the genome as a parameter, joint commands for the coming control ticks.
 
-With `clock_source: sim` (default) it answers every /clock tick t at or after
-`trial_start` with the gait's angles for trial time t - trial_start, stamped t: in a
-lockstep sim that command is what advances the world. With `clock_source: wall` it runs
-a wall-clock timer at `control_rate` instead, for a real robot.
+With `clock_source: sim` (default) it answers a /clock tick t at or after `trial_start`
+with the gait's angles for the next `horizon` ticks from trial time t - trial_start, stamped t
+(point j for tick t + j control periods): in a lockstep sim that command is what advances the
+world, `horizon` ticks at once. The next command goes out at the first tick it did not cover, or
+when the sim sends a tick again (it waits for it: a command was lost). With `clock_source: wall`
+it runs a wall-clock timer at `control_rate` instead, one tick per command, for a real robot.
 A negative `trial_start` disarms it: it then publishes nothing.
 """
 from __future__ import annotations
@@ -20,8 +22,8 @@ from trajectory_msgs.msg import JointTrajectory
 from hex_common import contract as c
 from hex_common.parameters import describe
 from hex_common.executor import run_nodes
-from hex_common.messages import command_msg
-from hex_common.timebase import seconds_to_ns, stamp_to_ns, trial_time
+from hex_common.messages import command_msg, trajectory_msg
+from hex_common.timebase import control_period_ns, seconds_to_ns, stamp_to_ns, trial_time
 
 from .gait import GaitConfig, GenomeError, joint_angles, validate_genome
 from .genome_io import load_gait
@@ -43,10 +45,15 @@ class ControllerNode(Node):
             "[s] gait time zero on the node's clock; negative = disarmed", c.DISARMED, 1e12))
         self.declare_parameter("clock_source", "sim", describe("sim (a command per /clock tick) or wall (a timer)",
                                                                read_only=True))
-        self.declare_parameter("control_rate", c.CONTROL_RATE, describe("[Hz] wall mode only", 1.0, 1000.0,
-                                                                        read_only=True))
+        self.declare_parameter("control_rate", c.CONTROL_RATE, describe(
+            "[Hz] the control period: of a horizon's points (sim mode, set per trial), of the timer (wall mode, "
+            "read at start)", 1.0, 1000.0))
+        self.declare_parameter("horizon", c.HORIZON, describe(
+            "control ticks per command in sim mode: 1 = one command per tick (closed-loop lockstep); more lets a "
+            "lockstep sim step them at once", 1, c.MAX_HORIZON, True))
         self.genome, self.config = genome, config
         self.start_ns: int | None = None  # None = disarmed
+        self._covered_ns = -1  # [ns sim time] the first tick the commands sent so far do not cover
         self._load_gait_parameters()
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
@@ -73,6 +80,11 @@ class ControllerNode(Node):
                 values[p.name] = p.value
             if p.name == c.TRIAL_START and not (isinstance(p.value, float) and math.isfinite(p.value)):
                 return SetParametersResult(successful=False, reason="trial_start must be a finite number [s]")
+            if p.name == "control_rate":
+                try:
+                    control_period_ns(p.value)
+                except ValueError as err:
+                    return SetParametersResult(successful=False, reason=str(err))
         try:
             _gait_from(values)
         except (GenomeError, ValueError, TypeError) as err:
@@ -86,18 +98,26 @@ class ControllerNode(Node):
         if c.TRIAL_START in names:
             start = float(self.get_parameter(c.TRIAL_START).value)
             self.start_ns = seconds_to_ns(start) if start >= 0 else None
+            self._covered_ns = -1
             self._armed_at = time.monotonic()
             if self.last_clock is not None:
                 self._on_clock(self.last_clock)
 
     def _on_clock(self, msg: Clock) -> None:
-        """Answer every tick, also one the sim re-sends: that is how a lost command is recovered
-        (a lockstep sim re-sends the tick it waits for; a second command for a tick it has
-        already taken is counted as late and ignored)."""
+        """Answer a tick the last command did not cover, and one the sim re-sends: that is how a lost
+        command is recovered (a lockstep sim re-sends the tick it waits for; a second command for a
+        tick it has already taken is counted as late and ignored)."""
+        again = self.last_clock is not None and msg.clock == self.last_clock.clock
         self.last_clock = msg
         t_ns = stamp_to_ns(msg.clock)
-        if self.start_ns is not None and t_ns >= self.start_ns:
-            self._command(trial_time(t_ns - self.start_ns), msg.clock)
+        if self.start_ns is None or t_ns < self.start_ns or (t_ns < self._covered_ns and not again):
+            return
+        period = control_period_ns(float(self.get_parameter("control_rate").value))
+        horizon = int(self.get_parameter("horizon").value)
+        elapsed = t_ns - self.start_ns
+        angles = [joint_angles(self.genome, trial_time(elapsed + j * period), self.config) for j in range(horizon)]
+        self.publisher.publish(trajectory_msg(angles, msg.clock, period))
+        self._covered_ns = t_ns + horizon * period
 
     def _on_wall_tick(self) -> None:
         """Real-robot mode: gait time is wall time since the node was armed."""

@@ -116,6 +116,7 @@ class SimNode(Node):
         self.state = self.world.reset(course, seed, dynamics)
         self.lockstep.reset(period_ns, time.monotonic())
         self.commands = CommandFilter(goals=self.world.stance.copy())
+        self._plan = None  # realtime: (stamp [ns], joint names, points) of the last command
         self.error, self.blown_up, self.blow_up_detail = "", False, ""
         self._reported_shutdown = ""
         self._publish_tick()
@@ -138,12 +139,12 @@ class SimNode(Node):
         return response
 
     def _on_command(self, msg: JointTrajectory) -> None:
-        if not msg.points:
-            self._reject("command has no trajectory point")
-            return
-        names, positions = msg.joint_names, msg.points[0].positions
+        """One tick's goals, or a horizon: point j for the j-th tick from the stamp, all stepped now in
+        lockstep (realtime takes the first point). A bad point refuses the whole command."""
+        names = msg.joint_names
+        points = [(p.time_from_start.sec * NS_PER_S + p.time_from_start.nanosec, p.positions) for p in msg.points]
         try:
-            self.commands.validate(names, positions)
+            self.commands.validate_trajectory(names, points, self.lockstep.period_ns)
         except CommandRejected as err:
             self.get_logger().warning(f"rejected joint command: {err} (held the previous command)",
                                       throttle_duration_sec=1.0)
@@ -152,20 +153,22 @@ class SimNode(Node):
         if not self.lockstep.accepts(stamp_to_ns(msg.header.stamp)):  # for another tick: neither applied nor stepped
             self._publish_status()
             return
-        goals = self.commands.apply(names, positions)
-        if self.mode == "lockstep":
-            self._advance(goals)
-
-    def _reject(self, reason: str) -> None:
-        self.commands.rejected += 1
-        self.commands.last_reason = reason
-        self.get_logger().warning(f"rejected joint command: {reason} (held the previous command)",
-                                  throttle_duration_sec=1.0)
-        self._publish_status()
+        if self.mode != "lockstep":  # realtime: each point at its own tick, as the wall clock brings it
+            self._plan = (stamp_to_ns(msg.header.stamp), names, [positions for _, positions in points])
+            return
+        for _, positions in points:
+            self._advance(self.commands.apply(names, positions))
+            if self.blown_up:
+                break
 
     def _advance(self, goals: np.ndarray | None = None) -> None:
         if self.blown_up:
             return
+        if goals is None and self._plan is not None:  # realtime: the point of the last command for this tick
+            start, names, points = self._plan
+            k = (self.sim_time_ns - start) // self.lockstep.period_ns
+            if 0 <= k < len(points):
+                goals = self.commands.apply(names, points[k])
         try:
             self.state = self.world.step(self.commands.goals if goals is None else goals)
             self.lockstep.advanced(time.monotonic())

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hex_common.contract import HORIZON, MAX_HORIZON, check_horizon
 from hex_controller.gait import GenomeError
 from hex_controller.genome_io import load_gait
 from hex_sim.course import CourseError
@@ -69,6 +70,9 @@ def _parse(argv):
                    help="also run trials on the real PhantomX graph under NAMESPACE (driver, wall-clock "
                         "controller, listener, motion-capture odom); repeatable")
     p.add_argument("--inproc", action="store_true", help="run trials in worker processes without ROS")
+    p.add_argument("--horizon", type=int, default=HORIZON, metavar="TICKS",
+                   help=f"worker graphs: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON}; "
+                        "the same run for every value)")
     p.add_argument("--process-per-node", action="store_true",
                    help="start each local worker as three processes (sim, controller, listener) instead of one")
     p.add_argument("--max-body-contact", type=float, metavar="SECONDS",
@@ -141,7 +145,7 @@ def _evaluator(opts, decimation: int):
     from hex_evolver.trials.graph import GraphEvaluator
 
     return GraphEvaluator(opts.workers, not opts.process_per_node, decimation, remote=tuple(opts.worker),
-                          robots=tuple(opts.robot),
+                          robots=tuple(opts.robot), horizon=opts.horizon,
                           log=lambda m: print(m, file=sys.stderr))
 
 
@@ -150,6 +154,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot)) or (opts.inproc and opts.workers < 1):
             raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
+        check_horizon(opts.horizon)
         run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), _config(opts), opts.name)
         run.check_resumable()
     except (ValueError, GenomeError, CourseError, FileNotFoundError, FileExistsError) as err:

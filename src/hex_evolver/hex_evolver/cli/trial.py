@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from hex_common.contract import TRIAL_DURATION
+from hex_common.contract import HORIZON, MAX_HORIZON, TRIAL_DURATION, check_horizon
 from hex_controller.gait import GenomeError
 from hex_controller.conventions import CONVENTIONS, convert
 from hex_controller.genome_io import load_gait
@@ -44,6 +44,8 @@ def _parse(argv):
     parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
     parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
     parser.add_argument("--timeout", type=float, default=None, help="wall seconds to wait for the result")
+    parser.add_argument("--horizon", type=int, default=HORIZON, metavar="TICKS",
+                        help=f"graph: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON})")
     parser.add_argument("--record", metavar="FILE.mcap", help="record the trial to MCAP (10 Hz), for hex-replay")
     return parser.parse_args(argv)
 
@@ -72,12 +74,12 @@ def run_recorded_inproc(spec: TrialSpec, record: Path | None) -> TrialResult:
 
 
 def run_graph(spec: TrialSpec, single_process: bool = False, timeout: float | None = None,
-              record: Path | None = None) -> TrialResult:
+              record: Path | None = None, horizon: int | None = None) -> TrialResult:
     """Start a worker graph, run the trial over ROS 2 (recording it if `record` is a path), stop the graph."""
     from hex_evolver.trials.graph import GraphWorker
 
     worker = GraphWorker("hex_trial", single_process, RECORD_DECIMATION,
-                         params={"course": spec.course, "seed": spec.seed})
+                         params={"course": spec.course, "seed": spec.seed}, horizon=horizon)
     try:
         return worker.run(Job((-1, -1), spec, record, _metadata(spec)), timeout).result
     finally:
@@ -106,9 +108,10 @@ def main(argv: list[str] | None = None) -> int:
                          max_body_contact=opts.max_body_contact, dynamics=dynamics,
                          physics=PhysicsConfig(engine=opts.engine))
         record = _record_path(opts.record)
+        check_horizon(opts.horizon)
         wall = time.perf_counter()
         result = (run_recorded_inproc(spec, record) if opts.inproc
-                  else run_graph(spec, opts.single_process, opts.timeout, record))
+                  else run_graph(spec, opts.single_process, opts.timeout, record, opts.horizon))
         wall = time.perf_counter() - wall
     except (GenomeError, CourseError, ValueError) as err:
         print(f"hex-trial: {err}", file=sys.stderr)

@@ -4,14 +4,16 @@ from __future__ import annotations
 import threading
 from pathlib import Path
 
+import numpy as np
 from nav_msgs.msg import Odometry
 from rclpy.serialization import deserialize_message, serialize_message
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
-from hex_listener.messages import result_status
 from hex_common.contract import JOINT_COMMANDS, JOINT_STATES, ODOM, TICK_QOS
+from hex_common.messages import command_msg, time_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns
+from hex_listener.messages import result_status
 
 from hex_evolver.recording.mcap_file import RESULT_TOPIC, TrialRecorder, header_stamp_ns
 from hex_evolver.spec import TrialFailed
@@ -53,7 +55,8 @@ class GraphRecording:
             raise TrialFailed(f"the recording did not receive the trial's last tick ({end_ns} ns)")
         with self._lock:
             messages, self._buffer = self._buffer, None
-        unique = {(topic, stamp): raw for topic, raw, stamp in reversed(messages)}  # the sim re-sends a waiting tick
+        unique = {(topic, stamp): raw for topic, raw, stamp in reversed(self._per_tick(messages))}  # the sim
+        #   re-sends a waiting tick
         ticks = (end_ns - start_ns) // self.period_ns + 1
         for topic in (JOINT_STATES, ODOM):
             have = sum(1 for (t, st) in unique if t == topic and start_ns <= st <= end_ns)
@@ -72,6 +75,20 @@ class GraphRecording:
                     recorder.write_frames(stamp, (p.x, p.y, p.z), (q.x, q.y, q.z, q.w), joints)
         recorder.write(RESULT_TOPIC, serialize_message(result_status(result, client.trial_start)), end_ns)
         return recorder.finish(metadata)
+
+    def _per_tick(self, messages: list) -> list:
+        """A horizon command (several points) as the single-tick commands it stands for, point j stamped
+        j periods after it: a recording holds each tick's goals however the controller sent them."""
+        out = []
+        for topic, raw, stamp in messages:
+            command = deserialize_message(raw, JointTrajectory) if topic == JOINT_COMMANDS else None
+            if command is None or len(command.points) < 2:
+                out.append((topic, raw, stamp))
+                continue
+            for j, point in enumerate(command.points):
+                tick = stamp + j * self.period_ns
+                out.append((topic, serialize_message(command_msg(np.asarray(point.positions), time_msg(tick))), tick))
+        return out
 
     def abort(self) -> None:
         with self._lock:

@@ -47,13 +47,13 @@ class TrialClient:
     """Drives the worker graph in `namespace` from `node`, spinning `executor` while it waits."""
 
     def __init__(self, node, executor, namespace: str = "", service_timeout: float = 30.0, health=None,
-                 robot: bool = False):
+                 robot: bool = False, horizon: int = c.HORIZON):
         """`health()`, called while waiting, may raise TrialFailed (e.g. when a node process died).
 
         `robot`: the graph is the real robot (hex_phantomx_driver in the sim's place, poses from
         motion capture): there is no course or physics to set, and poses come at their own rate."""
         self.node, self.executor, self.timeout, self.health = node, executor, service_timeout, health
-        self.robot = robot
+        self.robot, self.horizon = robot, int(horizon)
         ns = namespace.rstrip("/")
         nodes = (c.CONTROLLER_NODE, c.LISTENER_NODE) + (() if robot else (c.SIM_NODE,))
         self._params = {name: node.create_client(SetParametersAtomically, f"{ns}/{name}/set_parameters_atomically")
@@ -107,8 +107,9 @@ class TrialClient:
         """Run one trial; TrialFailed says which step failed and why."""
         limits = spec.limits()
         self._results.clear()  # a restarted remote graph may hand out the same start time again
+        ticks = {} if self.robot else {"control_rate": float(spec.physics.control_rate), "horizon": self.horizon}
         self.set_parameters(c.CONTROLLER_NODE, genome=list(spec.genome), frequency=spec.gait.frequency,
-                            coxa_amplitude=spec.gait.coxa_amplitude, trial_start=c.DISARMED)
+                            coxa_amplitude=spec.gait.coxa_amplitude, trial_start=c.DISARMED, **ticks)
         self.set_parameters(c.LISTENER_NODE, trial_start=c.DISARMED)
         if not self.robot:
             self.set_parameters(c.SIM_NODE, course=spec.course, course_yaml=course_text(spec.course), seed=int(spec.seed),

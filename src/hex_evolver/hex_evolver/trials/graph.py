@@ -25,8 +25,12 @@ class GraphWorker:
     """
 
     def __init__(self, name: str, single_process: bool = False, decimation: int = 4, namespace: str | None = None,
-                 wait: float = 30.0, robot: bool = False, params: dict | None = None):
+                 wait: float = 30.0, robot: bool = False, params: dict | None = None, horizon: int | None = None):
+        """`horizon`: control ticks per controller command (contract.HORIZON unless given)."""
+        from hex_common.contract import HORIZON
+
         self.name = namespace or name
+        self.horizon = HORIZON if horizon is None else int(horizon)
         self.namespace, self.single_process, self.decimation, self.wait = namespace, single_process, decimation, wait
         self.robot = robot  # the real PhantomX: no course to set, poses from motion capture, not recorded
         self.params = params or {}
@@ -55,7 +59,8 @@ class GraphWorker:
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         ns = self.namespace or ""
-        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health, robot=self.robot)
+        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health, robot=self.robot,
+                                  horizon=self.horizon)
         self.recording = GraphRecording(self.node, ns)
         self.client.wait_for_graph(self.wait)
 
@@ -112,10 +117,11 @@ class GraphEvaluator:
     """
 
     def __init__(self, workers: int = 1, single_process: bool = False, decimation: int = 4,
-                 max_attempts: int = 3, log=print, remote: tuple[str, ...] = (), robots: tuple[str, ...] = ()):
+                 max_attempts: int = 3, log=print, remote: tuple[str, ...] = (), robots: tuple[str, ...] = (),
+                 horizon: int | None = None):
         self.max_attempts, self.log = max_attempts, log
-        self.workers = [GraphWorker(f"worker{i}", single_process, decimation) for i in range(workers)]
-        self.workers += [GraphWorker("", single_process, decimation, namespace=ns) for ns in remote]
+        self.workers = [GraphWorker(f"worker{i}", single_process, decimation, horizon=horizon) for i in range(workers)]
+        self.workers += [GraphWorker("", single_process, decimation, namespace=ns, horizon=horizon) for ns in remote]
         self.workers += [GraphWorker("", single_process, decimation, namespace=ns, robot=True) for ns in robots]
         if not self.workers:
             raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")

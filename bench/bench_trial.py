@@ -1,6 +1,6 @@
 """The same 90 s trial through the node graph and in process, side by side, and messages per tick.
 
-    python bench/bench_trial.py [--repeats 3] [--course paper] [--gait all_terrain]
+    python bench/bench_trial.py [--repeats 3] [--course paper] [--gait all_terrain] [--horizons 1,40]
 
 Graph wall time counts from the first service call of the trial to its result (the
 graph is started and discovered beforehand); start-up is reported separately. The three
@@ -35,7 +35,7 @@ TOPICS = {"/clock": Clock, "joint_states": JointState, "odom": Odometry, "sim/ti
 class GraphSession:
     """A started graph with a client node on its domain; optionally counting every topic's messages."""
 
-    def __init__(self, single_process: bool, count: bool = False):
+    def __init__(self, single_process: bool, count: bool = False, horizon: int = 1):
         t0 = time.perf_counter()
         self.graph = Graph(single_process=single_process)
         self.graph.start()
@@ -48,7 +48,7 @@ class GraphSession:
         if count:
             for topic, kind in TOPICS.items():
                 self.node.create_subscription(kind, topic, lambda _m, t=topic: self.counts.__setitem__(t, self.counts[t] + 1), 1000)
-        self.client = TrialClient(self.node, self.executor)
+        self.client = TrialClient(self.node, self.executor, horizon=horizon)
         self.client.wait_for_graph()
         self.startup = time.perf_counter() - t0
 
@@ -69,10 +69,12 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--course", default="paper")
     parser.add_argument("--gait", default="all_terrain")
+    parser.add_argument("--horizons", default="1,40", help="controller horizons [ticks] to compare, comma-separated")
     opts = parser.parse_args()
     genome, config = load_gait(opts.gait)
     spec = TrialSpec(genome=tuple(genome), gait=config, course=opts.course, seed=0, duration=90.0)
-    sessions = {"graph, 3 processes": GraphSession(False), "graph, 1 process": GraphSession(True)}
+    sessions = {f"graph, {n}, horizon {h}": GraphSession(single, horizon=h)
+                for h in map(int, opts.horizons.split(",")) for n, single in (("3 processes", False), ("1 process", True))}
     times = {name: [] for name in ["in process", *sessions]}
     results = {}
     try:
@@ -87,7 +89,7 @@ def main() -> None:
     finally:
         for s in sessions.values():
             s.close()
-    counter = GraphSession(False, count=True)
+    counter = GraphSession(False, count=True, horizon=max(map(int, opts.horizons.split(","))))
     try:
         counter.run(spec)
         counter.client.spin_until(lambda: False, 1.0)

@@ -85,3 +85,20 @@ def test_an_unknown_engine_is_refused_with_the_list():
         make_world("ode")
     with pytest.raises(ValueError, match="unknown physics engine 'ode'"):
         PhysicsConfig(engine="ode")
+
+
+def test_the_servos_never_exceed_the_stall_torque_nor_the_joints_their_ranges(world):
+    """Goals far outside the range, swung fast: the AX-12A's torque and the brackets' stops bound every engine."""
+    states = [world.reset(load_course("step_field"), 1)]
+    for k in range(80):
+        states.append(world.step(world.stance + 2.5 * np.sin(0.9 * k + np.arange(N))))
+    efforts = np.array([s.joint_efforts for s in states])
+    positions = np.array([s.joint_positions for s in states])
+    assert np.abs(efforts).max() <= world.model.servo.stall_torque + 1e-9
+    assert np.abs(efforts).max() > 0.5 * world.model.servo.stall_torque  # they were driven hard
+    limits = world.model.joint_limits()
+    lower, upper = (np.array([limits[n][i] for n in JOINT_NAMES]) for i in (0, 1))
+    assert np.all(positions >= lower - 0.1) and np.all(positions <= upper + 0.1)  # [rad] a stop gives a little
+    #   (MuJoCo's limits are soft constraints: at the stiffest the step allows, a foot striking the ground
+    #   pushes a joint up to 3 deg past its stop)
+    assert world.clamped_goals > 0

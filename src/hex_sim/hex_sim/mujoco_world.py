@@ -119,6 +119,8 @@ class MuJoCoWorld(EngineWorld):
             geom.condim, geom.priority = 3, 1
             geom.friction = (friction[kind], 0.0, 0.0)
             geom.solref = foot_solref if kind == "foot" else hard_solref
+        for joint in spec.joints:  # the brackets' stops: as hard as the step allows (MuJoCo's default is 20 ms)
+            joint.solref_limit = hard_solref
         world = spec.worldbody
         ground = dict(contype=_GROUND_CONTYPE[0], conaffinity=_GROUND_CONTYPE[1], group=_TERRAIN_GROUP,
                       friction=(1.0, 0.0, 0.0), condim=3, priority=0)

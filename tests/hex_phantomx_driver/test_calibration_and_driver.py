@@ -107,7 +107,7 @@ _ANY = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10
                  st.text(max_size=3))
 
 
-@settings(max_examples=1000, deadline=None)
+@settings(max_examples=1500, deadline=None)
 @given(speed=_ANY, timeout=_ANY)
 def test_limits_are_within_what_the_servo_can_do_or_refused(speed, timeout):
     """max_speed:=-1 drove servos to their end stops, NaN failed at the first tick, 1e308 removed the limit."""

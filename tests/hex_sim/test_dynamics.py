@@ -87,7 +87,7 @@ _number = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(
                     st.none(), st.booleans())
 
 
-@settings(max_examples=800, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(key=st.sampled_from(RANGES + ("friction",)), low=_number, high=_number)
 def test_any_range_is_either_physical_and_accepted_or_refused_with_a_profile_error(key, low, high):
     value = [["rubber", low, high]] if key == "friction" else [low, high]
@@ -101,7 +101,7 @@ def test_any_range_is_either_physical_and_accepted_or_refused_with_a_profile_err
     assert float(low) <= got <= float(high) and math.isfinite(got)
 
 
-@settings(max_examples=800, deadline=None)
+@settings(max_examples=1500, deadline=None)
 @given(data=st.dictionaries(st.sampled_from(RANGES + ("friction", "seed", "profile", "junk")), _number, max_size=4))
 def test_dynamics_from_anywhere_are_valid_or_refused_with_a_profile_error(data):
     try:

@@ -214,3 +214,14 @@ def test_hex_trial_records_the_same_trial_in_process_and_through_the_graph(tmp_p
     assert resimulate(graph).reproduced
     assert trial([*args, "--inproc", "--record", str(tmp_path / "trial.bag")]) == 2
     assert "must be a .mcap file" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("horizon", ["0", "3601"])
+def test_a_horizon_outside_1_to_3600_ticks_is_refused_before_anything_starts(horizon, tmp_path, capsys):
+    from hex_evolver.cli.evolve import main as evolve
+    from hex_evolver.cli.trial import main as trial
+
+    assert trial(["--genome", "all_terrain", "--horizon", horizon]) == 2
+    assert evolve(["--horizon", horizon, "--out", str(tmp_path), "--name", "h"]) == 2
+    assert capsys.readouterr().err.count("--horizon must be a whole number of control ticks in 1..3600") == 2
+    assert not (tmp_path / "h").exists()

@@ -8,7 +8,7 @@ RUN apt-get update && apt-get install -y --no-install-recommends \
     && rm -rf /var/lib/apt/lists/*
 # Not packaged for Jazzy's Ubuntu (24.04) in apt: from PyPI, pinned as in requirements.txt.
 RUN pip3 install --no-cache-dir --break-system-packages \
-        pybullet==3.2.7 mujoco==4.0.0 deap==1.4.4 cma==4.6.0 ribs==0.12.0 mcap==1.6.0 mcap-ros2-support==0.6.0 \
+        pybullet==3.2.7 mujoco==4.0.0 deap==1.4.4 cma==4.6.0 ribs==0.12.0 dask==2026.11.0 distributed==2026.11.0 mcap==1.6.0 mcap-ros2-support==0.6.0 \
         dynamixel-sdk==4.1.0
 
 WORKDIR /ws

@@ -13,7 +13,7 @@ ROSDEP_KEYS = {  # imported module -> its rosdep key (a ROS package, or a rosdis
     "numpy": "python3-numpy", "yaml": "python3-yaml", "PIL": "python3-pil", "matplotlib": "python3-matplotlib", "scipy": "python3-scipy",
     "pybullet": "python3-pybullet-pip", "mujoco": "python3-mujoco-pip", "deap": "python-deap-pip", "dynamixel_sdk": "dynamixel_sdk",
 }
-PYPI_ONLY = {"cma": "cma", "ribs": "ribs", "mcap": "mcap", "mcap_ros2": "mcap-ros2-support"}
+PYPI_ONLY = {"cma": "cma", "ribs": "ribs", "distributed": "distributed", "mcap": "mcap", "mcap_ros2": "mcap-ros2-support"}
 """Imported modules with no rosdep key: pinned in requirements.txt, listed in ros2_ws/README.md."""
 OPTIONAL = {"imageio_ffmpeg"}  # tried, with a fallback, never required
 

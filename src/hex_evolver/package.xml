@@ -24,7 +24,7 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-pil</exec_depend>
-  <!-- from PyPI only (no rosdep key): cma, ribs, mcap, mcap-ros2-support; pinned in requirements.txt, see ros2_ws/README.md -->
+  <!-- from PyPI only (no rosdep key): cma, ribs, dask and distributed, mcap, mcap-ros2-support; pinned in requirements.txt, see ros2_ws/README.md -->
   <test_depend>python3-pytest</test_depend>
   <export>
     <build_type>ament_python</build_type>

@@ -6,6 +6,7 @@ from hex_sim.course import course_text
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.recording.replay import load_recording
 from hex_evolver.trials.evaluator import Evaluator, Job
+from hex_evolver.trials.dask_cluster import DaskEvaluator, connect
 from hex_evolver.trials.graph import GraphEvaluator
 from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
 from hex_evolver.spec import TrialSpec
@@ -14,6 +15,7 @@ EVALUATORS = {
     "inproc, 1 process": lambda: InprocEvaluator(1),
     "inproc, 2 processes": lambda: InprocEvaluator(2),
     "graph, 1 worker": lambda: GraphEvaluator(1, max_attempts=1, log=lambda message: None),
+    "dask, a local cluster of 2": lambda: DaskEvaluator(connect("local:2")),
 }
 
 

@@ -70,6 +70,13 @@ def _parse(argv):
                    help="also run trials on the real PhantomX graph under NAMESPACE (driver, wall-clock "
                         "controller, listener, motion-capture odom); repeatable")
     p.add_argument("--inproc", action="store_true", help="run trials in worker processes without ROS")
+    p.add_argument("--cluster", metavar="ADDRESS",
+                   help="run the trials in process on a Dask cluster: tcp://HOST:8786 (`dask scheduler`, then "
+                        "`dask worker tcp://HOST:8786 --nthreads 1` on each machine) or local:N (N processes here); "
+                        "recordings come back to the run folder")
+    p.add_argument("--shared-storage", action="store_true",
+                   help="with --cluster: the workers write recordings straight into the run folder, which every "
+                        "machine mounts at the same path")
     p.add_argument("--horizon", type=int, default=HORIZON, metavar="TICKS",
                    help=f"worker graphs: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON}; "
                         "the same run for every value)")
@@ -137,7 +144,11 @@ def _duration(seconds: float) -> str:
     return f"{m // 60}h{m % 60:02d}m" if m >= 60 else f"{m}m{s:02d}s"
 
 
-def _evaluator(opts, decimation: int):
+def _evaluator(opts, decimation: int, cluster=None):
+    if cluster is not None:
+        from hex_evolver.trials.dask_cluster import DaskEvaluator
+
+        return DaskEvaluator(cluster, decimation, opts.shared_storage)
     if opts.inproc:
         from hex_evolver.trials.inproc import InprocEvaluator
 
@@ -149,15 +160,36 @@ def _evaluator(opts, decimation: int):
                           log=lambda m: print(m, file=sys.stderr))
 
 
+def _workers(opts, cluster) -> str:
+    if cluster is not None:
+        return f"{len(cluster.scheduler_info()['workers'])} Dask worker(s) at {cluster.scheduler.address}"
+    return f"{opts.workers + len(opts.worker) + len(opts.robot)} {'process' if opts.inproc else 'graph'} worker(s)"
+
+
+def _connect(address: str):
+    from hex_evolver.trials.dask_cluster import connect
+
+    return connect(address)
+
+
 def main(argv: list[str] | None = None) -> int:
     opts = _parse(argv)
+    cluster = None
     try:
         if opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot)) or (opts.inproc and opts.workers < 1):
             raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
         check_horizon(opts.horizon)
-        run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), _config(opts), opts.name)
+        if opts.cluster and (opts.inproc or opts.worker or opts.robot):
+            raise ValueError("--cluster runs every trial on the cluster: leave out --inproc, --worker and --robot")
+        if opts.shared_storage and not opts.cluster:
+            raise ValueError("--shared-storage is for --cluster")
+        config = None if opts.resume else _config(opts)  # bad options refused before a cluster is contacted
+        cluster = _connect(opts.cluster) if opts.cluster else None
+        run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), config, opts.name)
         run.check_resumable()
     except (ValueError, GenomeError, CourseError, FileNotFoundError, FileExistsError) as err:
+        if cluster is not None:
+            cluster.close()
         print(f"hex-evolve: {err}", file=sys.stderr)
         return 2
     c = run.config
@@ -165,13 +197,12 @@ def main(argv: list[str] | None = None) -> int:
           + f", population {c.ea.population} x {c.ea.generations} generations, "
           f"{c.duration:g} s trials "
           f"on {c.course} (seed {c.course_seed})"
-          + (f", dynamics drawn from {c.randomize['name']}" if c.randomize else "") + f", {opts.workers + len(opts.worker) + len(opts.robot)} "
-          f"{'process' if opts.inproc else 'graph'} worker(s)"
+          + (f", dynamics drawn from {c.randomize['name']}" if c.randomize else "") + ", " + _workers(opts, cluster)
           + (" [resumed]" if opts.resume else ""), flush=True)
     t0 = time.monotonic()
     evaluator = None
     try:
-        evaluator = _evaluator(opts, c.decimation())
+        evaluator = _evaluator(opts, c.decimation(), cluster)
         best = run.execute(evaluator, Progress())
     except KeyboardInterrupt:
         print(f"\ninterrupted; finished trials are kept. Continue with: hex-evolve --resume {run.folder}", file=sys.stderr)

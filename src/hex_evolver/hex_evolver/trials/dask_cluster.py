@@ -1,0 +1,143 @@
+"""Trials on a Dask distributed cluster (`hex-evolve --cluster ADDRESS`): the Evaluator seam over
+dask.distributed, for when one machine is not enough (no rclpy).
+
+Each job runs in process on a cluster worker, through the same `_inproc_job` a local pool runs,
+so a trial gives the same result on any machine (tested against a local run). A recording is
+written on the worker to a temporary file and comes back to the run folder as bytes, or, with
+`shared_storage`, is written by the worker straight to the job's path (a folder every machine
+mounts at the same place). A worker lost mid-trial costs that trial only: the scheduler runs the
+task again on another worker (a trial is deterministic, so its result does not change); after
+`ALLOWED_FAILURES` lost workers on the same trial its outcome carries the error. A scheduler that
+goes away ends the run with TrialFailed; the finished trials are kept and `--resume` continues.
+
+Start a cluster with `dask scheduler` on one machine and `dask worker tcp://HOST:8786
+--nworkers N --nthreads 1` on each (hex_evolver installed on every one of them), or use
+`local:N`, a LocalCluster of N worker processes on this machine.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+from dataclasses import replace
+from pathlib import Path
+
+from hex_evolver.spec import TrialFailed
+
+from .evaluator import Job, Outcome
+from .inproc import _inproc_job
+
+ALLOWED_FAILURES = 3  # lost workers tolerated per trial before its outcome is an error (Dask's own default)
+CONNECT_TIMEOUT = 10.0  # [s] to reach the scheduler
+
+
+class ClusterError(ValueError):
+    """The cluster cannot be used: no scheduler answers, or it has no workers; says which and how to fix it."""
+
+
+def _remote_job(job: Job, decimation: int, shared_storage: bool):
+    """On a cluster worker: the trial, and its recording's bytes unless the worker wrote it in place."""
+    from distributed import get_worker
+
+    name = get_worker().address
+    if job.record_path is None or shared_storage:
+        return replace(_inproc_job((job, decimation)), worker=name), None
+    folder = tempfile.mkdtemp(prefix="hex_trial_")
+    try:
+        local = replace(job, record_path=Path(folder) / "trial.mcap")
+        outcome = _inproc_job((local, decimation))
+        data = local.record_path.read_bytes() if outcome.result is not None else None
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+    return replace(outcome, worker=name, record_path=job.record_path if data is not None else None), data
+
+
+def connect(address: str, timeout: float | None = None):
+    """A dask.distributed Client of the scheduler at `address` (`local:N`: a LocalCluster of N processes
+    started here) with at least one worker; ClusterError naming the address otherwise."""
+    from distributed import Client, LocalCluster
+
+    timeout = CONNECT_TIMEOUT if timeout is None else timeout
+    if address.startswith("local:"):
+        try:
+            n = int(address.split(":", 1)[1])
+        except ValueError:
+            n = 0
+        if n < 1:
+            raise ClusterError(f"--cluster {address}: local:N needs a number of worker processes N >= 1")
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        return Client(cluster)
+    try:
+        client = Client(address, timeout=timeout)
+    except (OSError, TimeoutError, ValueError) as err:
+        raise ClusterError(f"--cluster {address}: no Dask scheduler answers there within {timeout:g} s ({err}); "
+                           f"start one with `dask scheduler` and workers with `dask worker {address}`") from None
+    try:
+        client.wait_for_workers(1, timeout=timeout)
+    except TimeoutError:
+        client.close()
+        raise ClusterError(f"--cluster {address}: the scheduler has no workers; start some with "
+                           f"`dask worker {address} --nthreads 1`") from None
+    return client
+
+
+class DaskEvaluator:
+    """Trials as tasks on a Dask cluster, yielded as they finish."""
+
+    def __init__(self, client, decimation: int = 4, shared_storage: bool = False):
+        """`client`: from `connect` (or any dask.distributed Client); the evaluator closes it."""
+        self.client, self.decimation, self.shared_storage = client, decimation, shared_storage
+        self.address = client.scheduler.address
+
+    def run(self, jobs):
+        from distributed import as_completed
+
+        jobs = list(jobs)
+        futures = {self.client.submit(_remote_job, job, self.decimation, self.shared_storage, pure=False,
+                                      retries=0): job for job in jobs}
+        try:
+            for future in as_completed(futures):
+                job = futures[future]
+                try:
+                    outcome, data = future.result()
+                except Exception as err:
+                    if _scheduler_gone(err) or self.client.status != "running":
+                        raise
+                    # KilledWorker after ALLOWED_FAILURES lost workers, an error that would not pickle
+                    yield Outcome(job.key, None, f"{type(err).__name__}: {err}", "dask")
+                    continue
+                if data is not None:
+                    _write_atomic(job.record_path, data)
+                yield outcome
+        except Exception as err:
+            if not (_scheduler_gone(err) or self.client.status != "running"):
+                raise
+            raise TrialFailed(f"the Dask scheduler at {self.address} went away ({type(err).__name__}: {err})") from err
+        finally:
+            if self.client.status == "running":
+                for future in futures:
+                    future.cancel()
+
+    def close(self) -> None:
+        if self.client is not None:
+            cluster = self.client.cluster
+            self.client.close()
+            if cluster is not None:
+                cluster.close()
+            self.client = None
+
+
+def _scheduler_gone(err: Exception) -> bool:
+    """Whether `err` says the cluster itself is gone (not one trial's failure)."""
+    from distributed.client import FutureCancelledError
+    from distributed.comm.core import CommClosedError
+
+    return isinstance(err, (CommClosedError, FutureCancelledError, OSError, TimeoutError))
+
+
+def _write_atomic(path: Path, data: bytes) -> None:
+    """A recording from a worker, complete or not at all (as the local recorder renames from .part)."""
+    path = Path(path)
+    part = path.with_name(path.name + ".part")
+    part.write_bytes(data)
+    os.replace(part, path)

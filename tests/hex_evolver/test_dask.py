@@ -1,0 +1,115 @@
+"""Evolution on a Dask distributed cluster (`hex-evolve --cluster`): a real local scheduler and worker
+processes, the same run as on this machine, a worker killed mid-trial, a scheduler that goes away."""
+import json
+import os
+import signal
+from pathlib import Path
+
+import pytest
+
+from hex_controller.genome_io import load_gait
+from hex_evolver.cli.evolve import main as evolve
+from hex_evolver.evolution.paper_ea import EAConfig
+from hex_evolver.evolution.run import Run, RunConfig
+from hex_evolver.recording.replay import load_recording
+from hex_evolver.spec import TrialFailed, TrialSpec
+from hex_evolver.trials import dask_cluster
+from hex_evolver.trials.dask_cluster import DaskEvaluator, connect
+from hex_evolver.trials.evaluator import Job
+from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
+
+TINY = ["--population", "4", "--generations", "2", "--duration", "2", "--course", "step_field", "--test-seeds", "0",
+        "--no-report"]
+
+
+def records(folder: Path) -> dict:
+    return {(r["generation"], r["individual"]): r for r in map(json.loads, (folder / "individuals.jsonl").read_text().splitlines())}
+
+
+def test_a_run_on_a_dask_cluster_is_the_same_run_as_in_process_and_its_recordings_come_home(tmp_path):
+    assert evolve([*TINY, "--cluster", "local:2", "--out", str(tmp_path), "--name", "dask"]) == 0
+    assert evolve([*TINY, "--inproc", "--workers", "1", "--out", str(tmp_path), "--name", "local"]) == 0
+    dask, local = records(tmp_path / "dask"), records(tmp_path / "local")
+    assert {k: (r["genome"], r["result"]) for k, r in dask.items()} == {k: (r["genome"], r["result"]) for k, r in local.items()}
+    assert all(r["worker"].startswith("tcp://127.0.0.1:") for r in dask.values())  # the cluster's workers ran them
+    for r in dask.values():  # every recording is in the run folder, whole, with the same trial
+        assert not r.get("duplicate_of") and load_recording(tmp_path / "dask" / r["trial_file"]).result().as_dict() == r["result"]
+    assert not list((tmp_path / "dask" / "trials").glob("*.part"))
+
+
+def _specs(n: int) -> list[TrialSpec]:
+    genome, gait = load_gait("all_terrain")
+    return [TrialSpec(genome=tuple(genome), gait=gait, course="step_field", seed=s, duration=3.0) for s in range(n)]
+
+
+def test_a_worker_killed_mid_trial_costs_that_trial_only(tmp_path):
+    specs = _specs(6)
+    evaluator = DaskEvaluator(connect("local:2"))
+    client = evaluator.client
+    pids = client.run(os.getpid)  # worker address -> its process
+    killed = []
+    try:
+        outcomes = []
+        for outcome in evaluator.run([Job(("t", i), s) for i, s in enumerate(specs)]):
+            outcomes.append(outcome)
+            if not killed:  # the fault comes on an event: the first outcome, while both workers run a trial
+                busy = [w for w, keys in client.processing().items() if keys]
+                assert busy, "no worker was running a trial"
+                os.kill(pids[busy[0]], signal.SIGKILL)
+                killed.append(busy[0])
+    finally:
+        evaluator.close()
+    assert killed and sorted(o.key for o in outcomes) == [("t", i) for i in range(6)]
+    assert all(o.error == "" for o in outcomes)
+    for o in outcomes:
+        assert o.result == run_inproc(specs[o.key[1]])  # the trial run again elsewhere: the same result
+
+
+def test_a_scheduler_that_goes_away_fails_the_run_and_resume_finishes_it_as_if_nothing_happened(tmp_path):
+    config = RunConfig(ea=EAConfig(population=4, generations=2, seed=2), course="step_field", duration=2.0,
+                       record=False, test_seeds=0)
+    whole = Run.create(tmp_path, config, "whole")
+    whole.execute(InprocEvaluator(1))
+    cut = Run.create(tmp_path, config, "cut")
+    evaluator = DaskEvaluator(connect("local:2"))
+
+    class SchedulerGoesAway:  # the fault on an event: after the third outcome, the whole cluster stops
+        def __init__(self):
+            self.seen = 0
+
+        def run(self, jobs):
+            for outcome in evaluator.run(jobs):
+                yield outcome
+                self.seen += 1
+                if self.seen == 3:
+                    evaluator.client.cluster.close()
+
+        def close(self):
+            evaluator.close()
+
+    faulty = SchedulerGoesAway()
+    with pytest.raises(TrialFailed, match="the Dask scheduler at tcp://127.0.0.1:\\d+ went away"):
+        cut.execute(faulty)
+    faulty.close()
+    done = records(tmp_path / "cut")
+    assert 3 <= len(done) < 8  # what finished is kept
+    Run.open(tmp_path / "cut").execute(InprocEvaluator(1))
+    strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
+    assert strip(records(tmp_path / "cut")) == strip(records(tmp_path / "whole"))
+
+
+def test_a_cluster_that_does_not_answer_is_refused_with_exit_2_and_nothing_written(tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(dask_cluster, "CONNECT_TIMEOUT", 0.5)
+    assert evolve([*TINY, "--cluster", "tcp://127.0.0.1:9", "--out", str(tmp_path), "--name", "nobody"]) == 2
+    err = capsys.readouterr().err
+    assert "--cluster tcp://127.0.0.1:9: no Dask scheduler answers there" in err and "dask scheduler" in err
+    assert not (tmp_path / "nobody").exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--cluster", "local:0"], "local:N needs a number of worker processes N >= 1"),
+    (["--cluster", "local:2", "--inproc"], "--cluster runs every trial on the cluster"),
+    (["--shared-storage"], "--shared-storage is for --cluster")])
+def test_bad_cluster_options_are_refused_with_exit_2(tmp_path, capsys, args, message):
+    assert evolve([*TINY, *args, "--out", str(tmp_path), "--name", "bad"]) == 2
+    assert message in capsys.readouterr().err and not (tmp_path / "bad").exists()

@@ -4,6 +4,7 @@ import os
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
 from mcap.reader import make_reader
 from mcap.writer import Writer
 
@@ -269,3 +270,44 @@ def test_a_recording_of_an_older_robot_model_is_not_re_run_but_still_renders(sma
     assert "replay and --render still show what was recorded" in capsys.readouterr().err
     gif = tmp_path / "old.gif"
     assert replay([str(old), "--render", "--out", str(gif), "--end", "1", "--size", "96x64"]) == 0 and gif.stat().st_size
+
+
+_JSON = st.recursive(st.none() | st.booleans() | st.integers(-10**12, 10**12) | st.floats(allow_nan=False)
+                     | st.text(max_size=12), lambda inner: st.lists(inner, max_size=4)
+                     | st.dictionaries(st.text(max_size=8), inner, max_size=4), max_leaves=8)
+_KEYS = ["format", "model", "genome", "gait", "course", "course_yaml", "seed", "duration", "physics",
+         "max_body_contact", "dynamics", "engine_version"]
+
+
+@pytest.fixture(scope="module")
+def crafted_dir(tmp_path_factory):
+    return tmp_path_factory.mktemp("crafted")
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(changes=st.dictionaries(st.sampled_from(_KEYS), _JSON, min_size=1, max_size=4),
+       drop=st.sets(st.sampled_from(_KEYS), max_size=2))
+def test_crafted_metadata_is_refused_with_a_recording_error_or_describes_a_trial(small_run, crafted_dir, changes, drop):
+    """Whatever hex_trial metadata a file carries, reading the trial out of it never crashes: it is a
+    TrialSpec, or a RecordingError that names the file (hex-replay's exit 2)."""
+    path = crafted_dir / "crafted.mcap"
+    rewrite(first_trial(small_run), path, drop=drop, **changes)
+    try:
+        spec = load_recording(path).spec()
+    except RecordingError as err:
+        assert str(path) in str(err)
+    else:
+        assert len(spec.genome) == 24 and spec.duration > 0
+
+
+@pytest.mark.parametrize("name", ["/msg/X", "__class__", "os/msg/system", "nav_msgs/msg/__class__", "nav_msgs/msg/",
+                                  "builtins/msg/Eval", 5, "nav_msgs/msg/Odometry/extra"])
+def test_a_crafted_message_type_name_is_refused_without_importing_anything_it_names(name):
+    with pytest.raises(RecordingError, match="not a ROS 2 message type name|is not installed here"):
+        message_class(name)
+
+
+def test_a_ros_message_type_name_gives_its_class():
+    from nav_msgs.msg import Odometry
+
+    assert message_class("nav_msgs/msg/Odometry") is Odometry

@@ -12,6 +12,7 @@ import atexit
 import importlib
 import json
 import math
+import re
 import shutil
 import tempfile
 from dataclasses import dataclass
@@ -30,7 +31,7 @@ from hex_evolver.recording.mcap_file import ODOM_TOPIC, RESULT_TOPIC, STATES_TOP
 from hex_evolver.recording.metadata import RECORDING_FORMAT
 from hex_evolver.spec import TrialSpec
 
-from hex_sim.course import CourseError, course_text
+from hex_sim.course import CourseError, course_text, load_course
 
 
 
@@ -90,7 +91,23 @@ class Recording:
         if missing:
             raise RecordingError(f"{self.path} has no hex_trial metadata {missing}: it was not recorded by "
                                  f"hex-evolve, so it cannot be re-run")
-        if int(meta.get("format", 1)) > RECORDING_FORMAT:
+        try:
+            return self._spec(meta, rerun)
+        except RecordingError:
+            raise
+        except (TypeError, ValueError, KeyError, AttributeError, OverflowError) as err:  # CourseError is a ValueError
+            raise RecordingError(f"{self.path}: its hex_trial metadata does not describe a trial this hex-evolver "
+                                 f"can run: {err}") from err
+
+    def _spec(self, meta: dict, rerun: bool) -> TrialSpec:
+        def typed(key, kinds, what, default=None):
+            value = meta.get(key, default)
+            if isinstance(value, bool) or not isinstance(value, kinds):
+                raise RecordingError(f"{self.path}: hex_trial metadata '{key}' must be {what}, got {value!r}: "
+                                     f"the file was not written by hex-evolve, or was altered")
+            return value
+
+        if typed("format", int, "a whole number", 1) > RECORDING_FORMAT:
             raise RecordingError(f"{self.path} is recording format {meta['format']}, newer than this hex-evolver's "
                                  f"{RECORDING_FORMAT}: update hex-evolver to re-run it")
         model = meta.get("model", 1)
@@ -99,19 +116,23 @@ class Recording:
                 f"{self.path} was recorded with robot model {model!r}; this hex-evolver simulates model "
                 f"{MODEL_VERSION} (hex_common.robot_model.MODEL_VERSION says what changed), so the trial cannot be "
                 f"re-run as it was: replay and --render still show what was recorded")
-        course = meta["course"]
+        course = typed("course", str, "a course name or path")
         if "course_yaml" in meta:
-            course = _course_file(meta["course"], meta["course_yaml"])
-        try:
-            physics = PhysicsConfig(**meta.get("physics", {}))
-            body = meta.get("max_body_contact")
-            return TrialSpec(genome=tuple(meta["genome"]), gait=GaitConfig(**meta["gait"]), course=course,
-                             seed=int(meta["seed"]), duration=float(meta["duration"]), physics=physics,
-                             max_body_contact=math.inf if body is None else float(body),
-                             dynamics=None if meta.get("dynamics") is None else Dynamics.from_dict(meta["dynamics"]))
-        except (TypeError, ValueError) as err:
-            raise RecordingError(f"{self.path}: its hex_trial metadata does not describe a trial this hex-evolver "
-                                 f"can run: {err}") from err
+            course = _course_file(course, typed("course_yaml", str, "the course's YAML text"))
+        load_course(course)  # an embedded course that is not a valid course: CourseError, named
+        genome = typed("genome", list, "a list of 24 numbers")
+        if not all(isinstance(g, (int, float)) and not isinstance(g, bool) for g in genome):
+            raise RecordingError(f"{self.path}: hex_trial metadata 'genome' must be 24 numbers, got {genome!r}")
+        physics = PhysicsConfig(**typed("physics", dict, "a mapping of PhysicsConfig fields", {}))
+        body = meta.get("max_body_contact")
+        dynamics = meta.get("dynamics")
+        return TrialSpec(genome=tuple(genome), gait=GaitConfig(**typed("gait", dict, "a mapping of frequency and "
+                                                                                   "coxa_amplitude")),
+                         course=course, seed=typed("seed", int, "a whole number"),
+                         duration=float(typed("duration", (int, float), "a number of seconds")), physics=physics,
+                         max_body_contact=math.inf if body is None else float(typed("max_body_contact", (int, float),
+                                                                                    "a number of seconds or null")),
+                         dynamics=None if dynamics is None else Dynamics.from_dict(dynamics))
 
 
 def _course_file(name: str, text: str) -> str:
@@ -192,13 +213,23 @@ def replay_plan(messages: list[RecordedMessage], rate: float = 1.0) -> list[tupl
     return plan
 
 
+_MESSAGE_TYPE = re.compile(r"[a-z][a-z0-9_]*/msg/[A-Z][A-Za-z0-9]*")
+
+
 def message_class(type_name: str):
-    """The Python class of a ROS 2 message type name such as nav_msgs/msg/Odometry."""
+    """The Python class of a ROS 2 message type name such as nav_msgs/msg/Odometry. A recording names its
+    own types, so a name is imported only if it has the form of a ROS 2 message type, and only a ROS 2
+    message class is returned."""
+    if not isinstance(type_name, str) or not _MESSAGE_TYPE.fullmatch(type_name):
+        raise RecordingError(f"message type {type_name!r} is not a ROS 2 message type name (package/msg/Type)")
     pkg, _, name = type_name.partition("/msg/")
     try:
-        return getattr(importlib.import_module(f"{pkg}.msg"), name)
+        cls = getattr(importlib.import_module(f"{pkg}.msg"), name)
     except (ImportError, AttributeError) as err:
         raise RecordingError(f"message type {type_name} is not installed here (pip install ros-jazzy-{pkg.replace('_', '-')})") from err
+    if not (isinstance(cls, type) and hasattr(cls, "get_fields_and_field_types")):
+        raise RecordingError(f"{type_name} names {cls!r}, which is not a ROS 2 message class")
+    return cls
 
 
 def recorded_poses(recording: Recording) -> list[tuple[float, tuple, tuple, tuple]]:

@@ -40,7 +40,8 @@ from hex_common.robot_model import MODEL_VERSION
 from hex_evolver.evolution.genes import gene_space
 from hex_evolver.evolution.optimizer import check_optimizer, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
-from hex_evolver.evolution.runfiles import append_line, drop_torn_line, first_runs, read_csv, versions, write_atomic
+from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_runs, read_config, read_csv, read_records,
+                                            versions, write_atomic)
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
@@ -142,9 +143,13 @@ class Run:
         if (folder / "config.json").exists():
             raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")
         run = cls(folder, config)
-        folder.mkdir(parents=True, exist_ok=True)
-        write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
-                                                          "versions": versions()}, indent=2))
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
+                                                              "versions": versions()}, indent=2))
+        except OSError as err:
+            raise ValueError(f"--out {parent}: cannot write the run folder {folder} ({err.strerror}); choose a "
+                             f"folder you can write to") from None
         seeds = [run.space.join(g, run.gait) for g in [run.seed_genome, *(config.seed_genomes or ())]]
         optimizer = make_optimizer(config.optimizer, config.ea, seeds[0], seeds[1:])
         write_atomic(folder / "checkpoint.json", json.dumps(optimizer.state()))
@@ -152,14 +157,13 @@ class Run:
 
     @classmethod
     def open(cls, folder: Path) -> "Run":
-        folder = Path(folder)
-        try:
-            data = json.loads((folder / "config.json").read_text())
-        except FileNotFoundError:
-            raise FileNotFoundError(f"{folder} is not a run folder (no config.json)") from None
+        folder, data = Path(folder), read_config(folder)
         data.pop("versions", None)
         gait = data.pop("gait", None)  # runs started before the gait was recorded: read the seed gait again
-        return cls(folder, RunConfig.from_dict(data), GaitConfig(**gait) if gait else None)
+        try:
+            return cls(folder, RunConfig.from_dict(data), GaitConfig(**gait) if gait else None)
+        except (TypeError, KeyError, AttributeError) as err:
+            raise ValueError(f"{folder}/config.json does not describe a run this hex-evolver knows ({err})") from None
 
     def spec(self, vector, seed: int | None = None) -> TrialSpec:
         """The trial of an optimizer's `vector` (a genome, with --genes extended and its gait genes) on
@@ -185,17 +189,9 @@ class Run:
         check_resumable(self)
 
     def finished_trials(self) -> dict[tuple, dict]:
-        """(generation, individual) -> its individuals.jsonl record; a torn last line is ignored."""
-        path = self.folder / "individuals.jsonl"
-        records = {}
-        if path.exists():
-            for line in path.read_text().splitlines():
-                try:
-                    r = json.loads(line)
-                except json.JSONDecodeError:
-                    continue
-                records[(r["generation"], r["individual"])] = r
-        return records
+        """(generation, individual) -> its individuals.jsonl record; a torn last line is ignored, a damaged
+        one refused (runfiles.read_records)."""
+        return read_records(self.folder / "individuals.jsonl")
 
     def execute(self, evaluator, progress=None) -> dict:
         """Run (or continue) to the last generation; returns the best record."""

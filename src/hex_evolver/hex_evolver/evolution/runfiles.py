@@ -1,9 +1,11 @@
 """A run folder's file plumbing: atomic replacement, the CSV log, the software versions it ran with,
-which trial a repeated genome repeats."""
+which trial a repeated genome repeats, and reading config.json and individuals.jsonl back (refusing
+what a damaged or edited folder holds, naming the file and line)."""
 from __future__ import annotations
 
 import csv
 import json
+import math
 import os
 import sys
 from pathlib import Path
@@ -62,3 +64,58 @@ def drop_torn_line(path: Path) -> None:
     if data and not data.endswith(b"\n"):
         with open(path, "r+b") as f:
             f.truncate(data.rfind(b"\n") + 1)
+
+
+def read_config(folder: Path) -> dict:
+    """config.json of a run folder as a mapping; ValueError naming the file if it is not one."""
+    path = Path(folder) / "config.json"
+    try:
+        data = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise FileNotFoundError(f"{folder} is not a run folder (no config.json)") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as err:
+        raise ValueError(f"{path} is not valid JSON ({err}): the run folder is damaged") from None
+    if not isinstance(data, dict) or not isinstance(data.get("ea"), dict):
+        raise ValueError(f"{path} does not describe a run (a mapping with the optimizer settings under \"ea\"): "
+                         f"the run folder is damaged")
+    return data
+
+
+def read_records(path: Path) -> dict[tuple, dict]:
+    """(generation, individual) -> its individuals.jsonl record. A torn last line (a run killed while
+    writing it) is ignored; any other line that is not a finished trial's record is a ValueError naming it."""
+    path = Path(path)
+    if not path.exists():
+        return {}
+    lines = path.read_text().splitlines()
+    records = {}
+    for n, line in enumerate(lines, 1):
+        try:
+            r = json.loads(line)
+        except json.JSONDecodeError:
+            if n == len(lines):
+                continue
+            raise ValueError(f"{path}:{n} is not a JSON record: the log is damaged") from None
+        if problem := _record_problem(r):
+            raise ValueError(f"{path}:{n}: {problem}: the log is damaged (or was edited)")
+        records[(r["generation"], r["individual"])] = r
+    return records
+
+
+def _record_problem(r) -> str:
+    def whole(v):
+        return isinstance(v, int) and not isinstance(v, bool) and v >= 0
+
+    def number(v):
+        return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+    if not isinstance(r, dict) or not whole(r.get("generation")) or not whole(r.get("individual")):
+        return "a record needs a whole generation and individual"
+    genome = r.get("genome")
+    if not (isinstance(genome, list) and genome and all(number(g) for g in genome)):
+        return f"generation {r['generation']} individual {r['individual']} has no genome of finite numbers"
+    result = r.get("result")
+    if not (isinstance(result, dict) and all(number(result.get(k)) for k in ("fitness", "distance"))):
+        return (f"generation {r['generation']} individual {r['individual']} has no result with a finite fitness "
+                f"and distance")
+    return ""

@@ -1,0 +1,101 @@
+"""Damaged run folders and places a run cannot be written: refused with the file, the line and the
+reason (exit 2), never a traceback, and nothing already done is lost."""
+import json
+import shutil
+
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from hex_evolver.cli.evolve import main as evolve
+from hex_evolver.cli.report import main as report
+from hex_evolver.evolution.runfiles import read_records
+
+
+def _lines(path):
+    return path.read_text().splitlines()
+
+
+def _edit_config(change):
+    def damage(folder):
+        data = json.loads((folder / "config.json").read_text())
+        change(data)
+        (folder / "config.json").write_text(json.dumps(data))
+    return damage
+
+
+def _first_record(change):
+    def damage(folder):
+        lines = _lines(folder / "individuals.jsonl")
+        record = json.loads(lines[0])
+        change(record)
+        (folder / "individuals.jsonl").write_text("\n".join([json.dumps(record), *lines[1:]]) + "\n")
+    return damage
+
+
+DAMAGES = {
+    "config.json not JSON": (lambda f: (f / "config.json").write_text("{oops"), "config.json is not valid JSON"),
+    "config.json a list": (lambda f: (f / "config.json").write_text("[1, 2]"), "config.json does not describe a run"),
+    "config.json without ea": (_edit_config(lambda c: c.pop("ea")), "config.json does not describe a run"),
+    "config.json with an unknown key": (_edit_config(lambda c: c.update(colour="red")),
+                                        "config.json does not describe a run this hex-evolver knows"),
+    "a garbage line inside the log": (lambda f: (f / "individuals.jsonl").write_text(
+        "garbage\n" + (f / "individuals.jsonl").read_text()), "individuals.jsonl:1 is not a JSON record"),
+    "a NaN fitness": (_first_record(lambda r: r["result"].update(fitness=float("nan"))),
+                      "individuals.jsonl:1: generation 0 individual 0 has no result with a finite fitness"),
+    "a generation that is text": (_first_record(lambda r: r.update(generation="x")),
+                                  "individuals.jsonl:1: a record needs a whole generation and individual"),
+    "a genome of strings": (_first_record(lambda r: r.update(genome=["a"] * 24)),
+                            "individuals.jsonl:1: generation 0 individual 0 has no genome of finite numbers"),
+}
+
+
+@pytest.mark.parametrize("damage, message", DAMAGES.values(), ids=DAMAGES.keys())
+def test_hex_report_on_a_damaged_run_folder_says_which_file_and_line_and_why(small_run, tmp_path, capsys, damage,
+                                                                              message):
+    folder = tmp_path / "damaged"
+    shutil.copytree(small_run, folder, ignore=shutil.ignore_patterns("trials", "report*"))
+    damage(folder)
+    before = {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()}
+    assert report([str(folder), "--unseen", "0", "--workers", "1"]) == 2
+    assert message in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()} == before  # nothing touched
+
+
+def test_resuming_a_damaged_log_is_refused_the_same_way(small_run, tmp_path, capsys):
+    folder = tmp_path / "damaged"
+    shutil.copytree(small_run, folder, ignore=shutil.ignore_patterns("trials", "report*"))
+    DAMAGES["a NaN fitness"][0](folder)
+    assert evolve(["--resume", str(folder), "--inproc", "--workers", "1"]) == 2
+    assert "individuals.jsonl:1: generation 0 individual 0 has no result with a finite fitness" in capsys.readouterr().err
+
+
+def test_a_torn_last_line_is_a_killed_run_not_damage(small_run, tmp_path):
+    log = tmp_path / "individuals.jsonl"
+    whole = (small_run / "individuals.jsonl").read_text()
+    log.write_text(whole + '{"generation": 2, "indiv')  # killed while writing it
+    assert read_records(log) == read_records(small_run / "individuals.jsonl") and read_records(log)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(line=st.recursive(st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=10),
+                         lambda inner: st.lists(inner, max_size=3) | st.dictionaries(
+                             st.sampled_from(["generation", "individual", "genome", "result", "fitness", "distance",
+                                              "x"]), inner, max_size=5), max_leaves=10),
+       where=st.integers(0, 5))
+def test_any_json_line_in_the_log_is_a_record_or_a_refusal_naming_its_line(small_run, tmp_path, line, where):
+    lines = _lines(small_run / "individuals.jsonl")
+    log = tmp_path / "individuals.jsonl"
+    log.write_text("\n".join([*lines[:where], json.dumps(line), *lines[where:]]) + "\n")
+    try:
+        records = read_records(log)
+    except ValueError as err:
+        assert f"individuals.jsonl:{where + 1}" in str(err)
+    else:
+        assert all(isinstance(r["genome"], list) and isinstance(r["result"], dict) for r in records.values())
+
+
+@pytest.mark.parametrize("out", ["/dev/null/runs", "/proc/1/runs"])
+def test_a_run_folder_that_cannot_be_written_is_refused_with_exit_2(tmp_path, capsys, out):
+    assert evolve(["--inproc", "--workers", "1", "--population", "3", "--generations", "1", "--duration", "1",
+                   "--no-report", "--out", out]) == 2
+    assert f"--out {out}: cannot write the run folder" in capsys.readouterr().err

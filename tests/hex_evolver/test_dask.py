@@ -18,7 +18,7 @@ from hex_evolver.trials.dask_cluster import DaskEvaluator, connect
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
 
-TINY = ["--population", "4", "--generations", "2", "--duration", "2", "--course", "step_field", "--test-seeds", "0",
+TINY = ["--population", "3", "--generations", "2", "--duration", "2", "--course", "step_field", "--test-seeds", "0",
         "--no-report"]
 
 
@@ -66,7 +66,7 @@ def test_a_worker_killed_mid_trial_costs_that_trial_only(tmp_path):
 
 
 def test_a_scheduler_that_goes_away_fails_the_run_and_resume_finishes_it_as_if_nothing_happened(tmp_path):
-    config = RunConfig(ea=EAConfig(population=4, generations=2, seed=2), course="step_field", duration=2.0,
+    config = RunConfig(ea=EAConfig(population=3, generations=2, seed=2), course="step_field", duration=2.0,
                        record=False, test_seeds=0)
     whole = Run.create(tmp_path, config, "whole")
     whole.execute(InprocEvaluator(1))
@@ -92,7 +92,7 @@ def test_a_scheduler_that_goes_away_fails_the_run_and_resume_finishes_it_as_if_n
         cut.execute(faulty)
     faulty.close()
     done = records(tmp_path / "cut")
-    assert 3 <= len(done) < 8  # what finished is kept
+    assert 3 <= len(done) < 6  # what finished is kept
     Run.open(tmp_path / "cut").execute(InprocEvaluator(1))
     strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
     assert strip(records(tmp_path / "cut")) == strip(records(tmp_path / "whole"))

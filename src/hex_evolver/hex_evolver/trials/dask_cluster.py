@@ -92,10 +92,11 @@ class DaskEvaluator:
     def run(self, jobs):
         from distributed import as_completed
 
-        jobs = list(jobs)
-        futures = {self.client.submit(_remote_job, job, self.decimation, self.shared_storage, pure=False,
-                                      retries=0): job for job in jobs}
+        jobs, futures = list(jobs), {}
         try:
+            for job in jobs:
+                futures[self.client.submit(_remote_job, job, self.decimation, self.shared_storage, pure=False,
+                                           retries=0)] = job
             for future in as_completed(futures):
                 job = futures[future]
                 try:
@@ -129,10 +130,10 @@ class DaskEvaluator:
 
 def _scheduler_gone(err: Exception) -> bool:
     """Whether `err` says the cluster itself is gone (not one trial's failure)."""
-    from distributed.client import FutureCancelledError
+    from distributed.client import ClosedClientError, FutureCancelledError
     from distributed.comm.core import CommClosedError
 
-    return isinstance(err, (CommClosedError, FutureCancelledError, OSError, TimeoutError))
+    return isinstance(err, (ClosedClientError, CommClosedError, FutureCancelledError, OSError, TimeoutError))
 
 
 def _write_atomic(path: Path, data: bytes) -> None:

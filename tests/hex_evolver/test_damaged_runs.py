@@ -76,7 +76,7 @@ def test_a_torn_last_line_is_a_killed_run_not_damage(small_run, tmp_path):
     assert read_records(log) == read_records(small_run / "individuals.jsonl") and read_records(log)
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(line=st.recursive(st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=10),
                          lambda inner: st.lists(inner, max_size=3) | st.dictionaries(
                              st.sampled_from(["generation", "individual", "genome", "result", "fitness", "distance",

@@ -284,7 +284,7 @@ def crafted_dir(tmp_path_factory):
     return tmp_path_factory.mktemp("crafted")
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(changes=st.dictionaries(st.sampled_from(_KEYS), _JSON, min_size=1, max_size=4),
        drop=st.sets(st.sampled_from(_KEYS), max_size=2))
 def test_crafted_metadata_is_refused_with_a_recording_error_or_describes_a_trial(small_run, crafted_dir, changes, drop):

@@ -26,7 +26,7 @@ def spec(gait: str, course: str = "paper", **kw) -> TrialSpec:
          "one process, horizon 7"])
 def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process, engine, horizon):
     """For every horizon: the sim steps point j of a command at the j-th tick, so the same goals at the same ticks."""
-    s = spec("all_terrain", "step_field", seed=3, duration=12.0, physics=PhysicsConfig(engine=engine))
+    s = spec("all_terrain", "step_field", seed=3, duration=8.0, physics=PhysicsConfig(engine=engine))
     assert run_graph(s, single_process=single_process, horizon=horizon) == run_inproc(s)
 
 

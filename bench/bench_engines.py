@@ -63,8 +63,7 @@ def world_run(engine: str, goals: np.ndarray, log: bool = False):
 
 def _engine_command(world, setpoint, rate, torque):
     if world.engine == "mujoco":
-        q, slope = world._position, world.servos.spec.compliance_slope
-        return (q + np.clip(world.servos.goal - q, -slope, slope), world.servos.enabled * world.servos.spec.stall_torque)
+        return world.motor_command()
     return (np.array(setpoint), np.array(rate), np.array(torque))
 
 

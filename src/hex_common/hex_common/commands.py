@@ -25,12 +25,7 @@ class CommandFilter:
 
     def validate(self, names, positions) -> list[int]:
         """The joint indices of a well-formed command, or CommandRejected (counted) with the reason."""
-        try:
-            return self._check(list(names), list(positions))
-        except CommandRejected as err:
-            self.rejected += 1
-            self.last_reason = str(err)
-            raise
+        return self.validate_trajectory(names, [(0, positions)], 1)
 
     def validate_trajectory(self, names, points: list[tuple[int, list[float]]], period_ns: int) -> list[int]:
         """Check a multi-tick command, `points` as (time_from_start [ns], positions): point j must be for

@@ -10,13 +10,15 @@ as it is, where Bullet multiplies two), the rubber foot's stiffness and damping,
 between legs, and the course (a plane, boxes, and the incline's slab as a convex mesh: MuJoCo
 collides meshes as their convex hulls, which a slab is).
 
-The AX-12A model is the same `ServoBank`. Bullet's joint motor is a velocity constraint that
-reaches `kp (setpoint - q) / dt + setpoint rate` in one step within the torque limit; here a
-velocity actuator asks for the same velocity with a damping gain `VELOCITY_GAIN` large beside
-every joint's inertia, integrated implicitly (`implicitfast`) and clamped each step to the
-servo's torque limit (MuJoCo drops a clamped actuator from the implicit derivative, so the
-clamp does not fight the integrator). Contacts use MuJoCo's own solver (Newton, elliptic
-friction cones); `solver_iterations` is Bullet's and does not apply.
+The AX-12A is its DC motor, from the same `ServoSpec`: an actuator per joint whose duty rises
+over the Compliance Slope to full (kp = stall torque / slope), damped by the back-EMF
+(kv = stall torque / no-load speed: the datasheet's torque-speed line), clamped at the stall
+torque and cut by an Alarm Shutdown, integrated implicitly (`implicitfast`; MuJoCo drops a
+clamped actuator from the implicit derivative, so the clamp does not fight the integrator).
+Heat and alarms are the same `ServoBank` as PyBullet's, fed the actuator's torque; its step
+still runs for the torque available at the joint's speed, which its overload count needs.
+Contacts use MuJoCo's own solver (Newton, elliptic friction cones); `solver_iterations` is
+Bullet's and does not apply.
 """
 from __future__ import annotations
 
@@ -31,11 +33,6 @@ from hex_common.urdf import urdf
 
 from .course import Course
 from .world import EngineWorld, PhysicsConfig
-
-VELOCITY_GAIN = 5.0
-"""[N*m*s/rad] of the servo's velocity actuator: at 240 Hz, kv * dt is ~10x the largest joint inertia
-the servo drives (a coxa turning its whole leg, ~2e-3 kg m^2), so the joint reaches the asked-for
-velocity in about one step, as Bullet's motor constraint does, unless the torque limit stops it."""
 
 _KIND_OF_BODY = {"base": "thorax", "c1": "coxa", "thigh": "femur", "tibia": "tibia", "foot": "foot"}
 _TERRAIN_GROUP, _ROBOT_GROUP = 0, 1  # geom groups: rays for the spawn height see only the course
@@ -69,7 +66,6 @@ class MuJoCoWorld(EngineWorld):
         super().__init__(model=model, physics=physics)
         self._m = self._d = None
         self._key = None  # what the compiled model was built for: a reset with the same key reuses it
-        self._kp_rate = self.physics.servo_position_gain * self.physics.physics_rate
 
     def close(self) -> None:
         self._m = self._d = None
@@ -86,10 +82,10 @@ class MuJoCoWorld(EngineWorld):
         frictions = tuple(self.link_friction(kind) for kind in LINK_KINDS)
         key = (course, self.terrain.seed, model, frictions)
         try:
-            same = key == self._key and hash(key) is not None
+            hash(key)
         except TypeError:  # a course with an unhashable field: never reused
-            same, key = False, None
-        if not same:
+            key = None
+        if key is None or key != self._key:
             self._m = self._compile(model, dict(zip(LINK_KINDS, frictions)))
             self._d = mujoco.MjData(self._m)
             self._index()
@@ -152,13 +148,19 @@ class MuJoCoWorld(EngineWorld):
         self._geom_body = m.geom_bodyid.copy()  # 0: the course (world body)
         self._feet = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, f"foot_{leg}") for leg in LEG_NAMES]
 
+    def motor_command(self) -> tuple[np.ndarray, np.ndarray]:
+        """(actuator targets [rad], torque limits [N*m]) for the next physics step: the goal, at most a
+        Compliance Slope away (there the duty is full), and the stall torque of each servo still on."""
+        q, servos = self._position, self.servos
+        slope = servos.spec.compliance_slope
+        return q + np.minimum(np.maximum(servos.goal - q, -slope), slope), servos.enabled * servos.spec.stall_torque
+
     def _physics_step(self, setpoint: np.ndarray, rate: np.ndarray, torque: np.ndarray) -> None:
-        m, d, q = self._m, self._d, self._position
-        live = self.servos.enabled * self.servos.spec.stall_torque  # an Alarm Shutdown cuts the motor
+        """One step; the motor is driven by the goal itself (motor_command), not the bank's slewed setpoint."""
+        m, d = self._m, self._d
+        d.ctrl[:], live = self.motor_command()
         m.actuator_forcerange[:, 0] = -live
         m.actuator_forcerange[:, 1] = live
-        slope = self.servos.spec.compliance_slope  # the duty saturates a slope away from the goal
-        d.ctrl[:] = q + np.minimum(np.maximum(self.servos.goal - q, -slope), slope)
         mujoco.mj_step(m, d)
         self._account_contacts()
         self._position = d.qpos[self._qadr]

@@ -72,11 +72,7 @@ def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluat
     jobs = [Job((i, e, k), TrialSpec(genome=s.genome, gait=s.gait, course=course, seed=seed, duration=duration,
                                      physics=PhysicsConfig(engine=e)))
             for i, s in enumerate(subjects) for e in engines for k, seed in enumerate(seeds)]
-    results = {}
-    for outcome in evaluator.run(jobs):
-        if outcome.result is None:
-            raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
-        results[outcome.key] = outcome.result
+    results = _results(evaluator, jobs)
     rows = []
     for i, s in enumerate(subjects):
         for e in engines:
@@ -87,6 +83,16 @@ def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluat
                          "distance_mean": float(d.mean()), "distance_sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
                          "at_incline": int((d >= INCLINE_FOOT).sum())})
     return rows
+
+
+def _results(evaluator, jobs: list[Job]) -> dict:
+    """Job key -> its TrialResult; RuntimeError naming the first trial that could not be run."""
+    results = {}
+    for outcome in evaluator.run(jobs):
+        if outcome.result is None:
+            raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
+        results[outcome.key] = outcome.result
+    return results
 
 
 def transfer_ratios(rows: list[dict]) -> list[dict]:
@@ -121,11 +127,7 @@ def rank_agreement(genomes, engines: list[str], seed: int, evaluator, course: st
     jobs = [Job((e, j), TrialSpec(genome=g, gait=gait, course=course, seed=seed, duration=duration,
                                   physics=PhysicsConfig(engine=e)))
             for e in (a, *others) for j, (g, gait) in enumerate(genomes)]
-    fitness = {}
-    for outcome in evaluator.run(jobs):
-        if outcome.result is None:
-            raise RuntimeError(f"trial {outcome.key} could not be run: {outcome.error}")
-        fitness[outcome.key] = outcome.result.fitness
+    fitness = {key: result.fitness for key, result in _results(evaluator, jobs).items()}
     base = [fitness[(a, j)] for j in range(len(genomes))]
     return {"genomes": len(genomes), "seed": seed, "engines": [a, *others],
             "spearman": {e: float(spearmanr(base, [fitness[(e, j)] for j in range(len(genomes))]).statistic)

@@ -9,7 +9,9 @@ import time
 
 import pytest
 
-os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+from hex_common.network import local_only  # noqa: E402
+
+local_only()  # the tests' own participants as every entry point's: DDS on this machine only
 
 
 @pytest.fixture

@@ -21,6 +21,7 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
 fi
 # shellcheck disable=SC1091
 . "$HEX_VENV/bin/activate"
-# Isolate from any other ROS 2 graph on this machine or network unless the user asks otherwise.
+# Isolate from any other ROS 2 graph on this machine or network unless the user asks otherwise
+# (for ros2 CLI tools; the project's own entry points bind DDS to loopback: hex_common.network).
 export ROS_AUTOMATIC_DISCOVERY_RANGE="${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}"
 set +e

@@ -16,6 +16,7 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
     ],
+    package_data={package_name: ["config/*.xml"]},
     install_requires=["setuptools"],
     zip_safe=True,
     maintainer="hex-evolver developers",

@@ -25,6 +25,8 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # private rclpy API
 from rclpy.signals import SignalHandlerGuardCondition  # private rclpy API
 
+from hex_common.network import local_only
+
 _IDLE_WAIT_NS = 2_000_000  # wait this long for a hot message before giving the executor a turn
 PARENT_ENV = "HEX_PARENT_PID"
 """Set by the launcher: a node whose launcher is gone (even killed with SIGKILL) shuts down."""
@@ -82,6 +84,7 @@ def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (Va
     Errors in `user_errors` (a bad parameter, an unknown course) print `prog: reason` and
     exit with 2; Ctrl-C and an external shutdown exit with 0.
     """
+    local_only()  # DDS on this machine only, unless the user opted in to the network
     rclpy.init(args=args)
     nodes = []
     try:

@@ -11,6 +11,7 @@ import bisect
 import sys
 import time
 
+from hex_common.network import local_only
 from hex_sim.world import ENGINES, engine_version
 
 from hex_evolver.recording.replay import load_recording, recorded_poses
@@ -151,6 +152,7 @@ def _replay(recording, opts) -> int:
 
     from hex_evolver.recording.replay_node import ReplayNode
 
+    local_only()
     rclpy.init()
     node = None
     try:

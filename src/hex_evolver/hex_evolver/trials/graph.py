@@ -10,6 +10,8 @@ import queue
 import threading
 import time
 
+from hex_common.network import local_only
+
 from .evaluator import Job, Outcome
 from hex_evolver.spec import TrialFailed
 
@@ -47,6 +49,7 @@ class GraphWorker:
         from .client import TrialClient
         from .launcher import Graph
 
+        local_only()  # before the first participant: DDS on this machine only unless opted in
         self.graph = None
         if self.namespace is None:
             self.graph = Graph(params=self.params, single_process=self.single_process)

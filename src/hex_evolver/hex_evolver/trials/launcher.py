@@ -1,8 +1,8 @@
 """Start a worker graph (sim, controller, listener) and make sure it stops.
 
 There is no ros2 launch from PyPI, so this is the project's own: each node is a child
-process in its own process group, on a ROS_DOMAIN_ID reserved for this graph, with
-discovery limited to this machine. `stop()` (also run at interpreter exit, on SIGTERM
+process in its own process group, on a ROS_DOMAIN_ID reserved for this graph, with DDS
+bound to this machine's loopback (hex_common.network) unless the user opted in to the network. `stop()` (also run at interpreter exit, on SIGTERM
 and SIGINT) sends SIGINT, then SIGKILL to any group still alive, so no node outlives it;
 and should this process die without stopping them (SIGKILL, a hard crash), each node
 notices its parent is gone and shuts down by itself.
@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from hex_common.executor import PARENT_ENV
+from hex_common.network import local_only
 
 NODES = {"sim": "hex_sim.sim_node", "controller": "hex_controller.controller_node",
          "listener": "hex_listener.listener_node"}
@@ -96,7 +97,7 @@ class Graph:
             args += ["-p", f"{key}:={_ros_value(value)}"]
         env = {**os.environ, "ROS_DOMAIN_ID": str(self.domain_id), "PYTHONUNBUFFERED": "1",
                PARENT_ENV: str(os.getpid())}
-        env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        local_only(env)  # the nodes' DDS on this machine only, unless the user opted in
         with open(self.log_dir / f"{name}.log", "w") as log:  # the child keeps its own descriptor
             return subprocess.Popen(args, env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                     start_new_session=True)

@@ -156,14 +156,29 @@ def test_nodes_shut_down_when_their_launcher_is_killed_outright(tmp_path):
     import subprocess
     import sys
 
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
     script = ("from hex_evolver.trials.launcher import Graph; import time, sys\n"
-              "g = Graph(); g.start(); print(' '.join(str(p.pid) for p in g.processes.values()), flush=True)\n"
+              "g = Graph(); g.start(); print(g.domain_id, *(p.pid for p in g.processes.values()), flush=True)\n"
               "time.sleep(120)\n")
     launcher = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
-    pids = [int(p) for p in launcher.stdout.readline().split()]
-    time.sleep(3.0)  # the nodes are up and spinning
-    launcher.kill()
-    launcher.wait()
+    domain, *pids = (int(p) for p in launcher.stdout.readline().split())
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=domain)
+    node = rclpy.create_node("watcher", context=context)
+    executor = SingleThreadedExecutor(context=context)
+    executor.add_node(node)
+    try:  # the fault comes on an event: all three nodes are discovered, so they are up and spinning
+        deadline = time.monotonic() + 60
+        while not {"hex_sim", "hex_controller", "hex_listener"} <= set(node.get_node_names()):
+            assert time.monotonic() < deadline, "the graph's nodes never appeared"
+            executor.spin_once(timeout_sec=0.05)
+        launcher.kill()
+        launcher.wait()
+    finally:
+        node.destroy_node()
+        context.try_shutdown()
     deadline = time.monotonic() + 15
     while any(_alive(p) for p in pids) and time.monotonic() < deadline:
         time.sleep(0.2)

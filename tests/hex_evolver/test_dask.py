@@ -3,6 +3,7 @@ processes, the same run as on this machine, a worker killed mid-trial, a schedul
 import json
 import os
 import signal
+import time
 from pathlib import Path
 
 import pytest
@@ -26,8 +27,9 @@ def records(folder: Path) -> dict:
     return {(r["generation"], r["individual"]): r for r in map(json.loads, (folder / "individuals.jsonl").read_text().splitlines())}
 
 
-def test_a_run_on_a_dask_cluster_is_the_same_run_as_in_process_and_its_recordings_come_home(tmp_path):
-    assert evolve([*TINY, "--cluster", "local:2", "--out", str(tmp_path), "--name", "dask"]) == 0
+def test_a_run_on_worker_graphs_of_a_dask_cluster_is_the_same_run_as_in_process_and_its_recordings_come_home(
+        tmp_path):
+    assert evolve([*TINY, "--cluster", "local:2", "--out", str(tmp_path), "--name", "dask"]) == 0  # graphs: default
     assert evolve([*TINY, "--inproc", "--workers", "1", "--out", str(tmp_path), "--name", "local"]) == 0
     dask, local = records(tmp_path / "dask"), records(tmp_path / "local")
     assert {k: (r["genome"], r["result"]) for k, r in dask.items()} == {k: (r["genome"], r["result"]) for k, r in local.items()}
@@ -63,6 +65,49 @@ def test_a_worker_killed_mid_trial_costs_that_trial_only(tmp_path):
     assert all(o.error == "" for o in outcomes)
     for o in outcomes:
         assert o.result == run_inproc(specs[o.key[1]])  # the trial run again elsewhere: the same result
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
+    except (FileNotFoundError, IndexError):
+        return False
+
+
+def test_a_cluster_worker_lost_with_its_graph_costs_one_trial_and_every_graph_stops_with_the_run():
+    from distributed import Client, LocalCluster
+
+    specs = _specs(4)
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    evaluator = DaskEvaluator(Client(cluster.scheduler_address), graphs=dask_cluster.GraphOptions())  # not its own
+    client = evaluator.client
+    killed, orphans = [], []
+    try:
+        outcomes = []
+        for outcome in evaluator.run([Job(("t", i), s) for i, s in enumerate(specs)]):
+            outcomes.append(outcome)
+            if not killed:  # the fault on an event: the first outcome, while the other worker runs a trial
+                busy = [w for w, keys in client.processing().items() if keys]
+                assert busy, "no worker was running a trial"
+                orphans = evaluator.graph_pids[busy[0]]  # its graph, started before the first trial
+                os.kill(client.run(os.getpid, workers=busy[:1])[busy[0]], signal.SIGKILL)
+                killed.append(busy[0])
+        assert killed and orphans and sorted(o.key for o in outcomes) == [("t", i) for i in range(4)]
+        for o in outcomes:
+            assert o.error == "" and o.result == run_inproc(specs[o.key[1]])  # run again elsewhere: the same
+        running = client.run(lambda: [p.pid for w in dask_cluster._GRAPHS.values() for p in w.graph.processes.values()])
+        evaluator.close()  # stops the graphs on the cluster's workers, which stay up (not this run's cluster)
+        after = Client(cluster.scheduler_address)
+        assert set(after.run(lambda: len(dask_cluster._GRAPHS)).values()) == {0}
+        after.close()
+    finally:
+        evaluator.close()
+        cluster.close()
+    deadline = time.monotonic() + 15
+    pids = orphans + [p for ps in running.values() for p in ps]
+    while any(_alive(p) for p in pids) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not [p for p in pids if _alive(p)], "a worker graph's node outlived its cluster worker or the run"
 
 
 def test_a_scheduler_that_goes_away_fails_the_run_and_resume_finishes_it_as_if_nothing_happened(tmp_path):
@@ -108,7 +153,7 @@ def test_a_cluster_that_does_not_answer_is_refused_with_exit_2_and_nothing_writt
 
 @pytest.mark.parametrize("args, message", [
     (["--cluster", "local:0"], "local:N needs a number of worker processes N >= 1"),
-    (["--cluster", "local:2", "--inproc"], "--cluster runs every trial on the cluster"),
+    (["--cluster", "local:2", "--worker", "/robot1"], "--cluster runs every trial on the cluster"),
     (["--shared-storage"], "--shared-storage is for --cluster")])
 def test_bad_cluster_options_are_refused_with_exit_2(tmp_path, capsys, args, message):
     assert evolve([*TINY, *args, "--out", str(tmp_path), "--name", "bad"]) == 2

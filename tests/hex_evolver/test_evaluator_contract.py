@@ -6,7 +6,7 @@ from hex_sim.course import course_text
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.recording.replay import load_recording
 from hex_evolver.trials.evaluator import Evaluator, Job
-from hex_evolver.trials.dask_cluster import DaskEvaluator, connect
+from hex_evolver.trials.dask_cluster import DaskEvaluator, GraphOptions, connect
 from hex_evolver.trials.graph import GraphEvaluator
 from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
 from hex_evolver.spec import TrialSpec
@@ -16,6 +16,8 @@ EVALUATORS = {
     "inproc, 2 processes": lambda: InprocEvaluator(2),
     "graph, 1 worker": lambda: GraphEvaluator(1, max_attempts=1, log=lambda message: None),
     "dask, a local cluster of 2": lambda: DaskEvaluator(connect("local:2")),
+    "dask, worker graphs on a local cluster of 2": lambda: DaskEvaluator(connect("local:2"),
+                                                                        graphs=GraphOptions(max_attempts=1)),
 }
 
 

@@ -71,8 +71,9 @@ def _parse(argv):
                         "controller, listener, motion-capture odom); repeatable")
     p.add_argument("--inproc", action="store_true", help="run trials in worker processes without ROS")
     p.add_argument("--cluster", metavar="ADDRESS",
-                   help="run the trials in process on a Dask cluster: tcp://HOST:8786 (`dask scheduler`, then "
-                        "`dask worker tcp://HOST:8786 --nthreads 1` on each machine) or local:N (N processes here); "
+                   help="run the trials on a Dask cluster: tcp://HOST:8786 (`dask scheduler`, then "
+                        "`dask worker tcp://HOST:8786 --nthreads 1` on each machine) or local:N (N processes here), "
+                        "each cluster worker on a worker graph of its own (with --inproc: in process); "
                         "recordings come back to the run folder")
     p.add_argument("--shared-storage", action="store_true",
                    help="with --cluster: the workers write recordings straight into the run folder, which every "
@@ -146,9 +147,10 @@ def _duration(seconds: float) -> str:
 
 def _evaluator(opts, decimation: int, cluster=None):
     if cluster is not None:
-        from hex_evolver.trials.dask_cluster import DaskEvaluator
+        from hex_evolver.trials.dask_cluster import DaskEvaluator, GraphOptions
 
-        return DaskEvaluator(cluster, decimation, opts.shared_storage)
+        graphs = None if opts.inproc else GraphOptions(not opts.process_per_node, opts.horizon)
+        return DaskEvaluator(cluster, decimation, opts.shared_storage, graphs)
     if opts.inproc:
         from hex_evolver.trials.inproc import InprocEvaluator
 
@@ -162,7 +164,8 @@ def _evaluator(opts, decimation: int, cluster=None):
 
 def _workers(opts, cluster) -> str:
     if cluster is not None:
-        return f"{len(cluster.scheduler_info()['workers'])} Dask worker(s) at {cluster.scheduler.address}"
+        return (f"{len(cluster.scheduler_info()['workers'])} Dask worker(s) at {cluster.scheduler.address}"
+                + (", in process" if opts.inproc else ", each on a worker graph"))
     return f"{opts.workers + len(opts.worker) + len(opts.robot)} {'process' if opts.inproc else 'graph'} worker(s)"
 
 
@@ -176,11 +179,12 @@ def main(argv: list[str] | None = None) -> int:
     opts = _parse(argv)
     cluster = None
     try:
-        if opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot)) or (opts.inproc and opts.workers < 1):
+        if not opts.cluster and (opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot))
+                                 or (opts.inproc and opts.workers < 1)):
             raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
         check_horizon(opts.horizon)
-        if opts.cluster and (opts.inproc or opts.worker or opts.robot):
-            raise ValueError("--cluster runs every trial on the cluster: leave out --inproc, --worker and --robot")
+        if opts.cluster and (opts.worker or opts.robot):
+            raise ValueError("--cluster runs every trial on the cluster: leave out --worker and --robot")
         if opts.shared_storage and not opts.cluster:
             raise ValueError("--shared-storage is for --cluster")
         config = None if opts.resume else _config(opts)  # bad options refused before a cluster is contacted

@@ -1,14 +1,20 @@
 """Trials on a Dask distributed cluster (`hex-evolve --cluster ADDRESS`): the Evaluator seam over
-dask.distributed, for when one machine is not enough (no rclpy).
+dask.distributed, for when one machine is not enough (no rclpy here: the graph path imports it on
+the cluster worker).
 
-Each job runs in process on a cluster worker, through the same `_inproc_job` a local pool runs,
-so a trial gives the same result on any machine (tested against a local run). A recording is
-written on the worker to a temporary file and comes back to the run folder as bytes, or, with
-`shared_storage`, is written by the worker straight to the job's path (a folder every machine
-mounts at the same place). A worker lost mid-trial costs that trial only: the scheduler runs the
-task again on another worker (a trial is deterministic, so its result does not change); after
-`ALLOWED_FAILURES` lost workers on the same trial its outcome carries the error. A scheduler that
-goes away ends the run with TrialFailed; the finished trials are kept and `--resume` continues.
+Each job runs on a cluster worker either on a worker graph that cluster worker started and keeps
+(`graphs`, what hex-evolve does by default: sim, controller and listener on a ROS domain of that
+machine, DDS on loopback, through the same GraphWorker a local run uses) or in process (the same
+`_inproc_job` a local pool runs); both give the same result on any machine (tested against a local
+run). A recording is written on the worker to a temporary file and comes back to the run folder as
+bytes, or, with `shared_storage`, is written by the worker straight to the job's path (a folder
+every machine mounts at the same place). A worker graph that fails a trial is restarted and the
+trial run again on it, up to `max_attempts` times, as the local GraphEvaluator does. A cluster
+worker lost mid-trial costs that trial only: the scheduler runs the task again on another worker
+(a trial is deterministic, so its result does not change); after `ALLOWED_FAILURES` lost workers
+on the same trial its outcome carries the error. A scheduler that goes away ends the run with
+TrialFailed; the finished trials are kept and `--resume` continues. `close()` stops every worker
+graph the run started on the cluster.
 
 Start a cluster with `dask scheduler` on one machine and `dask worker tcp://HOST:8786
 --nworkers N --nthreads 1` on each (hex_evolver installed on every one of them), or use
@@ -16,10 +22,11 @@ Start a cluster with `dask scheduler` on one machine and `dask worker tcp://HOST
 """
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import tempfile
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from hex_evolver.spec import TrialFailed
@@ -35,17 +42,68 @@ class ClusterError(ValueError):
     """The cluster cannot be used: no scheduler answers, or it has no workers; says which and how to fix it."""
 
 
-def _remote_job(job: Job, decimation: int, shared_storage: bool):
+@dataclass(frozen=True)
+class GraphOptions:
+    """How a cluster worker starts its worker graph (as `hex-evolve`'s local options)."""
+
+    single_process: bool = True
+    horizon: int | None = None
+    max_attempts: int = 3
+
+
+_GRAPHS: dict = {}  # in a cluster worker's process: (GraphOptions, decimation) -> the GraphWorker it started
+
+
+def _graph(decimation: int, options: GraphOptions):
+    """This cluster worker's worker graph for these options, started on first use."""
+    from .graph import GraphWorker
+
+    if (worker := _GRAPHS.get((options, decimation))) is None:
+        worker = _GRAPHS[options, decimation] = GraphWorker("dask", options.single_process, decimation,
+                                                            horizon=options.horizon)
+    return worker
+
+
+def _start_graph(decimation: int, options: GraphOptions) -> list[int]:
+    """On a cluster worker, before the first trial: its graph started; the node processes' pids."""
+    return [p.pid for p in _graph(decimation, options).graph.processes.values()]
+
+
+def _on_graph(job: Job, decimation: int, options: GraphOptions) -> Outcome:
+    """The trial on this cluster worker's own worker graph, restarted and run again if it fails."""
+    error = ""
+    for _ in range(options.max_attempts):
+        try:
+            return _graph(decimation, options).run(job)
+        except Exception as err:  # TrialFailed, a graph that would not start: a new graph, the trial again
+            error = f"{type(err).__name__}: {err}"
+            if (worker := _GRAPHS.pop((options, decimation), None)) is not None:
+                worker.stop()
+    return Outcome(job.key, None, error, "dask")
+
+
+def _stop_graphs() -> int:
+    """On a cluster worker: stop the worker graphs it started; how many."""
+    stopped = 0
+    while _GRAPHS:
+        _, worker = _GRAPHS.popitem()
+        worker.stop()
+        stopped += 1
+    return stopped
+
+
+def _remote_job(job: Job, decimation: int, shared_storage: bool, graph: GraphOptions | None = None):
     """On a cluster worker: the trial, and its recording's bytes unless the worker wrote it in place."""
     from distributed import get_worker
 
     name = get_worker().address
+    trial = (lambda j: _inproc_job((j, decimation))) if graph is None else (lambda j: _on_graph(j, decimation, graph))
     if job.record_path is None or shared_storage:
-        return replace(_inproc_job((job, decimation)), worker=name), None
+        return replace(trial(job), worker=name), None
     folder = tempfile.mkdtemp(prefix="hex_trial_")
     try:
         local = replace(job, record_path=Path(folder) / "trial.mcap")
-        outcome = _inproc_job((local, decimation))
+        outcome = trial(local)
         data = local.record_path.read_bytes() if outcome.result is not None else None
     finally:
         shutil.rmtree(folder, ignore_errors=True)
@@ -84,10 +142,18 @@ def connect(address: str, timeout: float | None = None):
 class DaskEvaluator:
     """Trials as tasks on a Dask cluster, yielded as they finish."""
 
-    def __init__(self, client, decimation: int = 4, shared_storage: bool = False):
-        """`client`: from `connect` (or any dask.distributed Client); the evaluator closes it."""
-        self.client, self.decimation, self.shared_storage = client, decimation, shared_storage
+    def __init__(self, client, decimation: int = 4, shared_storage: bool = False, graphs: GraphOptions | None = None):
+        """`client`: from `connect` (or any dask.distributed Client); the evaluator closes it.
+        `graphs`: run the trials on worker graphs the cluster workers start (None: in process)."""
+        self.client, self.decimation, self.shared_storage, self.graphs = client, decimation, shared_storage, graphs
         self.address = client.scheduler.address
+        self.graph_pids: dict[str, list[int]] = {}  # cluster worker -> its graph's node processes, at the start
+        if graphs is not None:  # every worker's graph started now: a worker that cannot is named before any trial
+            try:
+                self.graph_pids = client.run(_start_graph, decimation, graphs)
+            except Exception as err:
+                raise TrialFailed(f"a worker of the Dask cluster at {self.address} could not start a worker graph "
+                                  f"({type(err).__name__}: {err}); is ROS 2 (rclpy) installed there?") from err
 
     def run(self, jobs):
         from distributed import as_completed
@@ -95,8 +161,8 @@ class DaskEvaluator:
         jobs, futures = list(jobs), {}
         try:
             for job in jobs:
-                futures[self.client.submit(_remote_job, job, self.decimation, self.shared_storage, pure=False,
-                                           retries=0)] = job
+                futures[self.client.submit(_remote_job, job, self.decimation, self.shared_storage, self.graphs,
+                                           pure=False, retries=0)] = job
             for future in as_completed(futures):
                 job = futures[future]
                 try:
@@ -121,6 +187,9 @@ class DaskEvaluator:
 
     def close(self) -> None:
         if self.client is not None:
+            if self.graphs is not None and self.client.status == "running":
+                with contextlib.suppress(Exception):  # a worker gone: its graph's nodes stop with it
+                    self.client.run(_stop_graphs)
             cluster = self.client.cluster
             self.client.close()
             if cluster is not None:

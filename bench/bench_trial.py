@@ -3,7 +3,9 @@
     python bench/bench_trial.py [--repeats 3] [--course paper] [--gait all_terrain] [--horizons 1,40]
 
 Graph wall time counts from the first service call of the trial to its result (the
-graph is started and discovered beforehand); start-up is reported separately. The three
+graph is started and discovered beforehand); start-up is reported separately. CPU time
+(user + system, from /proc for the graph's processes plus this client process) is the figure
+that survives a noisy VM, whose wall times vary by 30 % between runs. The three
 modes are interleaved and the best of N kept, on this noisy 2-core machine.
 """
 from __future__ import annotations
@@ -52,10 +54,18 @@ class GraphSession:
         self.client.wait_for_graph()
         self.startup = time.perf_counter() - t0
 
-    def run(self, spec: TrialSpec) -> tuple[float, object]:
-        t0 = time.perf_counter()
+    def cpu(self) -> float:
+        """CPU seconds (user + system) used so far by the graph's processes and this client process."""
+        graph = 0
+        for p in self.graph.processes.values():
+            fields = open(f"/proc/{p.pid}/stat").read().rsplit(")", 1)[1].split()
+            graph += int(fields[11]) + int(fields[12])  # utime, stime [clock ticks]
+        return graph / os.sysconf("SC_CLK_TCK") + time.process_time()
+
+    def run(self, spec: TrialSpec) -> tuple[float, float, object]:
+        t0, c0 = time.perf_counter(), self.cpu()
         result = self.client.run(spec)
-        return time.perf_counter() - t0, result
+        return time.perf_counter() - t0, self.cpu() - c0, result
 
     def close(self):
         self.executor.shutdown()
@@ -76,15 +86,18 @@ def main() -> None:
     sessions = {f"graph, {n}, horizon {h}": GraphSession(single, horizon=h)
                 for h in map(int, opts.horizons.split(",")) for n, single in (("3 processes", False), ("1 process", True))}
     times = {name: [] for name in ["in process", *sessions]}
+    cpu = {name: [] for name in times}
     results = {}
     try:
         for _ in range(opts.repeats):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             results["in process"] = run_inproc(spec)
             times["in process"].append(time.perf_counter() - t0)
+            cpu["in process"].append(time.process_time() - c0)
             for name, session in sessions.items():
-                wall, results[name] = session.run(spec)
+                wall, used, results[name] = session.run(spec)
                 times[name].append(wall)
+                cpu[name].append(used)
         startups = {name: s.startup for name, s in sessions.items()}
     finally:
         for s in sessions.values():
@@ -97,15 +110,16 @@ def main() -> None:
     finally:
         counter.close()
     ticks = round(results["in process"].elapsed * CONTROL_RATE) + 1
-    base = min(times["in process"])
+    base, cpu_base = min(times["in process"]), min(cpu["in process"])
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python {platform.python_version()}; "
           f"{opts.gait} on {opts.course}, seed 0, {results['in process'].elapsed:.0f} s trial, best of {opts.repeats}")
-    print("\n| mode | trial wall | / in process | start-up | same result |")
-    print("|---|---|---|---|---|")
+    print("\n| mode | trial wall | / in process | CPU (all processes) | / in process | start-up | same result |")
+    print("|---|---|---|---|---|---|---|")
     for name, ts in times.items():
         same = "yes" if results[name] == results["in process"] else "NO"
         startup = f"{startups[name]:.1f} s" if name in startups else "-"
-        print(f"| {name} | {min(ts):.2f} s | {min(ts) / base:.2f} | {startup} | {same} |")
+        print(f"| {name} | {min(ts):.2f} s | {min(ts) / base:.2f} | {min(cpu[name]):.2f} s | "
+              f"{min(cpu[name]) / cpu_base:.2f} | {startup} | {same} |")
     print(f"\nmessages per control tick ({ticks} ticks, counted by a subscriber on every topic):")
     print("| topic | messages | per tick |\n|---|---|---|")
     for topic, n in counts.items():

@@ -44,15 +44,18 @@ def body_frame(quaternion_xyzw: np.ndarray, world_vector: np.ndarray) -> np.ndar
     return rot.T @ world_vector
 
 
-def joint_state_msg(s: RobotState, stamp: Time) -> JointState:
-    msg = JointState(name=_NAMES, position=s.joint_positions.tolist(),
-                     velocity=s.joint_velocities.tolist(), effort=s.joint_efforts.tolist())
+def joint_state_msg(s: RobotState, stamp: Time, into: JointState | None = None) -> JointState:
+    """`joint_states`; `into`: a message to fill again (a publisher's own, to spare building one per tick)."""
+    msg = into if into is not None else JointState()
+    msg.name, msg.position, msg.velocity, msg.effort = (_NAMES, s.joint_positions.tolist(),
+                                                        s.joint_velocities.tolist(), s.joint_efforts.tolist())
     msg.header.stamp = stamp
     return msg
 
 
-def odometry_msg(s: RobotState, stamp: Time) -> Odometry:
-    msg = Odometry()
+def odometry_msg(s: RobotState, stamp: Time, into: Odometry | None = None) -> Odometry:
+    """`odom`; `into`: a message to fill again (every field this sets is set each time; covariances stay 0)."""
+    msg = into if into is not None else Odometry()
     msg.header.stamp, msg.header.frame_id, msg.child_frame_id = stamp, ODOM_FRAME, BASE_FRAME
     pose = msg.pose.pose
     pose.position.x, pose.position.y, pose.position.z = s.base_position.tolist()
@@ -87,31 +90,44 @@ def trajectory_msg(angles, stamp: Time, period_ns: int) -> JointTrajectory:
     return msg
 
 
+TICK_REPORT_STATUS = "hex_sim/tick_report"
+IMPULSE_KEY, TEMPERATURE_KEY = "impulse", "servo_temperatures"
+
+
+def _floats(values) -> str:
+    return " ".join(map(repr, values))
+
+
 def tick_report_msg(report: TickReport, stamp: Time) -> DiagnosticArray:
-    """`sim/tick_report`: the tick's ground contacts and servo temperatures; floats as exact repr text."""
+    """`sim/tick_report`: the tick's ground contacts and servo temperatures, floats as exact repr text,
+    a vector per value in the contract's order (one status of five values: a tick report per control
+    tick costs the graph a fifth of the 27 values it once had, docs/interfaces.md)."""
     c = report.contacts
-    contacts = [KeyValue(key=f"{k}_impulse", value=repr(float(v))) for k, v in zip(LINK_KINDS, c.impulse)]
-    contacts += [KeyValue(key="thorax_time", value=repr(c.thorax_time)),
-                 KeyValue(key="self_contact_time", value=repr(c.self_contact_time))]
-    servos = [KeyValue(key=n, value=repr(float(t))) for n, t in zip(JOINT_NAMES, report.servo_temperatures)]
-    servos.append(KeyValue(key="shutdown", value=report.shutdown))
-    msg = DiagnosticArray(status=[
-        DiagnosticStatus(level=DiagnosticStatus.OK, name="hex_sim/contacts", message="normal impulse [N*s]",
-                         values=contacts),
-        DiagnosticStatus(level=DiagnosticStatus.ERROR if report.shutdown else DiagnosticStatus.OK,
-                         name="hex_sim/servos", message=report.shutdown or "temperatures [C]", values=servos)])
+    values = [KeyValue(key=IMPULSE_KEY, value=_floats(c.impulse.tolist())),
+              KeyValue(key="thorax_time", value=repr(float(c.thorax_time))),
+              KeyValue(key="self_contact_time", value=repr(float(c.self_contact_time))),
+              KeyValue(key=TEMPERATURE_KEY, value=_floats(report.servo_temperatures.tolist())),
+              KeyValue(key="shutdown", value=report.shutdown)]
+    msg = DiagnosticArray(status=[DiagnosticStatus(
+        level=DiagnosticStatus.ERROR if report.shutdown else DiagnosticStatus.OK, name=TICK_REPORT_STATUS,
+        message=report.shutdown or "contacts and servo temperatures", values=values)])
     msg.header.stamp = stamp
     return msg
 
 
 def tick_report_from_msg(msg: DiagnosticArray) -> tuple[int, TickReport]:
     """(stamp [ns], report) from a `sim/tick_report` message; the inverse of tick_report_msg."""
-    by_name = {s.name: {kv.key: kv.value for kv in s.values} for s in msg.status}
     try:
-        contacts, servos = by_name["hex_sim/contacts"], by_name["hex_sim/servos"]
-        sample = ContactSample(np.array([float(contacts[f"{k}_impulse"]) for k in LINK_KINDS]),
-                               float(contacts["thorax_time"]), float(contacts["self_contact_time"]))
-        temps = np.array([float(servos[n]) for n in JOINT_NAMES])
+        status = next(s for s in msg.status if s.name == TICK_REPORT_STATUS)
+        values = {kv.key: kv.value for kv in status.values}
+        impulse = np.array(values[IMPULSE_KEY].split(), dtype=float)
+        temps = np.array(values[TEMPERATURE_KEY].split(), dtype=float)
+        if impulse.shape != (len(LINK_KINDS),) or temps.shape != (len(JOINT_NAMES),):
+            raise ValueError(f"{len(impulse)} impulses and {len(temps)} temperatures, not {len(LINK_KINDS)} "
+                             f"and {len(JOINT_NAMES)}")
+        sample = ContactSample(impulse, float(values["thorax_time"]), float(values["self_contact_time"]))
+    except StopIteration:
+        raise ValueError(f"malformed sim/tick_report message: no {TICK_REPORT_STATUS} status") from None
     except (KeyError, ValueError) as err:
         raise ValueError(f"malformed sim/tick_report message: {err}") from None
-    return stamp_to_ns(msg.header.stamp), TickReport(sample, temps, servos.get("shutdown", ""))
+    return stamp_to_ns(msg.header.stamp), TickReport(sample, temps, values.get("shutdown", ""))

@@ -66,6 +66,7 @@ class SimNode(Node):
         self.clock_pub = self.create_publisher(Clock, c.CLOCK, 10)
         self.joint_pub = self.create_publisher(JointState, c.JOINT_STATES, c.TICK_QOS)
         self.odom_pub = self.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
+        self._joint_msg, self._odom_msg = JointState(), Odometry()  # filled again each tick (messages.py)
         self.report_pub = self.create_publisher(DiagnosticArray, c.TICK_REPORT, c.TICK_QOS)
         self.status_pub = self.create_publisher(DiagnosticStatus, c.SIM_STATUS, c.LATCHED_QOS)
         self.diagnostics = Diagnostics(self)
@@ -198,9 +199,10 @@ class SimNode(Node):
     def _publish_tick(self) -> None:
         stamp = time_msg(self.sim_time_ns)
         self.clock_pub.publish(Clock(clock=stamp))
-        self.joint_pub.publish(joint_state_msg(self.state, stamp))
+        if self.joint_pub.get_subscription_count():  # nobody in a worker graph reads it unless recording
+            self.joint_pub.publish(joint_state_msg(self.state, stamp, self._joint_msg))
         self.report_pub.publish(tick_report_msg(self.state.report, stamp))
-        self.odom_pub.publish(odometry_msg(self.state, stamp))
+        self.odom_pub.publish(odometry_msg(self.state, stamp, self._odom_msg))
 
     def _publish_status(self) -> None:
         level = DiagnosticStatus.ERROR if self.error else DiagnosticStatus.OK

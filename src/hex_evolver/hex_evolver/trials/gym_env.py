@@ -1,0 +1,143 @@
+"""`HexCourse`: the robot on a course as a gymnasium.Env, for closed-loop controllers (no ROS).
+
+The same cores as a trial (`run_inproc`): the World of either engine with the AX-12A servo model,
+the course drawn from a seed, and the listener's FitnessMonitor, which ends an episode when the
+trial would end. An action is the 18 joint goals [rad] of one control tick (JOINT_NAMES order;
+the servo clamps them to its range and follows at its own speed and torque, as on the robot); an
+observation is what the robot's own sensors and a pose source give (OBSERVATION_NAMES).
+
+The reward of a step is the change of the paper's fitness, (1 - w) * distance + w * stability,
+so an episode's return is that trial's fitness: an episode driven by a genome's gait gives the
+very result `run_inproc` gives (tested). `info["reward_parts"]` names its two parts. An episode
+is `terminated` for the end reasons of a failing or finished trial (roll, pitch, yaw, backwards,
+body_contact, servo_shutdown, blow_up, course_end) and `truncated` at the time limit; the last
+step's `info["result"]` is the TrialResult as a dict.
+
+    import gymnasium, hex_evolver.trials.gym_env
+    env = gymnasium.make("hex_evolver/HexCourse-v0", course="paper", engine="mujoco")
+    obs, info = env.reset(seed=0)          # info["course_seed"]: the course instance drawn
+
+`reset(seed=...)` seeds the env's generator, which draws the course seed; `options={"course_seed":
+N}` picks the instance itself (train on some seeds, test on others, as hex-evolve does).
+"""
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from hex_common.messages import body_frame
+from hex_common.robot_model import JOINT_NAMES, LEG_NAMES
+from hex_common.timebase import control_period_ns, trial_time
+from hex_listener.fitness import FitnessMonitor, TrialLimits
+from hex_sim.course import load_course
+from hex_sim.world import PhysicsBlowUp, PhysicsConfig, make_world
+
+ENV_ID = "hex_evolver/HexCourse-v0"
+TRUNCATING = ("time_limit",)
+OBSERVATION_NAMES = (*(f"{j}.position" for j in JOINT_NAMES), *(f"{j}.velocity" for j in JOINT_NAMES),
+                     "base.z", "base.qx", "base.qy", "base.qz", "base.qw",
+                     "base.vx", "base.vy", "base.vz", "base.wx", "base.wy", "base.wz",
+                     *(f"{leg}.contact" for leg in LEG_NAMES))
+"""Joint angles [rad] and rates [rad/s]; the base's height [m] and orientation (quaternion, course frame);
+its linear [m/s] and angular [rad/s] velocity in base_link; each foot touching (1) or not (0)."""
+MAX_COURSE_SEED = 2**31 - 1
+
+
+class HexCourse(gym.Env):
+    """The PhantomX on one course; one step is one control tick (1/40 s by default)."""
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, course: str = "paper", engine: str | None = None, duration: float = 90.0,
+                 max_body_contact: float | None = None, stability_weight: float | None = None,
+                 physics: PhysicsConfig | None = None):
+        physics = physics or PhysicsConfig()
+        if engine is not None:
+            from dataclasses import replace
+
+            physics = replace(physics, engine=engine)
+        if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
+            raise ValueError(f"duration must be a positive number of seconds, got {duration!r}")
+        self.course = load_course(course)  # an unknown course: ValueError naming it, before a world is made
+        self.world = make_world(physics=physics)
+        limits = dict(duration=float(duration), finish_x=self.course.length,
+                      max_body_contact=math.inf if max_body_contact is None else float(max_body_contact))
+        if stability_weight is not None:
+            limits["stability_weight"] = float(stability_weight)
+        self.limits = TrialLimits(**limits)
+        self._period_ns = control_period_ns(physics.control_rate)
+        ranges = self.world.model.joint_limits()
+        low = np.array([ranges[j][0] for j in JOINT_NAMES])
+        high = np.array([ranges[j][1] for j in JOINT_NAMES])
+        self.action_space = spaces.Box(low.astype(np.float32), high.astype(np.float32), dtype=np.float32)
+        n = len(OBSERVATION_NAMES)
+        self.observation_space = spaces.Box(-np.inf, np.inf, shape=(n,), dtype=np.float32)
+        self.monitor: FitnessMonitor | None = None
+        self._tick, self._fitness, self._parts, self._state, self.course_seed = 0, 0.0, (0.0, 0.0), None, None
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        options = options or {}
+        course_seed = options.get("course_seed")
+        if course_seed is None:
+            course_seed = int(self.np_random.integers(0, MAX_COURSE_SEED))
+        if isinstance(course_seed, bool) or not isinstance(course_seed, (int, np.integer)) \
+                or not 0 <= course_seed <= MAX_COURSE_SEED:
+            raise ValueError(f"options['course_seed'] must be an integer 0..{MAX_COURSE_SEED}, got {course_seed!r}")
+        self.course_seed = int(course_seed)
+        self._state = self.world.reset(self.course, self.course_seed)
+        self.monitor = FitnessMonitor(self.limits)
+        self._tick = 0
+        self.monitor.update(0.0, self._state.base_position, self._state.base_orientation, self._state.report)
+        self._fitness, self._parts = 0.0, (0.0, 0.0)  # from zero, so that the return is the trial's fitness
+        return self._observation(), {"course_seed": self.course_seed, "course": self.course.name}
+
+    def step(self, action):
+        if self.monitor is None:
+            raise RuntimeError("call reset() before step()")
+        if self.monitor.ended:
+            raise RuntimeError("the episode has ended (terminated or truncated): call reset()")
+        goals = np.asarray(action, dtype=float)
+        if goals.shape != (len(JOINT_NAMES),) or not np.all(np.isfinite(goals)):
+            raise ValueError(f"an action is {len(JOINT_NAMES)} finite joint goals [rad] in JOINT_NAMES order, "
+                             f"got shape {goals.shape}" + ("" if goals.shape != (18,) else " with a non-finite value"))
+        try:
+            self._state = self.world.step(goals)
+            self._tick += 1
+            s = self._state
+            result = self.monitor.update(trial_time(self._tick * self._period_ns), s.base_position,
+                                         s.base_orientation, s.report)
+        except PhysicsBlowUp as err:  # the episode's outcome, as a trial's
+            result = self.monitor.end("blow_up", str(err))
+        now = result if result is not None else self.monitor.summary("running")
+        w = self.limits.stability_weight
+        before = self._parts
+        self._parts = ((1 - w) * now.distance, w * now.stability)
+        reward = now.fitness - self._fitness
+        self._fitness = now.fitness
+        info = {"reward_parts": {"distance": self._parts[0] - before[0], "stability": self._parts[1] - before[1]},
+                "end_reason": now.end_reason if result is not None else "", "trial_time": now.elapsed}
+        if result is not None:
+            info["result"], info["detail"] = result.as_dict(), result.detail
+        terminated = result is not None and result.end_reason not in TRUNCATING
+        truncated = result is not None and result.end_reason in TRUNCATING
+        return self._observation(), float(reward), terminated, truncated, info
+
+    def _observation(self) -> np.ndarray:
+        s = self._state
+        q = s.base_orientation
+        return np.concatenate([s.joint_positions, s.joint_velocities, [s.base_position[2]], q,
+                               body_frame(q, s.base_linear_velocity), body_frame(q, s.base_angular_velocity),
+                               s.foot_contacts.astype(float)]).astype(np.float32)
+
+    def close(self):
+        if getattr(self, "world", None) is not None:
+            self.world.close()
+            self.world = None
+
+
+if ENV_ID not in gym.registry:
+    gym.register(id=ENV_ID, entry_point="hex_evolver.trials.gym_env:HexCourse")

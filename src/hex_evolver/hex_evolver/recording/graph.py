@@ -15,7 +15,7 @@ from hex_common.messages import command_msg, time_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns
 from hex_listener.messages import result_status
 
-from hex_evolver.recording.mcap_file import RESULT_TOPIC, TrialRecorder, header_stamp_ns
+from hex_evolver.recording.mcap_file import RESULT_TOPIC, TrialRecorder, header_stamp_ns, trajectory_cdr
 from hex_evolver.spec import TrialFailed
 
 _TOPICS = {JOINT_STATES: JointState, ODOM: Odometry, JOINT_COMMANDS: JointTrajectory}  # written in this order
@@ -87,7 +87,7 @@ class GraphRecording:
                 continue
             for j, point in enumerate(command.points):
                 tick = stamp + j * self.period_ns
-                out.append((topic, serialize_message(command_msg(np.asarray(point.positions), time_msg(tick))), tick))
+                out.append((topic, trajectory_cdr(command_msg(np.asarray(point.positions), time_msg(tick))), tick))
         return out
 
     def abort(self) -> None:

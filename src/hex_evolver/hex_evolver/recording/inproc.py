@@ -11,7 +11,8 @@ from hex_common.messages import command_msg, joint_state_msg, odometry_msg, time
 from hex_common.contract import CLOCK_START_NS
 from hex_common.timebase import NS_PER_S, control_period_ns
 
-from hex_evolver.recording.mcap_file import COMMANDS_TOPIC, ODOM_TOPIC, RESULT_TOPIC, STATES_TOPIC, TrialRecorder
+from hex_evolver.recording.mcap_file import (COMMANDS_TOPIC, ODOM_TOPIC, RESULT_TOPIC, STATES_TOPIC, TrialRecorder,
+                                             trajectory_cdr)
 from hex_evolver.spec import TrialSpec
 
 
@@ -33,7 +34,7 @@ class InprocRecording:
         self.recorder.write(ODOM_TOPIC, serialize_message(odometry_msg(state, stamp)), ns)
         self.recorder.write_frames(ns, state.base_position, state.base_orientation, state.joint_positions)
         if command is not None:
-            self.recorder.write(COMMANDS_TOPIC, serialize_message(command_msg(command, stamp)), ns)
+            self.recorder.write(COMMANDS_TOPIC, trajectory_cdr(command_msg(command, stamp)), ns)
 
     def finish(self, result: TrialResult, metadata: dict) -> Path:
         status = result_status(result, CLOCK_START_NS / NS_PER_S)

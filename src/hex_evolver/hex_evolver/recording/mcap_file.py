@@ -22,6 +22,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from mcap.writer import CompressionType, Writer
+from rclpy.serialization import serialize_message
 
 from hex_common import contract
 from hex_common.frames import link_transforms
@@ -76,6 +77,47 @@ def header_stamp_ns(cdr: bytes) -> int:
     """The header stamp of a CDR-serialised message whose first field is a std_msgs/Header."""
     sec, nanosec = struct.unpack_from("<iI", cdr, 4)
     return sec * NS_PER_S + nanosec
+
+
+def trajectory_cdr(msg) -> bytes:
+    """rclpy's CDR of a trajectory_msgs/JointTrajectory, cut to the message's own length.
+
+    rclpy sizes a JointTrajectory's buffer from an over-estimate and returns all of it: 12 bytes
+    of stale memory after a one-point trajectory, 20 after three, which strict readers (rosbags:
+    "CDR message size mismatch") refuse; a graph recording, which takes the bytes DDS delivered,
+    has none. The length is the CDR layout's (OMG CDR, as ROS 2 writes it: each primitive aligned
+    to its size from the end of the 4-byte encapsulation header; tested against rosbags' encoder),
+    and its padding bytes, which rclpy leaves as they were in memory, are zeroed: the recording is
+    the same bytes in every process.
+    """
+    data = bytearray(serialize_message(msg))
+    pos = 0
+
+    def take(align: int, size: int) -> None:
+        nonlocal pos
+        aligned = -(-pos // align) * align
+        data[4 + pos:4 + aligned] = bytes(aligned - pos)  # padding: zeros, not rclpy's stale memory
+        pos = aligned + size
+
+    def string(text: str) -> None:
+        take(4, 4 + len(text.encode()) + 1)
+
+    take(4, 8)  # header.stamp: int32 sec, uint32 nanosec
+    string(msg.header.frame_id)
+    take(4, 4)
+    for name in msg.joint_names:
+        string(name)
+    take(4, 4)
+    for point in msg.points:
+        for values in (point.positions, point.velocities, point.accelerations, point.effort):
+            take(4, 4)
+            if len(values):
+                take(8, 8 * len(values))
+        take(4, 8)  # time_from_start: int32 sec, uint32 nanosec
+    length = 4 + pos
+    if length > len(data):
+        raise ValueError(f"JointTrajectory CDR of {len(data)} bytes, its layout needs {length}")
+    return bytes(data[:length])
 
 
 class TrialRecorder:

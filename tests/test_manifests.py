@@ -12,7 +12,7 @@ PACKAGES = sorted(p.name for p in (ROOT / "src").iterdir() if (p / "package.xml"
 ROSDEP_KEYS = {  # imported module -> its rosdep key (a ROS package, or a rosdistro python key)
     "numpy": "python3-numpy", "yaml": "python3-yaml", "PIL": "python3-pil", "matplotlib": "python3-matplotlib", "scipy": "python3-scipy",
     "pybullet": "python3-pybullet-pip", "mujoco": "python3-mujoco-pip", "deap": "python-deap-pip", "dynamixel_sdk": "dynamixel_sdk",
-    "gymnasium": "python3-gymnasium-pip",
+    "gymnasium": "python3-gymnasium-pip", "tqdm": "python3-tqdm",
 }
 PYPI_ONLY = {"cma": "cma", "ribs": "ribs", "distributed": "distributed", "mcap": "mcap", "mcap_ros2": "mcap-ros2-support"}
 """Imported modules with no rosdep key: pinned in requirements.txt, listed in ros2_ws/README.md."""

@@ -21,6 +21,7 @@
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>python-deap-pip</exec_depend>
   <exec_depend>python3-gymnasium-pip</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>

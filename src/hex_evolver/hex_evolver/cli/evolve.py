@@ -116,25 +116,32 @@ def _config(opts) -> RunConfig:
 
 
 class Progress:
-    """A bar on a terminal, one plain line per trial otherwise."""
+    """A tqdm bar on a terminal (rate and ETA from this session's trials), one plain line per trial
+    otherwise (logs; what scripts wait for, e.g. "trials 3/12")."""
 
     def __init__(self, stream=sys.stdout):
-        self.stream, self.tty = stream, stream.isatty()
+        self.stream, self.tty, self.bar = stream, stream.isatty(), None
 
     def __call__(self, generation, done, total, have, elapsed, done_now):
         fit = np.array([r["result"]["fitness"] for r in have.values()])
         dist = np.array([r["result"]["distance"] for r in have.values()])
-        eta = elapsed / done_now * (total - done) if done_now else float("nan")
-        text = (f"gen {generation}  trials {done}/{total}  ETA {_duration(eta)}  "
-                f"best fitness {fit.max():.3f} mean {fit.mean():.3f}  best distance {dist.max():.2f} m mean {dist.mean():.2f} m")
+        figures = (f"best fitness {fit.max():.3f} mean {fit.mean():.3f}  "
+                   f"best distance {dist.max():.2f} m mean {dist.mean():.2f} m")
         if self.tty:
-            width = 24
-            filled = int(width * done / total)
-            self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {text}\x1b[K")
+            from tqdm import tqdm
+
+            if self.bar is None:
+                self.bar = tqdm(total=total, initial=done - done_now, unit="trial", file=self.stream,
+                                dynamic_ncols=True)
+            self.bar.set_description(f"gen {generation}", refresh=False)
+            self.bar.set_postfix_str(figures, refresh=False)
+            self.bar.update(done - self.bar.n)
             if done == total:
-                self.stream.write("\n")
-        else:
-            self.stream.write(text + "\n")
+                self.bar.close()
+                self.bar = None
+            return
+        eta = elapsed / done_now * (total - done) if done_now else float("nan")
+        self.stream.write(f"gen {generation}  trials {done}/{total}  ETA {_duration(eta)}  {figures}\n")
         self.stream.flush()
 
 

@@ -107,10 +107,11 @@ def main() -> None:
         print(f"| {name} | {us:.1f} | {us / base:.3f} |")
     before = sum(best[n] for n in ("/clock", "joint_states (built anew, as before)", "odom (built anew, as before)",
                                    "sim/tick_report, 27 values (before)"))
-    now = sum(best[n] for n in ("/clock", "odom (filled again)", "sim/tick_report, 5 values (now)"))
+    now = sum(best[n] for n in ("/clock", "joint_states (the publisher's own message filled again)",
+                                "odom (filled again)", "sim/tick_report, 5 values (now)"))
     print(f"| **lockstep path before** (clock, joint_states, odom, 27-value report) | {before:.1f} | {before / base:.3f} |")
-    print(f"| **lockstep path now, not recording** (clock, odom filled again, 5-value report; no reader of "
-          f"joint_states) | {now:.1f} | {now / base:.3f} |")
+    print(f"| **lockstep path now** (clock, joint_states and odom filled again, 5-value report) | {now:.1f} | "
+          f"{now / base:.3f} |")
 
 
 if __name__ == "__main__":

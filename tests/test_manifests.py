@@ -14,7 +14,7 @@ ROSDEP_KEYS = {  # imported module -> its rosdep key (a ROS package, or a rosdis
     "pybullet": "python3-pybullet-pip", "mujoco": "python3-mujoco-pip", "deap": "python-deap-pip", "dynamixel_sdk": "dynamixel_sdk",
     "gymnasium": "python3-gymnasium-pip", "tqdm": "python3-tqdm",
 }
-PYPI_ONLY = {"cma": "cma", "ribs": "ribs", "distributed": "distributed", "mcap": "mcap", "mcap_ros2": "mcap-ros2-support"}
+PYPI_ONLY = {"foxglove": "foxglove-sdk", "cma": "cma", "ribs": "ribs", "distributed": "distributed", "mcap": "mcap", "mcap_ros2": "mcap-ros2-support"}
 """Imported modules with no rosdep key: pinned in requirements.txt, listed in ros2_ws/README.md."""
 OPTIONAL = {"imageio_ffmpeg"}  # tried, with a fallback, never required
 

@@ -26,6 +26,9 @@ def _parse(argv):
     mode.add_argument("--resimulate", action="store_true", help="re-run the trial from its metadata; exit 1 if "
                       "any result figure or recorded pose differs")
     mode.add_argument("--render", action="store_true", help="render the trial to --out (.gif or .mp4)")
+    mode.add_argument("--live", metavar="[HOST:]PORT", help="serve the recording to the Foxglove app (no ROS): "
+                      "ws://127.0.0.1:PORT (8765: the app's default); plays at --rate once a client subscribes "
+                      "(waiting at most --wait-for-subscribers s if given)")
     parser.add_argument("--rate", type=float, default=1.0, help="replay speed, x real time (default 1)")
     parser.add_argument("--namespace", default="", help="publish under this namespace (/clock stays global)")
     parser.add_argument("--exclude", action="append", default=[], metavar="TOPIC",
@@ -60,10 +63,39 @@ def main(argv: list[str] | None = None) -> int:
             return _resimulate(recording, opts.tolerance, opts.engine)
         if opts.render:
             return _render(recording, opts)
+        if opts.live is not None:
+            return _live(recording, opts)
         return _replay(recording, opts)
     except ValueError as err:  # RecordingError and VideoError are ValueErrors
         print(f"hex-replay: {err}", file=sys.stderr)
         return 2
+
+
+def _live(recording, opts) -> int:
+    from hex_evolver.recording.live import LiveView, parse_address
+
+    poses = recorded_poses(recording)
+    if not opts.rate > 0:
+        raise ValueError(f"--rate must be a positive multiple of real time, got {opts.rate}")
+    live = LiveView(*parse_address(opts.live), rate=opts.rate)
+    try:
+        wait = opts.wait_for_subscribers if opts.wait_for_subscribers > 0 else None
+        print(f"live: {live.url}; waiting for the Foxglove app (Open connection, Foxglove WebSocket; layout "
+              f"docs/foxglove/hex_trial.json){'' if wait else ', Ctrl-C to stop'}", file=sys.stderr, flush=True)
+        if not live.subscribed.wait(wait):
+            print(f"hex-replay: no client subscribed within {wait:g} s", file=sys.stderr)
+            return 1
+        t0, x0 = poses[0][0], poses[0][1][0]
+        for t, position, orientation, joints in poses:
+            live.show(round(t * 1e9), position, orientation, joints,
+                      status={"trial_time": t - t0, "distance": position[0] - x0})
+        time.sleep(max(0.0, opts.linger))
+    except KeyboardInterrupt:
+        return 130
+    finally:
+        live.close()
+    print(f"played {len(poses)} ticks", file=sys.stderr)
+    return 0
 
 
 def _resimulate(recording, tolerance: float, engine: str | None = None) -> int:

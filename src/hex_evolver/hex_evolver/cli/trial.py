@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 
 from hex_common.contract import HORIZON, MAX_HORIZON, TRIAL_DURATION, check_horizon
+from hex_common.timebase import control_period_ns
 from hex_controller.gait import GenomeError
 from hex_controller.conventions import CONVENTIONS, convert
 from hex_controller.genome_io import load_gait
@@ -47,6 +48,10 @@ def _parse(argv):
     parser.add_argument("--horizon", type=int, default=HORIZON, metavar="TICKS",
                         help=f"graph: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON})")
     parser.add_argument("--record", metavar="FILE.mcap", help="record the trial to MCAP (10 Hz), for hex-replay")
+    parser.add_argument("--live", metavar="[HOST:]PORT", help="with --inproc: serve the trial to the Foxglove app "
+                        "as it runs (ws://127.0.0.1:PORT; 8765 is the app's default), paced by --live-rate")
+    parser.add_argument("--live-rate", type=float, default=1.0,
+                        help="--live: the trial's pace, a multiple of real time (default 1; 0: as fast as it runs)")
     return parser.parse_args(argv)
 
 
@@ -58,18 +63,29 @@ def _metadata(spec: TrialSpec) -> dict:
                           record_rate=spec.physics.control_rate / RECORD_DECIMATION)
 
 
-def run_recorded_inproc(spec: TrialSpec, record: Path | None) -> TrialResult:
-    if record is None:
-        return run_inproc(spec)
-    from hex_evolver.recording.inproc import InprocRecording
+def run_recorded_inproc(spec: TrialSpec, record: Path | None, live=None) -> TrialResult:
+    """The trial in process, recorded if `record` is a path, shown on a LiveView if `live` is one."""
+    observers = []
+    recording = None
+    if record is not None:
+        from hex_evolver.recording.inproc import InprocRecording
 
-    recording = InprocRecording(record, RECORD_DECIMATION, spec)
+        recording = InprocRecording(record, RECORD_DECIMATION, spec)
+        observers.append(recording.observe)
+    if live is not None:
+        observers.append(live.observer(control_period_ns(spec.physics.control_rate)))
+
+    def observe(tick, state, command):
+        for o in observers:
+            o(tick, state, command)
     try:
-        result = run_inproc(spec, observer=recording.observe)
+        result = run_inproc(spec, observer=observe if observers else None)
     except BaseException:
-        recording.abort()
+        if recording:
+            recording.abort()
         raise
-    recording.finish(result, _metadata(spec))
+    if recording:
+        recording.finish(result, _metadata(spec))
     return result
 
 
@@ -97,6 +113,20 @@ def _record_path(text: str | None) -> Path | None:
     return path
 
 
+def _live(opts):
+    if opts.live is None:
+        return None
+    if not opts.inproc:
+        raise ValueError("--live serves an in-process trial (add --inproc); a graph trial's ROS 2 topics reach "
+                         "Foxglove through its ROS 2 connection or foxglove_bridge")
+    from hex_evolver.recording.live import LiveView, parse_address
+
+    live = LiveView(*parse_address(opts.live), rate=opts.live_rate)
+    print(f"live: {live.url} (the Foxglove app: Open connection, Foxglove WebSocket; layout "
+          "docs/foxglove/hex_trial.json)", file=sys.stderr, flush=True)
+    return live
+
+
 def main(argv: list[str] | None = None) -> int:
     opts = _parse(argv)
     try:
@@ -109,9 +139,14 @@ def main(argv: list[str] | None = None) -> int:
                          physics=PhysicsConfig(engine=opts.engine))
         record = _record_path(opts.record)
         check_horizon(opts.horizon)
+        live = _live(opts)
         wall = time.perf_counter()
-        result = (run_recorded_inproc(spec, record) if opts.inproc
-                  else run_graph(spec, opts.single_process, opts.timeout, record, opts.horizon))
+        try:
+            result = (run_recorded_inproc(spec, record, live) if opts.inproc
+                      else run_graph(spec, opts.single_process, opts.timeout, record, opts.horizon))
+        finally:
+            if live is not None:
+                live.close()
         wall = time.perf_counter() - wall
     except (GenomeError, CourseError, ValueError) as err:
         print(f"hex-trial: {err}", file=sys.stderr)

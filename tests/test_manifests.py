@@ -20,13 +20,17 @@ OPTIONAL = {"imageio_ffmpeg"}  # tried, with a fallback, never required
 
 
 def _imports(package: str) -> set[str]:
+    """What the package's code imports, and the packages its launch files start nodes of."""
     found = set()
-    for path in (ROOT / "src" / package / package).rglob("*.py"):
+    sources = [*(ROOT / "src" / package / package).rglob("*.py"), *(ROOT / "src" / package / "launch").glob("*.py")]
+    for path in sources:
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Import):
                 found |= {a.name.split(".")[0] for a in node.names}
             elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
                 found.add(node.module.split(".")[0])
+            elif isinstance(node, ast.keyword) and node.arg == "package" and isinstance(node.value, ast.Constant):
+                found.add(node.value.value)  # launch_ros Node(package=...)
     return found - set(sys.stdlib_module_names) - {package} - OPTIONAL
 
 

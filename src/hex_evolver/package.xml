@@ -6,6 +6,8 @@
   <description>The paper's evolutionary algorithm, trial orchestration, MCAP recording and the evolve command</description>
   <maintainer email="dev@hex-evolver.local">hex-evolver developers</maintainer>
   <license>Apache-2.0</license>
+  <exec_depend>launch</exec_depend>
+  <exec_depend>launch_ros</exec_depend>
   <exec_depend>hex_common</exec_depend>
   <exec_depend>hex_controller</exec_depend>
   <exec_depend>hex_listener</exec_depend>

@@ -22,6 +22,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/launch", ["launch/worker_graph.launch.py"]),
     ],
     package_data={package_name: []},
     install_requires=["setuptools"],

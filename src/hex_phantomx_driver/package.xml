@@ -6,6 +6,10 @@
   <description>The real PhantomX: 18 AX-12A servos over Dynamixel Protocol 1.0, behind the sim node's topics</description>
   <maintainer email="dev@hex-evolver.local">hex-evolver developers</maintainer>
   <license>Apache-2.0</license>
+  <exec_depend>hex_controller</exec_depend>
+  <exec_depend>hex_listener</exec_depend>
+  <exec_depend>launch</exec_depend>
+  <exec_depend>launch_ros</exec_depend>
   <exec_depend>hex_common</exec_depend>
   <exec_depend>rclpy</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>

@@ -15,6 +15,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/launch", ["launch/robot.launch.py"]),
     ],
     package_data={package_name: ["config/*.yaml"]},
     install_requires=["setuptools"],

@@ -59,7 +59,7 @@ class DriverNode(Node):
             raise ValueError(f"control_rate must be in [{MIN_CONTROL_RATE:g}, {MAX_CONTROL_RATE:g}] Hz, got {rate}: "
                              f"one tick reads 18 servos and writes their goals on the bus")
         limits = DriverLimits(float(get("max_speed")), float(get("command_timeout")))  # refused before the bus opens
-        self.calibration = load_calibration(get("calibration"))
+        self.calibration = load_calibration(get("calibration") or DEFAULT_CALIBRATION)  # "": the shipped one
         self.ids = [self.calibration.joints[n].servo_id for n in JOINT_NAMES]
         self.bus = ServoBus(get("port"), int(get("baudrate")), self.calibration.ids)
         self.bus.ping_all(self.ids)

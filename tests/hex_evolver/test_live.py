@@ -178,3 +178,47 @@ def test_hex_replay_live_with_nobody_connecting_says_so(recording, capsys):
 
     assert replay([str(recording), "--live", "0", "--wait-for-subscribers", "0.3"]) == 1
     assert "no client subscribed within 0.3 s" in capsys.readouterr().err
+
+
+def test_the_showcase_plays_the_best_recording_and_switches_to_a_better_one(recording, tmp_path):
+    from hex_evolver.recording.live import Showcase
+    from hex_evolver.recording.replay import load_recording, recorded_poses
+
+    second = tmp_path / "second.mcap"
+    assert trial(["--genome", "flat_tripod", "--course", "flat", "--duration", "1", "--inproc",
+                  "--record", str(second)]) == 0
+    view = LiveView(port=0, rate=0)
+    showcase = Showcase(view)
+    try:
+        client = Client(view.url)
+        assert view.subscribed.wait(10)
+        showcase.offer(recording, {"generation": 0, "individual": 3, "fitness": 1.5})
+        first_ticks = len(recorded_poses(load_recording(recording)))
+        assert client.wait_for(2 * first_ticks, 30)  # played, and played again
+        showcase.offer(second, {"generation": 1, "individual": 0, "fitness": 2.5})
+        deadline = time.monotonic() + 30
+        while not any(json.loads(p).get("generation") == 1 for _, p in client.got["/listener/status"][-5:]):
+            assert time.monotonic() < deadline, "the better trial never took over"
+            time.sleep(0.01)
+        client.close()
+    finally:
+        showcase.close()
+    labels = [json.loads(p) for _, p in client.got["/listener/status"]]
+    assert labels[0]["generation"] == 0 and labels[0]["fitness"] == 1.5 and labels[-1]["fitness"] == 2.5
+
+
+def test_hex_evolve_live_with_nobody_watching_is_the_same_run(tmp_path, capsys):
+    from hex_evolver.cli.evolve import main as evolve
+
+    tiny = ["--population", "3", "--generations", "2", "--duration", "2", "--course", "step_field",
+            "--test-seeds", "0", "--validation-seeds", "0", "--no-report", "--inproc", "--workers", "1",
+            "--out", str(tmp_path)]
+    assert evolve([*tiny, "--name", "watched", "--live", "0"]) == 0
+    assert "live: ws://127.0.0.1:" in capsys.readouterr().out
+    assert evolve([*tiny, "--name", "plain"]) == 0
+    strip = lambda folder: [(r["genome"], r["result"]) for r in map(  # noqa: E731
+        json.loads, (folder / "individuals.jsonl").read_text().splitlines())]
+    assert strip(tmp_path / "watched") == strip(tmp_path / "plain")
+    assert evolve([*tiny, "--name", "bad", "--live", "0", "--no-record"]) == 2
+    assert "--live plays the best trial's recording: leave out --no-record" in capsys.readouterr().err
+    assert not (tmp_path / "bad").exists()

@@ -87,6 +87,8 @@ def _parse(argv):
                    help="end a trial (body_contact) when the thorax drags this long without a break (default: off, "
                         "as in the paper)")
     p.add_argument("--no-record", action="store_true", help="do not write an MCAP per trial")
+    p.add_argument("--live", metavar="[HOST:]PORT", help="serve the best trial so far to the Foxglove app, played "
+                   "over and over at real time as the run goes on (ws://127.0.0.1:PORT; 8765: the app's default)")
     p.add_argument("--record-rate", type=float, default=10.0, help="MCAP ticks per second (default 10 of 40)")
     p.add_argument("--out", default="runs", help="parent folder of the run folder (default runs/)")
     p.add_argument("--name", help="run folder name (default evolve-<time>)")
@@ -145,6 +147,34 @@ class Progress:
         self.stream.flush()
 
 
+def _showcase(address: str | None):
+    if address is None:
+        return None
+    from hex_evolver.recording.live import LiveView, Showcase, parse_address
+
+    view = LiveView(*parse_address(address))
+    print(f"live: {view.url}, the best trial so far (the Foxglove app: Open connection, Foxglove WebSocket; "
+          "layout docs/foxglove/hex_trial.json)", flush=True)
+    return Showcase(view)
+
+
+def _watched(progress, showcase, folder: Path):
+    """The progress display, and with --live each new best trial offered to the showcase."""
+    if showcase is None:
+        return progress
+    best = [-np.inf]
+
+    def report(generation, done, total, have, elapsed, done_now):
+        progress(generation, done, total, have, elapsed, done_now)
+        top = max(have.values(), key=lambda r: r["result"]["fitness"])
+        trial_file = top.get("trial_file") or (top.get("trials") or [{}])[0].get("trial_file")
+        if trial_file and top["result"]["fitness"] > best[0]:
+            best[0] = top["result"]["fitness"]
+            showcase.offer(folder / trial_file, {"generation": top["generation"], "individual": top["individual"],
+                                                 "fitness": top["result"]["fitness"]})
+    return report
+
+
 def _duration(seconds: float) -> str:
     if not np.isfinite(seconds):
         return "?"
@@ -184,7 +214,7 @@ def _connect(address: str):
 
 def main(argv: list[str] | None = None) -> int:
     opts = _parse(argv)
-    cluster = None
+    cluster = showcase = None
     try:
         if not opts.cluster and (opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot))
                                  or (opts.inproc and opts.workers < 1)):
@@ -195,12 +225,17 @@ def main(argv: list[str] | None = None) -> int:
         if opts.shared_storage and not opts.cluster:
             raise ValueError("--shared-storage is for --cluster")
         config = None if opts.resume else _config(opts)  # bad options refused before a cluster is contacted
+        if opts.live is not None and (config.record if config else Run.open(Path(opts.resume)).config.record) is False:
+            raise ValueError("--live plays the best trial's recording: leave out --no-record")
+        showcase = _showcase(opts.live)
         cluster = _connect(opts.cluster) if opts.cluster else None
         run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), config, opts.name)
         run.check_resumable()
     except (ValueError, GenomeError, CourseError, FileNotFoundError, FileExistsError) as err:
         if cluster is not None:
             cluster.close()
+        if showcase is not None:
+            showcase.close()
         print(f"hex-evolve: {err}", file=sys.stderr)
         return 2
     c = run.config
@@ -214,7 +249,7 @@ def main(argv: list[str] | None = None) -> int:
     evaluator = None
     try:
         evaluator = _evaluator(opts, c.decimation(), cluster)
-        best = run.execute(evaluator, Progress())
+        best = run.execute(evaluator, _watched(Progress(), showcase, run.folder))
     except KeyboardInterrupt:
         print(f"\ninterrupted; finished trials are kept. Continue with: hex-evolve --resume {run.folder}", file=sys.stderr)
         return 130
@@ -225,6 +260,8 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if evaluator is not None:
             evaluator.close()
+        if showcase is not None:
+            showcase.close()
     r = best["result"]
     print(f"done in {_duration(time.monotonic() - t0)}. Best: generation {best['generation']} individual "
           f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")

@@ -1,7 +1,7 @@
 """A trial live in the Foxglove app, no ROS needed: the foxglove-sdk WebSocket server (`--live`).
 
 `hex-trial --inproc --live` and `hex-replay --live` serve, as the trial runs or the recording
-plays: `/robot_description` (the URDF, as std_msgs/String; sent again to each new subscriber, as
+plays (and `hex-evolve --live`, the best trial so far, played over and over as the run goes on): `/robot_description` (the URDF, as std_msgs/String; sent again to each new subscriber, as
 a latched topic would be), `/tf` (foxglove.FrameTransforms: odom -> base_link and every joint,
 from hex_common.frames, as the recordings' /tf), `/joint_states` (names, positions, velocities,
 efforts) and `/listener/status` (trial time [s] and distance [m] so far) as JSON. The repository's
@@ -78,7 +78,8 @@ class LiveView:
             "name": {"type": "array", "items": {"type": "string"}}, "position": _NUMBERS, "velocity": _NUMBERS,
             "effort": _NUMBERS}})
         self.status = Channel("/listener/status", context=self.context, schema={"type": "object", "properties": {
-            "trial_time": {"type": "number"}, "distance": {"type": "number"}}})
+            "trial_time": {"type": "number"}, "distance": {"type": "number"},
+            "generation": {"type": "integer"}, "individual": {"type": "integer"}, "fitness": {"type": "number"}}})
         try:
             self.server = foxglove.start_server(name="hex-evolver", host=host, port=port, context=self.context,
                                                 server_listener=_Listener(self))
@@ -115,6 +116,10 @@ class LiveView:
         if status is not None:
             self.status.log(status, log_time=stamp_ns)
 
+    def restart_clock(self) -> None:
+        """The next tick shown starts the pace afresh (a new trial, or the same one played again)."""
+        self._wall0 = None
+
     def _pace(self, stamp_ns: int) -> None:
         now = time.monotonic()
         if self._wall0 is None or stamp_ns < self._sim0:  # the first tick, or a new trial
@@ -143,3 +148,49 @@ class LiveView:
         if getattr(self, "server", None) is not None:
             self.server.stop()
             self.server = None
+
+
+class Showcase:
+    """hex-evolve --live: the best trial so far, its recording played over and over at the view's pace
+    on a thread of its own; a better one offered mid-play takes over at its next tick."""
+
+    def __init__(self, view: LiveView):
+        self.view, self._offer, self._lock, self._stop = view, None, threading.Lock(), threading.Event()
+        self.played = 0  # ticks shown, for tests and the curious
+        self._thread = threading.Thread(target=self._run, name="hex-live", daemon=True)
+        self._thread.start()
+
+    def offer(self, path, label: dict) -> None:
+        """A new best: its recording and what /listener/status says about it (generation, fitness...)."""
+        with self._lock:
+            self._offer = (str(path), dict(label))
+
+    def _run(self) -> None:
+        from hex_evolver.recording.replay import load_recording, recorded_poses
+
+        while not self._stop.is_set():
+            with self._lock:
+                offer = self._offer
+            if offer is None:
+                self._stop.wait(0.1)
+                continue
+            try:
+                poses = recorded_poses(load_recording(offer[0]))
+            except (OSError, ValueError):  # a recording that cannot be read: wait for the next best
+                with self._lock:
+                    if self._offer == offer:
+                        self._offer = None
+                continue
+            t0, x0 = poses[0][0], poses[0][1][0]
+            for t, position, orientation, joints in poses:
+                if self._stop.is_set() or self._offer is not offer:
+                    break
+                self.view.show(round(t * NS_PER_S), position, orientation, joints,
+                               status={"trial_time": t - t0, "distance": position[0] - x0, **offer[1]})
+                self.played += 1
+            self.view.restart_clock()  # the next play starts its own
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join(5)
+        self.view.close()

@@ -12,6 +12,7 @@ from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
+from hex_common.frames import joint_frames
 from hex_evolver.cli.trial import main as trial
 from hex_evolver.recording.mcap_file import TOPICS, trajectory_cdr
 
@@ -37,14 +38,20 @@ def recordings(tmp_path_factory):
 
 @pytest.mark.parametrize("kind", sorted(KINDS))
 def test_rosbags_reads_every_message_of_every_kind_of_recording_at_its_exact_length(recordings, kind):
-    counts = {}
+    counts, tf, odom = {}, {}, set()
     with AnyReader([Path(recordings[kind])], default_typestore=TYPESTORE) as reader:
-        for connection, _, raw in reader.messages():
+        for connection, stamp, raw in reader.messages():
             msg = reader.deserialize(raw, connection.msgtype)  # refuses a length that is not the message's
             again = TYPESTORE.serialize_cdr(msg, connection.msgtype)
             assert len(raw) == len(again), f"{connection.topic}: {len(raw)} bytes, the message is {len(again)}"
             counts[connection.topic] = counts.get(connection.topic, 0) + 1
+            if connection.topic == "/tf":
+                tf[stamp] = {t.child_frame_id for t in msg.transforms}
+            elif connection.topic == "/odom":
+                odom.add(stamp)
     assert set(counts) >= set(TOPICS) and counts["/joint_commands"] >= 10, counts
+    links = {f.child for f in joint_frames()} | {"base_link"}
+    assert set(tf) == odom and all(children == links for children in tf.values())  # every link, every tick
 
 
 @pytest.mark.parametrize("kind", sorted(KINDS))

@@ -63,7 +63,7 @@ def main() -> None:
     setups = {
         "graph, 1 worker, recording": (lambda: GraphEvaluator(1, decimation=decimation), True),
         "graph, 2 workers, recording": (lambda: GraphEvaluator(2, decimation=decimation), True),
-        "graph, 2 workers, no recording": (lambda: GraphEvaluator(2, decimation=decimation), False),
+        "graph, 2 workers, no recording": (lambda: GraphEvaluator(2, decimation=decimation, record=False), False),
         "graph, 2 one-process workers, recording": (lambda: GraphEvaluator(2, True, decimation), True),
         "in process, 1 worker, recording": (lambda: InprocEvaluator(1, decimation), True),
         "in process, 2 workers, recording": (lambda: InprocEvaluator(2, decimation), True),

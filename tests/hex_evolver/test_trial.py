@@ -240,3 +240,19 @@ def test_a_horizon_outside_1_to_3600_ticks_is_refused_before_anything_starts(hor
     assert evolve(["--horizon", horizon, "--out", str(tmp_path), "--name", "h"]) == 2
     assert capsys.readouterr().err.count("--horizon must be a whole number of control ticks in 1..3600") == 2
     assert not (tmp_path / "h").exists()
+
+
+def test_a_worker_that_records_nothing_reads_no_per_tick_topic_and_gives_the_same_trial(tmp_path):
+    from hex_evolver.trials.evaluator import Job
+    from hex_evolver.trials.graph import GraphWorker
+
+    worker = GraphWorker("quiet", single_process=True, record=False, params={"course": "step_field"})
+    try:
+        trial = spec("all_terrain", "step_field", duration=3.0)
+        # nobody reads joint_states now, so the sim does not build it (sim_node._publish_tick)
+        assert worker.node.count_subscribers("joint_states") == 0 and worker.recording is None
+        assert worker.run(Job((0, 0), trial)).result == run_inproc(trial)
+        with pytest.raises(ValueError, match="started with record=False cannot record"):
+            worker.run(Job((0, 1), trial, tmp_path / "t.mcap"))
+    finally:
+        worker.stop()

@@ -182,11 +182,11 @@ def _duration(seconds: float) -> str:
     return f"{m // 60}h{m % 60:02d}m" if m >= 60 else f"{m}m{s:02d}s"
 
 
-def _evaluator(opts, decimation: int, cluster=None):
+def _evaluator(opts, decimation: int, cluster=None, record: bool = True):
     if cluster is not None:
         from hex_evolver.trials.dask_cluster import DaskEvaluator, GraphOptions
 
-        graphs = None if opts.inproc else GraphOptions(not opts.process_per_node, opts.horizon)
+        graphs = None if opts.inproc else GraphOptions(not opts.process_per_node, opts.horizon, record=record)
         return DaskEvaluator(cluster, decimation, opts.shared_storage, graphs)
     if opts.inproc:
         from hex_evolver.trials.inproc import InprocEvaluator
@@ -195,7 +195,7 @@ def _evaluator(opts, decimation: int, cluster=None):
     from hex_evolver.trials.graph import GraphEvaluator
 
     return GraphEvaluator(opts.workers, not opts.process_per_node, decimation, remote=tuple(opts.worker),
-                          robots=tuple(opts.robot), horizon=opts.horizon,
+                          robots=tuple(opts.robot), horizon=opts.horizon, record=record,
                           log=lambda m: print(m, file=sys.stderr))
 
 
@@ -248,7 +248,7 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.monotonic()
     evaluator = None
     try:
-        evaluator = _evaluator(opts, c.decimation(), cluster)
+        evaluator = _evaluator(opts, c.decimation(), cluster, c.record)
         best = run.execute(evaluator, _watched(Progress(), showcase, run.folder))
     except KeyboardInterrupt:
         print(f"\ninterrupted; finished trials are kept. Continue with: hex-evolve --resume {run.folder}", file=sys.stderr)

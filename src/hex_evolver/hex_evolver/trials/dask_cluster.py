@@ -49,6 +49,7 @@ class GraphOptions:
     single_process: bool = True
     horizon: int | None = None
     max_attempts: int = 3
+    record: bool = True  # False: no job is recorded, so no recorder subscribes (GraphWorker's `record`)
 
 
 _GRAPHS: dict = {}  # in a cluster worker's process: (GraphOptions, decimation) -> the GraphWorker it started
@@ -60,7 +61,7 @@ def _graph(decimation: int, options: GraphOptions):
 
     if (worker := _GRAPHS.get((options, decimation))) is None:
         worker = _GRAPHS[options, decimation] = GraphWorker("dask", options.single_process, decimation,
-                                                            horizon=options.horizon)
+                                                            horizon=options.horizon, record=options.record)
     return worker
 
 

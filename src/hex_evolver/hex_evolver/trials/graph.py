@@ -27,8 +27,12 @@ class GraphWorker:
     """
 
     def __init__(self, name: str, single_process: bool = False, decimation: int = 4, namespace: str | None = None,
-                 wait: float = 30.0, robot: bool = False, params: dict | None = None, horizon: int | None = None):
-        """`horizon`: control ticks per controller command (contract.HORIZON unless given)."""
+                 wait: float = 30.0, robot: bool = False, params: dict | None = None, horizon: int | None = None,
+                 record: bool = True):
+        """`horizon`: control ticks per controller command (contract.HORIZON unless given). `record`: False
+        for a run that records nothing: no recorder subscribes to the graph's per-tick topics, so the
+        sim skips joint_states and this process takes none of their messages."""
+        self.record = record
         from hex_common.contract import HORIZON
 
         self.name = namespace or name
@@ -64,7 +68,7 @@ class GraphWorker:
         ns = self.namespace or ""
         self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health, robot=self.robot,
                                   horizon=self.horizon)
-        self.recording = GraphRecording(self.node, ns)
+        self.recording = GraphRecording(self.node, ns) if self.record else None
         self.client.wait_for_graph(self.wait)
 
     def _health(self):
@@ -79,6 +83,8 @@ class GraphWorker:
         t0 = time.perf_counter()
         if self.robot:
             job = Job(job.key, job.spec, None, job.metadata, job.attempts)
+        if job.record_path and self.recording is None:
+            raise ValueError(f"{self.name}: a worker started with record=False cannot record {job.record_path}")
         if job.record_path:
             self.recording.begin(job.record_path, self.decimation, job.spec)
         try:
@@ -86,7 +92,8 @@ class GraphWorker:
             if result.end_reason == "timeout":  # the graph stalled: not a property of the genome
                 raise TrialFailed(f"{self.name}: {result.detail}")
         except BaseException:
-            self.recording.abort()
+            if self.recording is not None:
+                self.recording.abort()
             raise
         if job.record_path:
             self.recording.finish(self.client, result, job.metadata)
@@ -121,10 +128,13 @@ class GraphEvaluator:
 
     def __init__(self, workers: int = 1, single_process: bool = False, decimation: int = 4,
                  max_attempts: int = 3, log=print, remote: tuple[str, ...] = (), robots: tuple[str, ...] = (),
-                 horizon: int | None = None):
+                 horizon: int | None = None, record: bool = True):
+        """`record`: False when no job will be recorded (GraphWorker's `record`)."""
         self.max_attempts, self.log = max_attempts, log
-        self.workers = [GraphWorker(f"worker{i}", single_process, decimation, horizon=horizon) for i in range(workers)]
-        self.workers += [GraphWorker("", single_process, decimation, namespace=ns, horizon=horizon) for ns in remote]
+        self.workers = [GraphWorker(f"worker{i}", single_process, decimation, horizon=horizon, record=record)
+                        for i in range(workers)]
+        self.workers += [GraphWorker("", single_process, decimation, namespace=ns, horizon=horizon, record=record)
+                         for ns in remote]
         self.workers += [GraphWorker("", single_process, decimation, namespace=ns, robot=True) for ns in robots]
         if not self.workers:
             raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")

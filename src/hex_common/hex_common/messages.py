@@ -47,8 +47,10 @@ def body_frame(quaternion_xyzw: np.ndarray, world_vector: np.ndarray) -> np.ndar
 def joint_state_msg(s: RobotState, stamp: Time, into: JointState | None = None) -> JointState:
     """`joint_states`; `into`: a message to fill again (a publisher's own, to spare building one per tick)."""
     msg = into if into is not None else JointState()
-    msg.name, msg.position, msg.velocity, msg.effort = (_NAMES, s.joint_positions.tolist(),
-                                                        s.joint_velocities.tolist(), s.joint_efforts.tolist())
+    if len(msg.name) != len(_NAMES):  # a new message; a refilled one keeps its names
+        msg.name = _NAMES
+    msg.position, msg.velocity, msg.effort = (s.joint_positions.tolist(), s.joint_velocities.tolist(),
+                                              s.joint_efforts.tolist())
     msg.header.stamp = stamp
     return msg
 

@@ -85,10 +85,7 @@ def _live(recording, opts) -> int:
         if not live.subscribed.wait(wait):
             print(f"hex-replay: no client subscribed within {wait:g} s", file=sys.stderr)
             return 1
-        t0, x0 = poses[0][0], poses[0][1][0]
-        for t, position, orientation, joints in poses:
-            live.show(round(t * 1e9), position, orientation, joints,
-                      status={"trial_time": t - t0, "distance": position[0] - x0})
+        live.play(poses)
         time.sleep(max(0.0, opts.linger))
     except KeyboardInterrupt:
         return 130

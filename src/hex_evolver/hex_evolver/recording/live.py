@@ -116,6 +116,21 @@ class LiveView:
         if status is not None:
             self.status.log(status, log_time=stamp_ns)
 
+    def play(self, poses, label: dict | None = None, until=lambda: False) -> int:
+        """A recording's poses (recording.replay.recorded_poses) shown in turn at the view's pace, with the
+        trial time, the distance so far and `label` on /listener/status, until `until()` says stop; the
+        ticks shown. The next tick shown after it starts the pace afresh."""
+        t0, x0 = poses[0][0], poses[0][1][0]
+        shown = 0
+        for t, position, orientation, joints in poses:
+            if until():
+                break
+            self.show(round(t * NS_PER_S), position, orientation, joints,
+                      status={"trial_time": t - t0, "distance": position[0] - x0, **(label or {})})
+            shown += 1
+        self.restart_clock()
+        return shown
+
     def restart_clock(self) -> None:
         """The next tick shown starts the pace afresh (a new trial, or the same one played again)."""
         self._wall0 = None
@@ -156,7 +171,6 @@ class Showcase:
 
     def __init__(self, view: LiveView):
         self.view, self._offer, self._lock, self._stop = view, None, threading.Lock(), threading.Event()
-        self.played = 0  # ticks shown, for tests and the curious
         self._thread = threading.Thread(target=self._run, name="hex-live", daemon=True)
         self._thread.start()
 
@@ -181,14 +195,7 @@ class Showcase:
                     if self._offer == offer:
                         self._offer = None
                 continue
-            t0, x0 = poses[0][0], poses[0][1][0]
-            for t, position, orientation, joints in poses:
-                if self._stop.is_set() or self._offer is not offer:
-                    break
-                self.view.show(round(t * NS_PER_S), position, orientation, joints,
-                               status={"trial_time": t - t0, "distance": position[0] - x0, **offer[1]})
-                self.played += 1
-            self.view.restart_clock()  # the next play starts its own
+            self.view.play(poses, offer[1], until=lambda: self._stop.is_set() or self._offer is not offer)
 
     def close(self) -> None:
         self._stop.set()

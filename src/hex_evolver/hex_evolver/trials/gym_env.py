@@ -23,6 +23,7 @@ N}` picks the instance itself (train on some seeds, test on others, as hex-evolv
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import gymnasium as gym
 import numpy as np
@@ -56,8 +57,6 @@ class HexCourse(gym.Env):
                  physics: PhysicsConfig | None = None):
         physics = physics or PhysicsConfig()
         if engine is not None:
-            from dataclasses import replace
-
             physics = replace(physics, engine=engine)
         if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
             raise ValueError(f"duration must be a positive number of seconds, got {duration!r}")

@@ -1,11 +1,14 @@
 """Which helps a gait generalise: optimizers and training settings at an equal budget of trials.
 
     python bench/compare_optimizers.py [--budget 4600] [--population 200] [--runs 3] [--duration 90]
-                                       [--workers 2] [--configs paper,paper-train5,cmaes,map-elites-bred]
-                                       [--out runs/compare] [--test-seeds 100-109]
+                                       [--workers 2] [--configs paper:1,paper-train5,cmaes,map-elites-bred]
+                                       [--engine pybullet|mujoco] [--out runs/compare] [--test-seeds 100-109]
+                                       [--finished-only]
 
 Each configuration evolves on the `paper` course with the same number of trials (`--budget`,
-the paper's 4,600 by default), once per optimizer seed (`--runs`, seeds 0, 1, ...):
+the paper's 4,600 by default), once per optimizer seed (`--runs`, seeds 0, 1, ...; `NAME:N`
+in --configs gives that configuration N seeds; the runs go seed by seed, so an interrupted
+comparison has every configuration's first seed before any second):
     paper            the paper's EA, one training seed (the paper's setting)
     paper-train5     the paper's EA, 5 training seeds (mean fitness), population / 5
     paper-random5    the same with --randomize (the phantomx-1 dynamics profile)
@@ -15,7 +18,12 @@ the paper's 4,600 by default), once per optimizer seed (`--runs`, seeds 0, 1, ..
 Every run's chosen genome (best of its finalists on its validation seeds) is then walked on
 the same test seeds (`--test-seeds`, disjoint from every run's training and validation seeds,
 nominal dynamics), so the columns compare like with like: training distance, test distance
-mean +- sd, how many test seeds reach the foot of the incline (x >= 5.9 m), wall time.
+mean +- sd, how many test seeds reach the foot of the incline (x >= 5.9 m), and the trial compute
+the run spent (the sum of its trials' wall times: it survives interruptions and resumes, which a
+stopwatch would not). With `--engine mujoco` the runs evolve in MuJoCo and the chosen genomes are
+tested in both engines (the PyBullet columns say whether what was selected transfers).
+Finished runs are kept and interrupted ones resumed (hex-evolve --resume), so the command can be
+run again until done; `--finished-only` starts nothing and tables the runs finished so far.
 Writes OUT/comparison.json and OUT/comparison.md (the table) and prints the table.
 """
 from __future__ import annotations
@@ -25,7 +33,6 @@ import json
 import os
 import platform
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +42,7 @@ from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
+from hex_sim.world import ENGINES, PhysicsConfig
 
 INCLINE_FOOT = 5.9  # [m] the foot of the paper course's incline (the issue's goal line)
 CONFIGS = ("paper", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
@@ -59,64 +67,106 @@ def _phases(name: str, budget: int, population: int):
     raise SystemExit(f"unknown configuration {name!r}; use any of {', '.join(CONFIGS)}")
 
 
-def run_config(name: str, seed: int, opts) -> dict:
-    t0 = time.monotonic()
-    trials, archive = 0, None
+def _walked(folder: Path) -> tuple[int, float]:
+    """(trials walked, their summed wall time [s]) of a run folder: repeats of a genome are not walked."""
+    records = [json.loads(x) for x in (folder / "individuals.jsonl").read_text().splitlines()]
+    walked = [t for r in records if "duplicate_of" not in r for t in r.get("trials", [r])]
+    return len(walked), sum(t.get("wall_time", 0.0) for t in walked)
+
+
+def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
+    """Evolve (or resume, or just read) one run of `name`; None if it is unfinished and `start` is False."""
+    trials, compute, archive = 0, 0.0, None
     for suffix, options, generations in _phases(name, opts.budget, opts.population):
         run = f"{name}-s{seed}{suffix}"
         options = [o.replace("{archive}", str(opts.out / archive)) if archive else o for o in options]
         args = ["--inproc", "--workers", str(opts.workers), "--seed", str(seed), "--generations", str(generations),
                 "--duration", str(opts.duration), "--course", "paper", "--no-record", "--no-report",
-                "--out", str(opts.out), "--name", run, *options]
+                "--engine", opts.engine, "--out", str(opts.out), "--name", run, *options]
         if (opts.out / run / "heldout.json").exists():
             pass  # done in an earlier invocation
+        elif not start:
+            return None
         elif (opts.out / run / "config.json").exists():
             code = evolve(["--resume", str(opts.out / run), "--inproc", "--workers", str(opts.workers), "--no-report"])
             if code:
                 raise SystemExit(f"{run}: hex-evolve --resume exited {code}")
         elif code := evolve(args):
             raise SystemExit(f"{run}: hex-evolve exited {code}")
-        records = [json.loads(x) for x in (opts.out / run / "individuals.jsonl").read_text().splitlines()]
-        trials += sum(len(r.get("trials", [r])) for r in records if "duplicate_of" not in r)  # walked, not repeats
-        archive = run
+        n, seconds = _walked(opts.out / run)
+        trials, compute, archive = trials + n, compute + seconds, run
     held = json.loads((opts.out / archive / "heldout.json").read_text())
     chosen = held["finalists"][held["chosen"]]
-    return {"config": name, "seed": seed, "run": archive, "wall_time": time.monotonic() - t0,
+    return {"config": name, "seed": seed, "run": archive, "compute": compute, "engine": opts.engine,
             "trials": trials, "genome": chosen["genome"], "training_distance": chosen["training"]["distance"],
             "training_fitness": chosen["training"]["fitness"]}
 
 
-def test_chosen(rows: list[dict], seeds: list[int], opts) -> None:
+def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) -> None:
+    """Walk every row's chosen genome on `seeds` in each engine; kept in the run folder, so walked once."""
     _, gait = load_gait("all_terrain")
-    jobs = [Job((r, k), TrialSpec(genome=tuple(row["genome"]), gait=gait, course="paper", seed=s, duration=opts.duration))
-            for r, row in enumerate(rows) for k, s in enumerate(seeds)]
-    evaluator = InprocEvaluator(opts.workers)
-    try:
-        for o in evaluator.run(jobs):
-            if o.result is None:
-                raise SystemExit(f"test trial {o.key} failed: {o.error}")
-            rows[o.key[0]].setdefault("test", [None] * len(seeds))[o.key[1]] = o.result.as_dict()
-    finally:
-        evaluator.close()
+    jobs = []
+    for r, row in enumerate(rows):
+        for engine in engines:
+            cache = opts.out / row["run"] / f"compare-test-{engine}.json"
+            done = json.loads(cache.read_text()) if cache.exists() else None
+            if done is not None and done["seeds"] == seeds and done["genome"] == row["genome"]:
+                row.setdefault("tests", {})[engine] = done["results"]
+                continue
+            row.setdefault("tests", {})[engine] = [None] * len(seeds)
+            jobs += [Job((r, engine, k), TrialSpec(genome=tuple(row["genome"]), gait=gait, course="paper", seed=s,
+                                                   duration=opts.duration, physics=PhysicsConfig(engine=engine)))
+                     for k, s in enumerate(seeds)]
+    if jobs:
+        evaluator = InprocEvaluator(opts.workers)
+        try:
+            for o in evaluator.run(jobs):
+                if o.result is None:
+                    raise SystemExit(f"test trial {o.key} failed: {o.error}")
+                rows[o.key[0]]["tests"][o.key[1]][o.key[2]] = o.result.as_dict()
+        finally:
+            evaluator.close()
+        for row in rows:
+            for engine, results in row["tests"].items():
+                (opts.out / row["run"] / f"compare-test-{engine}.json").write_text(json.dumps(
+                    {"seeds": seeds, "genome": row["genome"], "results": results}))
     for row in rows:
-        d = np.array([t["distance"] for t in row["test"]])
-        row.update(test_mean=float(d.mean()), test_sd=float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                   test_at_incline=int((d >= INCLINE_FOOT).sum()))
+        for engine, results in row["tests"].items():
+            d = np.array([t["distance"] for t in results])
+            row[f"test_{engine}"] = {"mean": float(d.mean()), "sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
+                                     "at_incline": int((d >= INCLINE_FOOT).sum())}
 
 
-def table(rows: list[dict], seeds: list[int]) -> str:
-    out = [f"| configuration | optimizer seed | training distance [m] | test distance (seeds {seeds[0]}-{seeds[-1]}) "
-           f"mean +- sd [m] | test seeds at x >= {INCLINE_FOOT} m | wall time |", "|---|---|---|---|---|---|"]
+def table(rows: list[dict], seeds: list[int], engines: list[str]) -> str:
+    order = {name: k for k, name in enumerate(dict.fromkeys(r["config"] for r in rows))}
+    rows = sorted(rows, key=lambda r: (order[r["config"]], r["seed"]))
+    span = f"seeds {seeds[0]}-{seeds[-1]}"
+    heads = [h for e in engines for h in (f"test distance, {e}, {span}, mean +- sd [m]", f"{e}: test seeds at x >= {INCLINE_FOOT} m")]
+    out = [f"| configuration | optimizer seed | trials walked | training distance [m] | {' | '.join(heads)} | trial compute [worker-h] |",
+           "|" + "---|" * (5 + 2 * len(engines))]
     for r in rows:
-        out.append(f"| {r['config']} | {r['seed']} | {r['training_distance']:.2f} | {r['test_mean']:.2f} +- "
-                   f"{r['test_sd']:.2f} | {r['test_at_incline']} of {len(seeds)} | {r['wall_time'] / 60:.0f} min |")
+        cells = [c for e in engines for c in (f"{r[f'test_{e}']['mean']:.2f} +- {r[f'test_{e}']['sd']:.2f}",
+                                               f"{r[f'test_{e}']['at_incline']} of {len(seeds)}")]
+        out.append(f"| {r['config']} | {r['seed']} | {r['trials']} | {r['training_distance']:.2f} | {' | '.join(cells)} | "
+                   f"{r['compute'] / 3600:.1f} |")
     for name in dict.fromkeys(r["config"] for r in rows):
         mine = [r for r in rows if r["config"] == name]
         if len(mine) > 1:
-            out.append(f"| **{name}**, all seeds | | {np.mean([r['training_distance'] for r in mine]):.2f} | "
-                       f"{np.mean([r['test_mean'] for r in mine]):.2f} | "
-                       f"{sum(r['test_at_incline'] for r in mine)} of {len(seeds) * len(mine)} | |")
+            cells = [c for e in engines for c in (f"{np.mean([r[f'test_{e}']['mean'] for r in mine]):.2f}",
+                                                   f"{sum(r[f'test_{e}']['at_incline'] for r in mine)} of {len(seeds) * len(mine)}")]
+            out.append(f"| **{name}**, all {len(mine)} seeds | | | {np.mean([r['training_distance'] for r in mine]):.2f} | "
+                       f"{' | '.join(cells)} | {sum(r['compute'] for r in mine) / 3600:.1f} |")
     return "\n".join(out)
+
+
+def _plan(configs: str, runs: int) -> list[tuple[str, int]]:
+    """[(configuration, optimizer seed)] seed by seed, from 'NAME[:N],...'."""
+    counts = {}
+    for item in configs.split(","):
+        name, _, n = item.partition(":")
+        _phases(name, 1, 1)  # refuses an unknown name
+        counts[name] = int(n) if n else runs
+    return [(name, seed) for seed in range(max(counts.values(), default=0)) for name, n in counts.items() if seed < n]
 
 
 def main(argv=None) -> int:
@@ -126,19 +176,30 @@ def main(argv=None) -> int:
     p.add_argument("--runs", type=int, default=3, help="optimizer seeds per configuration")
     p.add_argument("--duration", type=float, default=90.0)
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
-    p.add_argument("--configs", default=",".join(c for c in CONFIGS if c != "paper-random5"))
+    p.add_argument("--configs", default="paper:1,paper-train5,cmaes,map-elites-bred",
+                   help=f"NAME[:SEEDS],... of {', '.join(CONFIGS)} (default: the paper EA with one seed, the rest --runs)")
+    p.add_argument("--engine", choices=ENGINES, default="pybullet", help="the engine the runs evolve in")
     p.add_argument("--test-seeds", default="100-109", help="A-B: the common test seeds (default 100-109)")
     p.add_argument("--out", type=Path, default=Path("runs/compare"))
+    p.add_argument("--finished-only", action="store_true", help="start nothing; table the runs finished so far")
     opts = p.parse_args(argv)
     a, _, b = opts.test_seeds.partition("-")
     seeds = list(range(int(a), int(b or a) + 1))
+    engines = list(dict.fromkeys([opts.engine, "pybullet"]))
     opts.out.mkdir(parents=True, exist_ok=True)
-    rows = [run_config(name, seed, opts) for name in opts.configs.split(",") for seed in range(opts.runs)]
-    test_chosen(rows, seeds, opts)
-    text = table(rows, seeds)
+    plan = _plan(opts.configs, opts.runs)
+    rows = [row for name, seed in plan if (row := run_config(name, seed, opts, start=not opts.finished_only))]
+    if not rows:
+        print(f"no run of {opts.configs} has finished in {opts.out}")
+        return 0
+    test_chosen(rows, seeds, engines, opts)
+    text = table(rows, seeds, engines)
+    if len(rows) < len(plan):
+        text += f"\n\n{len(rows)} of the {len(plan)} runs have finished."
     meta = {"command": " ".join([Path(sys.argv[0]).name, *(argv if argv is not None else sys.argv[1:])]),
             "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
-            "budget": opts.budget, "population": opts.population, "duration": opts.duration, "test_seeds": seeds}
+            "budget": opts.budget, "population": opts.population, "duration": opts.duration, "test_seeds": seeds,
+            "engine": opts.engine, "finished": len(rows), "planned": len(plan)}
     (opts.out / "comparison.json").write_text(json.dumps({**meta, "rows": rows}, indent=1))
     (opts.out / "comparison.md").write_text(f"`python bench/{meta['command']}` on {meta['machine']}\n\n{text}\n")
     print(text)

@@ -22,23 +22,37 @@ _TOPICS = {JOINT_STATES: JointState, ODOM: Odometry, JOINT_COMMANDS: JointTrajec
 
 
 class GraphRecording:
-    """Buffers the worker's per-tick messages during a trial and writes the trial's own ticks."""
+    """Buffers the worker's per-tick messages during a trial and writes the trial's own ticks.
+
+    `node` is one of the recording's own, spun by no executor: `drain()` takes what has arrived
+    straight from the subscriptions' queues (TICK_QOS keeps 25 s of ticks), a few microseconds a
+    message, where an executor wake-up per message cost the evolver's process ~0.6 ms of Python
+    each (every spin rebuilds the wait set of all the node's entities): with two recording worker
+    graphs that process was a third busy one on two cores (BENCHMARKS.md section 4). The worker
+    drains between its client's spins."""
 
     def __init__(self, node, namespace: str = ""):
         ns = namespace.rstrip("/")
         self._lock = threading.Lock()
         self._buffer: list | None = None
-        for topic, kind in _TOPICS.items():
-            node.create_subscription(kind, f"{ns}/{topic}", lambda raw, t=topic: self._take(t, raw), TICK_QOS, raw=True)
+        self._subscriptions = [(topic, node.create_subscription(kind, f"{ns}/{topic}", lambda _: None, TICK_QOS, raw=True))
+                               for topic, kind in _TOPICS.items()]
 
-    def _take(self, topic: str, raw: bytes) -> None:
+    def drain(self) -> None:
+        """Take every message waiting in the subscriptions; kept while a trial is being recorded."""
         with self._lock:
-            if self._buffer is not None:
-                self._buffer.append((topic, raw, header_stamp_ns(raw)))
+            for topic, sub in self._subscriptions:
+                with sub.handle:
+                    while (taken := sub.handle.take_message(sub.msg_type, True)) is not None:
+                        if self._buffer is not None:
+                            self._buffer.append((topic, taken[0], header_stamp_ns(taken[0])))
 
     def begin(self, path: Path, decimation: int, spec) -> None:
         self.path, self.decimation = path, decimation
         self.period_ns = control_period_ns(spec.physics.control_rate)
+        with self._lock:
+            self._buffer = None
+        self.drain()  # what queued up since the last trial is not this trial's
         with self._lock:
             self._buffer = []
 
@@ -47,6 +61,7 @@ class GraphRecording:
         end_ns = start_ns + round(result.elapsed * 1e9 / self.period_ns) * self.period_ns
 
         def have_last_tick():
+            self.drain()
             with self._lock:
                 return sum(1 for t, _, s in self._buffer if s == end_ns and t != JOINT_COMMANDS) >= 2
 
@@ -55,8 +70,9 @@ class GraphRecording:
             raise TrialFailed(f"the recording did not receive the trial's last tick ({end_ns} ns)")
         with self._lock:
             messages, self._buffer = self._buffer, None
-        unique = {(topic, stamp): raw for topic, raw, stamp in reversed(self._per_tick(messages))}  # the sim
-        #   re-sends a waiting tick
+        recorded = lambda stamp: (stamp - start_ns) // self.period_ns % self.decimation == 0  # noqa: E731
+        unique = {(topic, stamp): raw for topic, raw, stamp in reversed(self._per_tick(messages, recorded))}  # the
+        #   sim re-sends a waiting tick
         ticks = (end_ns - start_ns) // self.period_ns + 1
         for topic in (JOINT_STATES, ODOM):
             have = sum(1 for (t, st) in unique if t == topic and start_ns <= st <= end_ns)
@@ -76,9 +92,10 @@ class GraphRecording:
         recorder.write(RESULT_TOPIC, serialize_message(result_status(result, client.trial_start)), end_ns)
         return recorder.finish(metadata)
 
-    def _per_tick(self, messages: list) -> list:
+    def _per_tick(self, messages: list, recorded) -> list:
         """A horizon command (several points) as the single-tick commands it stands for, point j stamped
-        j periods after it: a recording holds each tick's goals however the controller sent them."""
+        j periods after it, for the ticks `recorded(stamp)` keeps: a recording holds each tick's goals
+        however the controller sent them."""
         out = []
         for topic, raw, stamp in messages:
             command = deserialize_message(raw, JointTrajectory) if topic == JOINT_COMMANDS else None
@@ -86,8 +103,8 @@ class GraphRecording:
                 out.append((topic, raw, stamp))
                 continue
             for j, point in enumerate(command.points):
-                tick = stamp + j * self.period_ns
-                out.append((topic, trajectory_cdr(command_msg(np.asarray(point.positions), time_msg(tick))), tick))
+                if recorded(tick := stamp + j * self.period_ns):
+                    out.append((topic, trajectory_cdr(command_msg(np.asarray(point.positions), time_msg(tick))), tick))
         return out
 
     def abort(self) -> None:

@@ -62,16 +62,25 @@ class GraphWorker:
         domain = {"domain_id": self.graph.domain_id} if self.graph else {}
         rclpy.init(context=self.context, **domain)
         node_name = "hex_evolver_" + "".join(c if c.isalnum() else "_" for c in self.name.strip("/"))
-        self.node = rclpy.create_node(node_name, context=self.context)
+        # nobody sets this process's parameters: without their services each spin's wait set is smaller
+        self.node = rclpy.create_node(node_name, context=self.context, start_parameter_services=False)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         ns = self.namespace or ""
-        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._health, robot=self.robot,
+        self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._between_spins, robot=self.robot,
                                   horizon=self.horizon)
-        self.recording = GraphRecording(self.node, ns) if self.record else None
+        self.recording, self._recorder_node = None, None
+        if self.record:  # on a node of its own that no executor spins (GraphRecording)
+            self._recorder_node = rclpy.create_node(node_name + "_recorder", context=self.context,
+                                                    start_parameter_services=False)
+            self.recording = GraphRecording(self._recorder_node, ns)
         self.client.wait_for_graph(self.wait)
 
-    def _health(self):
+    def _between_spins(self):
+        """Run by the client between its spins: the graph's health (TrialFailed when a node died), and
+        the recording takes what has arrived."""
+        if self.recording is not None:
+            self.recording.drain()
         if self.graph is not None and (dead := self.graph.dead()):
             name, code = next(iter(dead.items()))
             tail = " / ".join(self.graph.log(name).strip().splitlines()[-3:])
@@ -110,6 +119,8 @@ class GraphWorker:
             if getattr(self, "context", None) is not None:
                 self.executor.shutdown()
                 self.node.destroy_node()
+                if self._recorder_node is not None:
+                    self._recorder_node.destroy_node()
                 self.context.try_shutdown()
                 self.context = None
         finally:

@@ -2,6 +2,8 @@
 import numpy as np
 import pybullet as pb
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from mcap.reader import make_reader
 from mcap_ros2.reader import read_ros2_messages
 
@@ -121,3 +123,21 @@ def test_the_shipped_foxglove_layout_shows_what_a_recording_holds(recorded):
         return [node] if isinstance(node, str) else leaves(node["first"]) + leaves(node["second"])
 
     assert sorted(leaves(layout["layout"])) == sorted(panels)  # every panel is placed, none missing
+
+
+@settings(max_examples=60, deadline=None)
+@given(stamp=st.integers(0, 2**31 * 10**9 - 1), pose=st.lists(st.floats(-1e3, 1e3), min_size=7, max_size=7),
+       joints=st.lists(st.floats(-3.2, 3.2), min_size=18, max_size=18))
+def test_the_packed_tf_message_is_the_bytes_of_mcap_ros2s_encoder(stamp, pose, joints):
+    from hex_common import contract
+    from hex_common.frames import link_transforms
+    from hex_evolver.recording.mcap_file import TF_TOPIC, TOPICS, _encoder, tf_message
+
+    def transform(parent, child, t, q):
+        return {"header": {"stamp": {"sec": stamp // 10**9, "nanosec": stamp % 10**9}, "frame_id": parent},
+                "child_frame_id": child, "transform": {"translation": dict(zip("xyz", map(float, t))),
+                                                       "rotation": dict(zip("xyzw", map(float, q)))}}
+
+    links = [(contract.ODOM_FRAME, contract.BASE_FRAME, pose[:3], pose[3:]), *link_transforms(joints)]
+    reference = _encoder(TOPICS[TF_TOPIC])({"transforms": [transform(*link) for link in links]})
+    assert tf_message(stamp, pose[:3], pose[3:], joints) == reference

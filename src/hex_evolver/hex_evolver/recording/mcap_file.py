@@ -61,16 +61,27 @@ def _encoder(type_name: str):
 
 
 def tf_message(stamp_ns: int, base_position, base_orientation, joint_positions) -> bytes:
-    """CDR of the TFMessage of one tick: odom -> base_link, then every joint of the robot."""
-    stamp = {"sec": stamp_ns // NS_PER_S, "nanosec": stamp_ns % NS_PER_S}
+    """CDR of the TFMessage of one tick: odom -> base_link, then every joint of the robot.
 
-    def transform(parent, child, t, q):
-        return {"header": {"stamp": stamp, "frame_id": parent}, "child_frame_id": child,
-                "transform": {"translation": dict(zip("xyz", map(float, t))), "rotation": dict(zip("xyzw", map(float, q)))}}
-
-    transforms = [transform(contract.ODOM_FRAME, contract.BASE_FRAME, base_position, base_orientation)]
-    transforms += [transform(*link) for link in link_transforms(joint_positions)]
-    return _encoder(TOPICS[TF_TOPIC])({"transforms": transforms})
+    Packed here (the layout of trajectory_cdr's docstring): mcap_ros2's general encoder took ~1.6 ms
+    a message in Python, most of a recording's cost; tests/hex_evolver/test_recording_3d.py checks
+    these bytes against that encoder's."""
+    transforms = [(contract.ODOM_FRAME, contract.BASE_FRAME, base_position, base_orientation)]
+    transforms += link_transforms(joint_positions)
+    stamp = struct.pack("<iI", stamp_ns // NS_PER_S, stamp_ns % NS_PER_S)
+    out = bytearray(b"\x00\x01\x00\x00")  # encapsulation: CDR, little-endian
+    out += struct.pack("<I", len(transforms))
+    for parent, child, t, q in transforms:
+        for text in (None, parent, child):  # header.stamp, header.frame_id, child_frame_id: all 4-aligned
+            out += bytes(-(len(out) - 4) % 4)
+            if text is None:
+                out += stamp
+            else:
+                data = text.encode()
+                out += struct.pack("<I", len(data) + 1) + data + b"\x00"
+        out += bytes(-(len(out) - 4) % 8)
+        out += struct.pack("<7d", *map(float, t), *map(float, q))
+    return bytes(out)
 
 
 def header_stamp_ns(cdr: bytes) -> int:

@@ -16,6 +16,7 @@ from hex_controller.genome_io import load_gait
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.run import Run, RunConfig
+from hex_evolver.evolution.runfiles import measured_time
 from hex_evolver.recording.replay import load_recording
 from hex_evolver.trials.graph import GraphEvaluator
 from hex_evolver.trials.inproc import InprocEvaluator
@@ -130,6 +131,11 @@ def test_an_interrupted_run_resumes_to_the_same_result(tmp_path, optimizer):
     strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
     assert strip(records(tmp_path / "cut")) == strip(records(tmp_path / "whole"))
     assert (tmp_path / "cut" / "generations.csv").read_text() == (tmp_path / "whole" / "generations.csv").read_text()
+    # the wall time of each generation, in the invocation that finished it: generation 1 was begun before the cut
+    timing = list(csv.DictReader(open(tmp_path / "cut" / "timing.csv")))
+    assert [(r["stage"], r["resumed"]) for r in timing] == [("0", "0"), ("1", "1"), ("2", "0")]
+    assert all(float(r["wall_time"]) > 0 for r in timing) and int(timing[0]["trials_walked"]) > 0
+    assert measured_time(tmp_path / "cut") == (pytest.approx(sum(float(r["wall_time"]) for r in timing)), 1)
 
 
 @pytest.mark.parametrize("optimizer", sorted(OPTIMIZERS))

@@ -22,6 +22,7 @@ from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.repertoire import load_repertoire
 from hex_evolver.evolution.run import PRESETS, Run, RunConfig
+from hex_evolver.evolution.runfiles import measured_time
 
 
 def _parse(argv):
@@ -262,16 +263,17 @@ def main(argv: list[str] | None = None) -> int:
             evaluator.close()
         if showcase is not None:
             showcase.close()
-    r = best["result"]
-    print(f"done in {_duration(time.monotonic() - t0)}. Best: generation {best['generation']} individual "
-          f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
+    r, (measured, resumed) = best["result"], measured_time(run.folder)
+    whole = f" (the whole run: {_duration(measured)}, timing.csv" + (f"; {resumed} stage(s) counted from their resume)" if resumed else ")")
+    print(f"done in {_duration(time.monotonic() - t0)}{whole if opts.resume else ''}. Best: generation {best['generation']} "
+          f"individual {best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
     if (run.folder / "heldout.json").exists():
         held = json.loads((run.folder / "heldout.json").read_text())
         t, seeds = held["test_summary"], held["seeds"]["test"]
         print(f"held out: the chosen genome ({held['chosen_by']}) walks {t['distance_mean']:.2f} +- "
               f"{t['distance_sd']:.2f} m on test seeds {seeds[0]}-{seeds[-1]}, never used for selection (chosen.yaml)")
     code = 0 if opts.no_report else _report(run.folder, max(1, opts.workers))
-    print(f"results in {run.folder}/ (best.yaml, chosen.yaml, heldout.json, generations.csv, individuals.jsonl, "
+    print(f"results in {run.folder}/ (best.yaml, chosen.yaml, heldout.json, generations.csv, timing.csv, individuals.jsonl, "
           "trials/*.mcap" + (", report.md)" if (run.folder / "report.md").exists() else ")"))
     if (run.folder / "repertoire" / "repertoire.json").exists():
         rep = json.loads((run.folder / "repertoire" / "repertoire.json").read_text())

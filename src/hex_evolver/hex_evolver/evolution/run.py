@@ -5,6 +5,7 @@
                                (over several training seeds: the combined result, each seed's under "trials";
                                with --randomize, each trial's drawn dynamics)
     RUN_DIR/generations.csv    per generation: best, mean, worst fitness and distance
+    RUN_DIR/timing.csv         per generation and the held-out stage: wall time, trials walked
     RUN_DIR/best.yaml          the best genome so far, loadable by hex-trial --genome
     RUN_DIR/checkpoint.json    the optimizer's state at the start of the current generation
     RUN_DIR/trials/gGGG_iIII[_sSEED].mcap   one recording per trial
@@ -40,7 +41,7 @@ from hex_common.robot_model import MODEL_VERSION
 from hex_evolver.evolution.genes import gene_space
 from hex_evolver.evolution.optimizer import check_optimizer, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
-from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_runs, read_config, read_csv, read_records,
+from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_runs, log_time, read_config, read_csv, read_records,
                                             versions, write_atomic)
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
@@ -203,10 +204,11 @@ class Run:
         finished = done_at_start = len(self.finished_trials())
         with open(self.folder / "individuals.jsonl", "a") as log:
             while not ea.done:
-                g = ea.generation
+                g, t_generation = ea.generation, time.monotonic()
                 genomes = ea.ask()
                 finished_trials = self.finished_trials()
                 have = {i: r for (gen, i), r in finished_trials.items() if gen == g}
+                resumed = bool(have)
                 known = first_runs(finished_trials, lambda r: tuple(self.vector(r)))
                 jobs = []
                 for i, genome in enumerate(genomes):
@@ -239,6 +241,7 @@ class Run:
                 self._write_generation(g, [have[i] for i in range(len(genomes))])
                 ea.tell([r["fitness"] for r in results], results)
                 write_atomic(self.folder / "checkpoint.json", json.dumps(ea.state()))
+                log_time(self.folder, g, time.monotonic() - t_generation, len(jobs), resumed)
         if ea.name == "map-elites" and not (self.folder / "repertoire" / "repertoire.json").exists():
             from hex_evolver.evolution.repertoire import write_run_repertoire
 
@@ -246,7 +249,10 @@ class Run:
         if not (self.folder / "heldout.json").exists():
             from hex_evolver.evolution.heldout import held_out
 
-            held_out(self, evaluator, list(self.finished_trials().values()))
+            t_held = time.monotonic()
+            if held := held_out(self, evaluator, list(self.finished_trials().values())):
+                walked = len(held["test"]) + sum(len(f["validation"]) for f in held["finalists"])
+                log_time(self.folder, "held-out", time.monotonic() - t_held, walked, False)
         return self.best()
 
     def _job(self, generation: int, individual: int, genome, seed: int) -> Job:

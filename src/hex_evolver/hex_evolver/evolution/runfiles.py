@@ -30,6 +30,27 @@ def read_csv(path: Path) -> list[dict]:
         return list(csv.DictReader(f))
 
 
+def log_time(folder: Path, stage, seconds: float, walked: int, resumed: bool) -> None:
+    """A line of RUN_DIR/timing.csv: the wall time [s] of a generation (or of "held-out") in the invocation
+    that finished it, the trials it walked there, and whether an earlier invocation had begun it (then the
+    time before the resume is not in it). Apart from generations.csv, which a resumed run writes to the byte."""
+    path = folder / "timing.csv"
+    new = not path.exists()
+    with open(path, "a", newline="") as f:
+        writer = csv.writer(f)
+        if new:
+            writer.writerow(["stage", "wall_time", "trials_walked", "resumed"])
+        writer.writerow([stage, f"{seconds:.3f}", walked, int(resumed)])
+        f.flush()
+        os.fsync(f.fileno())
+
+
+def measured_time(folder: Path) -> tuple[float, int]:
+    """(the run's wall time [s] summed over timing.csv, how many of its stages were resumed)."""
+    stages = {r["stage"]: r for r in read_csv(folder / "timing.csv")}  # a stage finished twice: the last
+    return sum(float(r["wall_time"]) for r in stages.values()), sum(r["resumed"] == "1" for r in stages.values())
+
+
 def write_atomic(path: Path, text: str) -> None:
     tmp = path.with_name(path.name + ".tmp")
     with open(tmp, "w") as f:

@@ -242,6 +242,27 @@ def test_a_horizon_outside_1_to_3600_ticks_is_refused_before_anything_starts(hor
     assert not (tmp_path / "h").exists()
 
 
+def test_a_recording_holds_every_tick_of_a_trial_that_the_worker_never_drained_while_it_ran(tmp_path):
+    """The recorder's messages wait in their queues for the worker to take them (no executor spins
+    its node): here nothing takes them until the trial's result is in, over 1,000 ticks later (the
+    depth of the per-tick topics' own QoS)."""
+    from hex_evolver.recording.replay import load_recording
+    from hex_evolver.trials.evaluator import Job
+    from hex_evolver.trials.graph import GraphWorker
+
+    worker = GraphWorker("undrained", single_process=True, params={"course": "flat"})
+    try:
+        worker.client.health = lambda: None  # the client's spins no longer drain the recording
+        trial = spec("flat_tripod", "flat", duration=30.0)
+        outcome = worker.run(Job((0, 0), trial, tmp_path / "t.mcap", {"run": "test"}))
+    finally:
+        worker.stop()
+    assert outcome.result == run_inproc(trial) and outcome.result.elapsed > 1000 / 40  # past the finish line at ~28 s
+    recording = load_recording(tmp_path / "t.mcap")
+    assert recording.result() == outcome.result
+    assert len(recording.decoded("/odom")) == int(outcome.result.elapsed * 10) + 1  # every tick at 10 Hz
+
+
 def test_a_worker_that_records_nothing_reads_no_per_tick_topic_and_gives_the_same_trial(tmp_path):
     from hex_evolver.trials.evaluator import Job
     from hex_evolver.trials.graph import GraphWorker

@@ -72,6 +72,10 @@ SIM_TRIAL_PARAMETERS = ("course", "course_yaml", "seed", "dynamics", "engine", "
 # -- QoS -------------------------------------------------------------------------------------
 TICK_QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
 """Per-tick state: 25 s of ticks may queue up for a busy subscriber before any is lost."""
+RECORDER_QOS = QoSProfile(depth=10_000, reliability=ReliabilityPolicy.RELIABLE)
+"""The graph recorder's subscriptions to the per-tick state: 250 s of ticks, several seconds of a fast
+sim's output, which a busy evolver process (another worker writing its recording) may leave
+undrained (hex_evolver.recording.graph); a lost tick fails the trial."""
 LATCHED_QOS = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
 """Status, results and the robot description: a late joiner gets the last message."""
 COMMAND_DEPTH = 10

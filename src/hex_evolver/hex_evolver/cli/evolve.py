@@ -264,9 +264,10 @@ def main(argv: list[str] | None = None) -> int:
         if showcase is not None:
             showcase.close()
     r, (measured, resumed) = best["result"], measured_time(run.folder)
-    whole = f" (the whole run: {_duration(measured)}, timing.csv" + (f"; {resumed} stage(s) counted from their resume)" if resumed else ")")
-    print(f"done in {_duration(time.monotonic() - t0)}{whole if opts.resume else ''}. Best: generation {best['generation']} "
-          f"individual {best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
+    whole = (f" (the whole run: {_duration(measured)}, timing.csv"
+             + (f"; {resumed} stage(s) counted from their resume)" if resumed else ")")) if opts.resume else ""
+    print(f"done in {_duration(time.monotonic() - t0)}{whole}. Best: generation {best['generation']} individual "
+          f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
     if (run.folder / "heldout.json").exists():
         held = json.loads((run.folder / "heldout.json").read_text())
         t, seeds = held["test_summary"], held["seeds"]["test"]

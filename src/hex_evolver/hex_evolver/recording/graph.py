@@ -6,12 +6,11 @@ from pathlib import Path
 
 import numpy as np
 from nav_msgs.msg import Odometry
-from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message, serialize_message
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
-from hex_common.contract import JOINT_COMMANDS, JOINT_STATES, ODOM
+from hex_common.contract import JOINT_COMMANDS, JOINT_STATES, ODOM, RECORDER_QOS
 from hex_common.messages import command_msg, time_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns
 from hex_listener.messages import result_status
@@ -20,17 +19,14 @@ from hex_evolver.recording.mcap_file import RESULT_TOPIC, TrialRecorder, header_
 from hex_evolver.spec import TrialFailed
 
 _TOPICS = {JOINT_STATES: JointState, ODOM: Odometry, JOINT_COMMANDS: JointTrajectory}  # written in this order
-RECORDER_QOS = QoSProfile(depth=10_000, reliability=ReliabilityPolicy.RELIABLE)
-"""The recorder's queues: 250 s of ticks, several seconds of a fast sim's output, which a busy evolver
-process (another worker writing its recording) may leave undrained; a lost tick fails the trial."""
 
 
 class GraphRecording:
     """Buffers the worker's per-tick messages during a trial and writes the trial's own ticks.
 
     `node` is one of the recording's own, spun by no executor: `drain()` takes what has arrived
-    straight from the subscriptions' queues (RECORDER_QOS), a few microseconds a
-    message, where an executor wake-up per message cost the evolver's process ~0.6 ms of Python
+    straight from the subscriptions' queues (RECORDER_QOS), a few microseconds a message, where
+    an executor wake-up per message cost the evolver's process ~0.6 ms of Python
     each (every spin rebuilds the wait set of all the node's entities): with two recording worker
     graphs that process was a third busy one on two cores (BENCHMARKS.md section 4). The worker
     drains between its client's spins."""
@@ -39,15 +35,17 @@ class GraphRecording:
         ns = namespace.rstrip("/")
         self._lock = threading.Lock()
         self._buffer: list | None = None
-        self._subscriptions = [(topic, node.create_subscription(kind, f"{ns}/{topic}", lambda _: None, RECORDER_QOS, raw=True))
-                               for topic, kind in _TOPICS.items()]
+        self._subscriptions = [
+            (topic, node.create_subscription(kind, f"{ns}/{topic}", lambda _: None, RECORDER_QOS, raw=True))
+            for topic, kind in _TOPICS.items()]
 
     def drain(self) -> None:
         """Take every message waiting in the subscriptions; kept while a trial is being recorded."""
         with self._lock:
             for topic, sub in self._subscriptions:
                 with sub.handle:
-                    while (taken := sub.handle.take_message(sub.msg_type, True)) is not None:
+                    while (taken := sub.handle.take_message(sub.msg_type, True)) is not None:  # private rclpy API
+                        #   (as hex_common.executor takes its hot subscriptions)
                         if self._buffer is not None:
                             self._buffer.append((topic, taken[0], header_stamp_ns(taken[0])))
 

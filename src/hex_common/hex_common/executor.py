@@ -5,8 +5,10 @@ a lockstep sim that was most of the cost of a control tick (a 90 s trial through
 graph took 2.2x the in-process time). rclpy's EventsExecutor would avoid it, but the one
 on PyPI (rclpy 7.1.6) never answers services. So `spin` waits on a small wait set that
 holds only the hot subscriptions (the joint commands, /clock, odometry) and takes their
-messages itself, in arrival order, and gives the ordinary executor a turn whenever those
-are idle and at least every `service_period`, for services, parameters and timers.
+messages itself, in arrival order, and gives the ordinary executor a turn at least every
+`service_period`, for services, parameters and timers; when the hot subscriptions are idle
+that turn blocks on every entity (the hot ones too, whose first message after a pause then
+comes through the executor), so an idle node sleeps instead of polling.
 
 Private rclpy API, on purpose: the wait set (`_rclpy.WaitSet`), the subscriptions' `handle`
 (`take_message`, `pointer`) and `SignalHandlerGuardCondition` are rclpy internals, used as
@@ -28,6 +30,8 @@ from rclpy.signals import SignalHandlerGuardCondition  # private rclpy API
 from hex_common.network import local_only
 
 _IDLE_WAIT_NS = 2_000_000  # wait this long for a hot message before giving the executor a turn
+_IDLE_TURN_S = 0.05  # [s] the executor's turn when the hot subscriptions are idle: a blocking wait on all the
+#   nodes' entities, hot ones included (a turn that did not block kept an idle graph at 27 % of a core)
 PARENT_ENV = "HEX_PARENT_PID"
 """Set by the launcher: a node whose launcher is gone (even killed with SIGKILL) shuts down."""
 
@@ -59,9 +63,12 @@ def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
             for sub in hot_subscriptions:
                 if sub.handle.pointer in ready:
                     _take_all(sub)
-            if not ready or time.monotonic() - last_turn > service_period:
+            if not ready:  # idle: block on every entity (a service request, a timer, or a hot message wakes it)
                 if _orphaned():
                     raise KeyboardInterrupt
+                executor.spin_once(timeout_sec=_IDLE_TURN_S)
+                last_turn = time.monotonic()
+            elif time.monotonic() - last_turn > service_period:
                 executor.spin_once(timeout_sec=0)
                 last_turn = time.monotonic()
     finally:

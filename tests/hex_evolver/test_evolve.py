@@ -232,9 +232,9 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     waits = {"n": 0}
     healthy = victim.client.health
 
-    def kill_mid_trial():  # the fault comes on an event: the 60th wait of the victim's first graph
+    def kill_mid_trial():  # the fault comes on an event: the 30th wait of the victim's first graph
         waits["n"] += 1
-        if waits["n"] == 60 and victim.restarts == 0:
+        if waits["n"] == 30 and victim.restarts == 0:
             victim.graph.kill("sim")
         healthy()
 

@@ -41,6 +41,8 @@ def _sim_physics(physics: PhysicsConfig) -> dict:
 
 
 PARAMETER_RESEND = 3.0  # [s] an unanswered parameter set is sent again after this long (it is idempotent)
+HEALTH_PERIOD = 0.05  # [s] the longest a wait blocks before `health()` runs again (a result or a service
+#   response wakes it at once); at 0.01 s the polling alone took ~0.2 s of the evolver's CPU per trial
 
 
 class TrialClient:
@@ -69,7 +71,7 @@ class TrialClient:
                 return False
             if self.health is not None:
                 self.health()
-            self.executor.spin_once(timeout_sec=0.01)
+            self.executor.spin_once(timeout_sec=HEALTH_PERIOD)
         return True
 
     def wait_for_graph(self, timeout: float = 30.0) -> None:

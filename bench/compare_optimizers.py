@@ -165,6 +165,8 @@ def _plan(configs: str, runs: int) -> list[tuple[str, int]]:
     for item in configs.split(","):
         name, _, n = item.partition(":")
         _phases(name, 1, 1)  # refuses an unknown name
+        if n and not (n.isdigit() and int(n) >= 1):
+            raise SystemExit(f"--configs {item!r}: the seeds after ':' must be a whole number of at least 1")
         counts[name] = int(n) if n else runs
     return [(name, seed) for seed in range(max(counts.values(), default=0)) for name, n in counts.items() if seed < n]
 
@@ -186,8 +188,11 @@ def main(argv=None) -> int:
     a, _, b = opts.test_seeds.partition("-")
     seeds = list(range(int(a), int(b or a) + 1))
     engines = list(dict.fromkeys([opts.engine, "pybullet"]))
+    try:
+        plan = _plan(opts.configs, opts.runs)
+    except SystemExit as err:  # a bad --configs: refused before anything starts, exit 2
+        p.error(str(err))
     opts.out.mkdir(parents=True, exist_ok=True)
-    plan = _plan(opts.configs, opts.runs)
     rows = [row for name, seed in plan if (row := run_config(name, seed, opts, start=not opts.finished_only))]
     if not rows:
         print(f"no run of {opts.configs} has finished in {opts.out}")

@@ -110,7 +110,8 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
         for engine in engines:
             cache = opts.out / row["run"] / f"compare-test-{engine}.json"
             done = json.loads(cache.read_text()) if cache.exists() else None
-            if done is not None and done["seeds"] == seeds and done["genome"] == row["genome"]:
+            if done is not None and (done["seeds"], done["genome"], done.get("duration")) == (
+                    seeds, row["genome"], opts.duration):
                 row.setdefault("tests", {})[engine] = done["results"]
                 continue
             row.setdefault("tests", {})[engine] = [None] * len(seeds)
@@ -129,7 +130,7 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
         for row in rows:
             for engine, results in row["tests"].items():
                 (opts.out / row["run"] / f"compare-test-{engine}.json").write_text(json.dumps(
-                    {"seeds": seeds, "genome": row["genome"], "results": results}))
+                    {"seeds": seeds, "genome": row["genome"], "duration": opts.duration, "results": results}))
     for row in rows:
         for engine, results in row["tests"].items():
             d = np.array([t["distance"] for t in results])

@@ -71,16 +71,22 @@ def joint_frames(urdf_text: str | None = None) -> tuple[JointFrame, ...]:
 
 def link_transforms(joint_positions, frames: tuple[JointFrame, ...] | None = None) -> list[tuple[str, str, np.ndarray, np.ndarray]]:
     """(parent, child, translation [m], rotation quaternion x y z w) of every joint at these angles."""
-    frames = frames or joint_frames()
     out = []
-    for f in frames:
-        q = quaternion_from_rpy(*f.rpy)
-        if f.axis is not None:
+    for f, origin, axis in _fixed_parts(frames or joint_frames()):
+        q = origin
+        if axis is not None:
             half = float(joint_positions[f.index]) / 2
-            axis = np.asarray(f.axis) / np.linalg.norm(f.axis)
             q = quaternion_multiply(q, np.concatenate([axis * math.sin(half), [math.cos(half)]]))
-        out.append((f.parent, f.child, np.array(f.xyz), q))
+        out.append((f.parent, f.child, np.array(f.xyz), q.copy() if q is origin else q))
     return out
+
+
+@lru_cache(maxsize=4)
+def _fixed_parts(frames: tuple[JointFrame, ...]) -> tuple:
+    """(frame, origin rotation, unit axis or None) per joint: what does not change with the angles,
+    worked out once (a recording's /tf calls link_transforms at every recorded tick)."""
+    return tuple((f, quaternion_from_rpy(*f.rpy), None if f.axis is None else np.asarray(f.axis) / np.linalg.norm(f.axis))
+                 for f in frames)
 
 
 def link_poses(base_position, base_orientation, joint_positions) -> dict[str, tuple[np.ndarray, np.ndarray]]:

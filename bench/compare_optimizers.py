@@ -127,10 +127,9 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
                 rows[o.key[0]]["tests"][o.key[1]][o.key[2]] = o.result.as_dict()
         finally:
             evaluator.close()
-        for row in rows:
-            for engine, results in row["tests"].items():
-                (opts.out / row["run"] / f"compare-test-{engine}.json").write_text(json.dumps(
-                    {"seeds": seeds, "genome": row["genome"], "duration": opts.duration, "results": results}))
+        for r, engine in dict.fromkeys(job.key[:2] for job in jobs):  # the walks made now, each cached once
+            (opts.out / rows[r]["run"] / f"compare-test-{engine}.json").write_text(json.dumps(
+                {"seeds": seeds, "genome": rows[r]["genome"], "duration": opts.duration, "results": rows[r]["tests"][engine]}))
     for row in rows:
         for engine, results in row["tests"].items():
             d = np.array([t["distance"] for t in results])

@@ -62,7 +62,7 @@ def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
             ready = wait_set.get_ready_entities("subscription")
             for sub in hot_subscriptions:
                 if sub.handle.pointer in ready:
-                    _take_all(sub)
+                    take_all(sub)
             if not ready:  # idle: block on every entity (a service request, a timer, or a hot message wakes it)
                 if _orphaned():
                     raise KeyboardInterrupt
@@ -76,7 +76,8 @@ def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
         executor.shutdown()
 
 
-def _take_all(sub) -> None:
+def take_all(sub) -> None:
+    """Run `sub`'s callback on every message waiting in its queue, without an executor."""
     while True:
         with sub.handle:
             taken = sub.handle.take_message(sub.msg_type, sub.raw)  # private rclpy API

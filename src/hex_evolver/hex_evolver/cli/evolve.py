@@ -263,9 +263,11 @@ def main(argv: list[str] | None = None) -> int:
             evaluator.close()
         if showcase is not None:
             showcase.close()
-    r, (measured, resumed) = best["result"], measured_time(run.folder)
-    whole = (f" (the whole run: {_duration(measured)}, timing.csv"
-             + (f"; {resumed} stage(s) counted from their resume)" if resumed else ")")) if opts.resume else ""
+    r, whole = best["result"], ""
+    if opts.resume:  # this invocation's time is not the run's
+        measured, resumed = measured_time(run.folder)
+        whole = f" (the whole run: {_duration(measured)}, timing.csv" + (
+            f"; {resumed} stage(s) counted from their resume)" if resumed else ")")
     print(f"done in {_duration(time.monotonic() - t0)}{whole}. Best: generation {best['generation']} individual "
           f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
     if (run.folder / "heldout.json").exists():

@@ -11,6 +11,7 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 
 from hex_common.contract import JOINT_COMMANDS, JOINT_STATES, ODOM, RECORDER_QOS
+from hex_common.executor import take_all
 from hex_common.messages import command_msg, time_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns
 from hex_listener.messages import result_status
@@ -35,19 +36,18 @@ class GraphRecording:
         ns = namespace.rstrip("/")
         self._lock = threading.Lock()
         self._buffer: list | None = None
-        self._subscriptions = [
-            (topic, node.create_subscription(kind, f"{ns}/{topic}", lambda _: None, RECORDER_QOS, raw=True))
-            for topic, kind in _TOPICS.items()]
+        self._subscriptions = [node.create_subscription(kind, f"{ns}/{topic}", lambda raw, t=topic: self._take(t, raw),
+                                                        RECORDER_QOS, raw=True) for topic, kind in _TOPICS.items()]
+
+    def _take(self, topic: str, raw: bytes) -> None:
+        with self._lock:
+            if self._buffer is not None:
+                self._buffer.append((topic, raw, header_stamp_ns(raw)))
 
     def drain(self) -> None:
         """Take every message waiting in the subscriptions; kept while a trial is being recorded."""
-        with self._lock:
-            for topic, sub in self._subscriptions:
-                with sub.handle:
-                    while (taken := sub.handle.take_message(sub.msg_type, True)) is not None:  # private rclpy API
-                        #   (as hex_common.executor takes its hot subscriptions)
-                        if self._buffer is not None:
-                            self._buffer.append((topic, taken[0], header_stamp_ns(taken[0])))
+        for sub in self._subscriptions:
+            take_all(sub)
 
     def begin(self, path: Path, decimation: int, spec) -> None:
         self.path, self.decimation = path, decimation

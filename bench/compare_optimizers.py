@@ -18,9 +18,10 @@ comparison has every configuration's first seed before any second):
 Every run's chosen genome (best of its finalists on its validation seeds) is then walked on
 the same test seeds (`--test-seeds`, disjoint from every run's training and validation seeds,
 nominal dynamics), so the columns compare like with like: training distance, test distance
-mean +- sd, how many test seeds reach the foot of the incline (x >= 5.9 m), and the trial compute
-the run spent (the sum of its trials' wall times: it survives interruptions and resumes, which a
-stopwatch would not). With `--engine mujoco` the runs evolve in MuJoCo and the chosen genomes are
+mean +- sd, how many test seeds reach the foot of the incline (x >= 5.9 m), and what the run
+cost: the simulated time its trials walked (early ends make a run cheaper; the same on any
+machine) and the sum of its trials' wall times (it survives interruptions and resumes, which a
+stopwatch would not, but counts the time a trial's worker was paused or shared its core). With `--engine mujoco` the runs evolve in MuJoCo and the chosen genomes are
 tested in both engines (the PyBullet columns say whether what was selected transfers).
 Finished runs are kept and interrupted ones resumed (hex-evolve --resume), so the command can be
 run again until done; `--finished-only` starts nothing and tables the runs finished so far.
@@ -67,16 +68,18 @@ def _phases(name: str, budget: int, population: int):
     raise SystemExit(f"unknown configuration {name!r}; use any of {', '.join(CONFIGS)}")
 
 
-def _walked(folder: Path) -> tuple[int, float]:
-    """(trials walked, their summed wall time [s]) of a run folder: repeats of a genome are not walked."""
+def _walked(folder: Path) -> tuple[int, float, float]:
+    """(trials walked, their summed wall time [s], their summed simulated time [s]) of a run folder:
+    repeats of a genome are not walked."""
     records = [json.loads(x) for x in (folder / "individuals.jsonl").read_text().splitlines()]
     walked = [t for r in records if "duplicate_of" not in r for t in r.get("trials", [r])]
-    return len(walked), sum(t.get("wall_time", 0.0) for t in walked)
+    return (len(walked), sum(t.get("wall_time", 0.0) for t in walked),
+            sum(t["result"]["elapsed"] for t in walked if t.get("result")))
 
 
 def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
     """Evolve (or resume, or just read) one run of `name`; None if it is unfinished and `start` is False."""
-    trials, compute, archive = 0, 0.0, None
+    trials, compute, simulated, archive = 0, 0.0, 0.0, None
     for suffix, options, generations in _phases(name, opts.budget, opts.population):
         run = f"{name}-s{seed}{suffix}"
         options = [o.replace("{archive}", str(opts.out / archive)) if archive else o for o in options]
@@ -93,11 +96,12 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
                 raise SystemExit(f"{run}: hex-evolve --resume exited {code}")
         elif code := evolve(args):
             raise SystemExit(f"{run}: hex-evolve exited {code}")
-        n, seconds = _walked(opts.out / run)
-        trials, compute, archive = trials + n, compute + seconds, run
+        n, seconds, walked = _walked(opts.out / run)
+        trials, compute, simulated, archive = trials + n, compute + seconds, simulated + walked, run
     held = json.loads((opts.out / archive / "heldout.json").read_text())
     chosen = held["finalists"][held["chosen"]]
-    return {"config": name, "seed": seed, "run": archive, "compute": compute, "engine": opts.engine,
+    return {"config": name, "seed": seed, "run": archive, "compute": compute, "simulated": simulated,
+            "engine": opts.engine,
             "trials": trials, "genome": chosen["genome"], "training_distance": chosen["training"]["distance"],
             "training_fitness": chosen["training"]["fitness"]}
 
@@ -142,20 +146,21 @@ def table(rows: list[dict], seeds: list[int], engines: list[str]) -> str:
     rows = sorted(rows, key=lambda r: (order[r["config"]], r["seed"]))
     span = f"seeds {seeds[0]}-{seeds[-1]}"
     heads = [h for e in engines for h in (f"test distance, {e}, {span}, mean +- sd [m]", f"{e}: test seeds at x >= {INCLINE_FOOT} m")]
-    out = [f"| configuration | optimizer seed | trials walked | training distance [m] | {' | '.join(heads)} | trial compute [worker-h] |",
-           "|" + "---|" * (5 + 2 * len(engines))]
+    out = [f"| configuration | optimizer seed | trials walked | training distance [m] | {' | '.join(heads)} | simulated [h] | trial wall time [worker-h] |",
+           "|" + "---|" * (6 + 2 * len(engines))]
     for r in rows:
         cells = [c for e in engines for c in (f"{r[f'test_{e}']['mean']:.2f} +- {r[f'test_{e}']['sd']:.2f}",
                                                f"{r[f'test_{e}']['at_incline']} of {len(seeds)}")]
         out.append(f"| {r['config']} | {r['seed']} | {r['trials']} | {r['training_distance']:.2f} | {' | '.join(cells)} | "
-                   f"{r['compute'] / 3600:.1f} |")
+                   f"{r['simulated'] / 3600:.1f} | {r['compute'] / 3600:.1f} |")
     for name in dict.fromkeys(r["config"] for r in rows):
         mine = [r for r in rows if r["config"] == name]
         if len(mine) > 1:
             cells = [c for e in engines for c in (f"{np.mean([r[f'test_{e}']['mean'] for r in mine]):.2f}",
                                                    f"{sum(r[f'test_{e}']['at_incline'] for r in mine)} of {len(seeds) * len(mine)}")]
             out.append(f"| **{name}**, all {len(mine)} seeds | | | {np.mean([r['training_distance'] for r in mine]):.2f} | "
-                       f"{' | '.join(cells)} | {sum(r['compute'] for r in mine) / 3600:.1f} |")
+                       f"{' | '.join(cells)} | {sum(r['simulated'] for r in mine) / 3600:.1f} | "
+                       f"{sum(r['compute'] for r in mine) / 3600:.1f} |")
     return "\n".join(out)
 
 

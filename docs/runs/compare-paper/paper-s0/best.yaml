@@ -1,0 +1,131 @@
+name: paper-s0 best (generation 17, individual 68)
+result:
+  fitness: 5.770417825818549
+  distance: 6.066177534162428
+  velocity: 0.13052560589913775
+  stability: 0.15098336728485326
+  instability: 0.05623246109707877
+  elapsed: 46.475
+  end_reason: roll
+  detail: roll 46.2 deg beyond 45
+  non_foot_load_share: 0.26058970561936784
+  body_contact_time: 7.100000000000005
+  peak_servo_temperature: 49.47960144580129
+  hottest_servo: j_thigh_lr
+  heading: -1.0286341825676923
+  progress:
+  - 0.65
+  - 0.85
+  - 1.3
+  - 1.8
+  - 2.05
+  - 2.5
+  - 2.975
+  - 3.275
+  - 3.675
+  - 3.925
+  - 4.325
+  - 4.725
+  - 5.425
+  - 5.8
+  - 6.25
+  - 6.475
+  - 7.0
+  - 7.475
+  - 7.7
+  - 8.1
+  - 8.45
+  - 9.175
+  - 9.55
+  - 10.0
+  - 10.25
+  - 10.725
+  - 11.175
+  - 12.475
+  - 13.0
+  - 13.3
+  - 14.45
+  - 15.05
+  - 16.1
+  - 16.875
+  - 17.775
+  - 18.25
+  - 18.775
+  - 19.425
+  - 19.7
+  - 20.875
+  - 22.5
+  - 22.775
+  - 23.375
+  - 23.9
+  - 25.075
+  - 25.375
+  - 25.9
+  - 26.6
+  - 27.5
+  - 27.975
+  - 33.125
+  - 33.425
+  - 34.1
+  - 34.55
+  - 35.025
+  - 35.35
+  - 35.775
+  - 36.875
+  - 38.3
+  - 43.875
+course: paper
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 6.0
+  front_femur_range: 0.6707891852628182
+  front_femur_shift: 0.9642851571072263
+  front_tibia_period: 1.0
+  front_tibia_phase: 1.96
+  front_tibia_range: 0.21935564083386863
+  front_tibia_shift: 0.3863403189754273
+  middle_femur_period: 1.0
+  middle_femur_phase: 5.478698019876787
+  middle_femur_range: 0.6469385996743005
+  middle_femur_shift: 0.4601223417454152
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 0.9764268451503457
+  middle_tibia_range: 0.35
+  middle_tibia_shift: 0.23742970684388984
+  rear_femur_period: 1.0
+  rear_femur_phase: 6.022696630770241
+  rear_femur_range: 0.24784462807443428
+  rear_femur_shift: 0.52
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 1.9463155970933064
+  rear_tibia_range: 0.3119998200994524
+  rear_tibia_shift: 0.18726403263300773
+genome:
+- 1.0
+- 6.0
+- 0.6707891852628182
+- 0.9642851571072263
+- 1.0
+- 1.96
+- 0.21935564083386863
+- 0.3863403189754273
+- 1.0
+- 5.478698019876787
+- 0.6469385996743005
+- 0.4601223417454152
+- 1.0
+- 0.9764268451503457
+- 0.35
+- 0.23742970684388984
+- 1.0
+- 6.022696630770241
+- 0.24784462807443428
+- 0.52
+- 1.0
+- 1.9463155970933064
+- 0.3119998200994524
+- 0.18726403263300773

@@ -49,9 +49,9 @@ def world_run(engine: str, goals: np.ndarray, log: bool = False):
     if log:
         step = world._physics_step
 
-        def logged(setpoint, rate, torque):
-            commands.append(_engine_command(world, setpoint, rate, torque))
-            step(setpoint, rate, torque)
+        def logged(command):
+            commands.append(tuple(np.array(c) for c in command))
+            step(command)
         world._physics_step = logged
     t0 = time.perf_counter()
     for goal in goals:
@@ -59,12 +59,6 @@ def world_run(engine: str, goals: np.ndarray, log: bool = False):
     wall = time.perf_counter() - t0
     world.close()
     return wall, float(state.base_position[0] - start), commands
-
-
-def _engine_command(world, setpoint, rate, torque):
-    if world.engine == "mujoco":
-        return world.motor_command()
-    return (np.array(setpoint), np.array(rate), np.array(torque))
 
 
 def bare_run(engine: str, commands: list) -> float:

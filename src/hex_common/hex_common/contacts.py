@@ -54,23 +54,23 @@ class ContactLedger:
         self._kind = dict(link_kind)
         self.kinds = self._kind  # engine link index -> LINK_KINDS index, read-only use
         self._dt = dt
-        self._impulse = np.zeros(len(LINK_KINDS))
+        self._impulse = [0.0] * len(LINK_KINDS)  # Python floats: the same sums as float64, without numpy per contact
         self._thorax_steps = 0
         self._self_steps = 0
 
     def add_step(self, ground_contacts, self_contacts: bool = False) -> None:
         """`ground_contacts`: iterable of (robot link index, normal force [N]) against the ground."""
-        thorax = False
+        thorax, impulse, kinds, dt = False, self._impulse, self._kind, self._dt
         for link, force in ground_contacts:
-            kind = self._kind[link]
-            self._impulse[kind] += force * self._dt
+            kind = kinds[link]
+            impulse[kind] += force * dt
             thorax = thorax or kind == 1
         self._thorax_steps += thorax
         self._self_steps += bool(self_contacts)
 
     def take(self) -> ContactSample:
-        sample = ContactSample(self._impulse.copy(), self._thorax_steps * self._dt, self._self_steps * self._dt)
-        self._impulse[:] = 0.0
+        sample = ContactSample(np.array(self._impulse), self._thorax_steps * self._dt, self._self_steps * self._dt)
+        self._impulse = [0.0] * len(LINK_KINDS)
         self._thorax_steps = self._self_steps = 0
         return sample
 

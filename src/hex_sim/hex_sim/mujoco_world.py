@@ -15,8 +15,8 @@ over the Compliance Slope to full (kp = stall torque / slope), damped by the bac
 (kv = stall torque / no-load speed: the datasheet's torque-speed line), clamped at the stall
 torque and cut by an Alarm Shutdown, integrated implicitly (`implicitfast`; MuJoCo drops a
 clamped actuator from the implicit derivative, so the clamp does not fight the integrator).
-Heat and alarms are the same `ServoBank` as PyBullet's, fed the actuator's torque; its step
-still runs for the torque available at the joint's speed, which its overload count needs.
+Heat and alarms are the same `ServoBank` as PyBullet's, fed the actuator's torque; it still
+advances each step for the torque available at the joint's speed, which its overload count needs.
 Contacts use MuJoCo's own solver (Newton, elliptic friction cones); `solver_iterations` is
 Bullet's and does not apply.
 """
@@ -155,10 +155,15 @@ class MuJoCoWorld(EngineWorld):
         slope = servos.spec.compliance_slope
         return q + np.minimum(np.maximum(servos.goal - q, -slope), slope), servos.enabled * servos.spec.stall_torque
 
-    def _physics_step(self, setpoint: np.ndarray, rate: np.ndarray, torque: np.ndarray) -> None:
-        """One step; the motor is driven by the goal itself (motor_command), not the bank's slewed setpoint."""
+    def _command(self) -> tuple[np.ndarray, np.ndarray]:
+        """The motor is driven by the goal itself (motor_command), not the bank's slewed setpoint: the bank
+        advances for the torque available at the joints' speed, which its overload count needs."""
+        self.servos.advance(self._velocity)
+        return self.motor_command()
+
+    def _physics_step(self, command: tuple[np.ndarray, np.ndarray]) -> None:
         m, d = self._m, self._d
-        d.ctrl[:], live = self.motor_command()
+        d.ctrl[:], live = command
         m.actuator_forcerange[:, 0] = -live
         m.actuator_forcerange[:, 1] = live
         mujoco.mj_step(m, d)
@@ -168,13 +173,11 @@ class MuJoCoWorld(EngineWorld):
         self._effort = d.actuator_force.copy()
 
     def _account_contacts(self) -> None:
-        d, n = self._d, self._d.ncon
+        d = self._d
         ground, self_contact = [], False
-        if n:
-            con, body = d.contact, self._geom_body
-            b1, b2, rows = body[con.geom1], body[con.geom2], con.efc_address
-            force = d.efc_force
-            for a, b, row in zip(b1.tolist(), b2.tolist(), rows.tolist()):
+        if d.ncon:
+            con, force = d.contact, d.efc_force
+            for (a, b), row in zip(self._geom_body[con.geom].tolist(), con.efc_address.tolist()):
                 if row < 0:
                     continue
                 if a and b:

@@ -72,7 +72,13 @@ class PyBulletWorld(EngineWorld):
                     f.write(text)
             self._loaded_model = model
 
-    def _physics_step(self, setpoint: np.ndarray, rate: np.ndarray, torque: np.ndarray) -> None:
+    def _command(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(setpoint [rad], its rate [rad/s], torque limit [N*m]): Bullet's position motor tracks the slewing
+        setpoint under the lower of the DC curve's and the Compliance Slope's torque."""
+        return self.servos.step(self._position, self._velocity)
+
+    def _physics_step(self, command: tuple[np.ndarray, np.ndarray, np.ndarray]) -> None:
+        setpoint, rate, torque = command
         c, robot, idx = self._client, self._robot, self._joints
         pb.setJointMotorControlArray(robot, idx, pb.POSITION_CONTROL, targetPositions=setpoint,
                                      targetVelocities=rate, forces=torque, positionGains=self._kp,

@@ -61,6 +61,7 @@ class ServoBank:
         self.torque_limit = np.full(n, self.spec.stall_torque)  # [N*m] of the last motor command
         self.available = self.torque_limit.copy()  # [N*m] what the motor could give at its speed (DC curve)
         self.enabled = np.ones(n, dtype=bool)  # torque on; False after an Alarm Shutdown
+        self._all_enabled = True  # every servo's torque still on (skips the masks of the common case)
         self.alarms: list[ServoAlarm] = []
         self._at_limit_run = np.zeros(n)  # [s] unbroken at the torque limit
         self._raised: set[tuple[int, str]] = set()
@@ -79,21 +80,28 @@ class ServoBank:
         res = self.spec.resolution
         self.goal = np.clip(np.round(limited / res) * res, self.lower, self.upper)
 
-    def step(self, position: np.ndarray, velocity: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Advance one physics step from the joints' `position` [rad] and `velocity` [rad/s]:
-        (setpoint [rad], setpoint rate [rad/s], torque limit [N*m])."""
-        spec = self.spec
-        w0, tau = spec.no_load_speed, spec.stall_torque
+    def advance(self, velocity: np.ndarray) -> np.ndarray:
+        """Slew the setpoint one physics step towards the goal and work out the torque the motor could
+        give at the joints' `velocity` [rad/s] (`available`, the DC curve); returns the move [rad]."""
+        w0, tau = self.spec.no_load_speed, self.spec.stall_torque
         max_move = w0 * self.dt  # (np.minimum(np.maximum(...)) is np.clip for finite values, at a third of its cost)
         move = np.minimum(np.maximum(self.goal - self.setpoint, -max_move), max_move)
         self.setpoint = self.setpoint + move
         driving = move * velocity > 0
-        speed_margin = np.minimum(np.maximum(1.0 - np.abs(velocity) / w0, 0.0), 1.0)
-        self.available = np.where(self.enabled, np.where(driving, tau * speed_margin, tau), 0.0)
+        speed_margin = np.maximum(1.0 - np.abs(velocity) / w0, 0.0)  # (at most 1: |v| is not negative)
+        available = np.where(driving, tau * speed_margin, tau)
+        self.available = available if self._all_enabled else np.where(self.enabled, available, 0.0)
+        return move
+
+    def step(self, position: np.ndarray, velocity: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Advance one physics step from the joints' `position` [rad] and `velocity` [rad/s]:
+        (setpoint [rad], setpoint rate [rad/s], torque limit [N*m])."""
+        move = self.advance(velocity)
         # the error this step will end with: evaluated at the start, the torque lags the joint by a step and
         # a held leg trembles at 240 Hz; this semi-implicit form holds it still at every rate
         error = np.abs(self.goal - (np.asarray(position, dtype=float) + np.asarray(velocity, dtype=float) * self.dt))
-        compliance = tau * np.minimum(np.maximum(error / spec.compliance_slope, 0.0), 1.0)
+        tau = self.spec.stall_torque
+        compliance = tau * np.minimum(np.maximum(error / self.spec.compliance_slope, 0.0), 1.0)
         self.torque_limit = np.minimum(self.available, compliance)
         return self.setpoint, move / self.dt, self.torque_limit
 
@@ -109,13 +117,16 @@ class ServoBank:
         steady = spec.ambient_temperature + current * current * spec.winding_resistance * spec.thermal_resistance
         self.temperature = steady + (self.temperature - steady) * self._cool
         np.maximum(self.peak_temperature, self.temperature, out=self.peak_temperature)
-        at_limit = self.enabled & (self.available > 0) & (applied >= 0.999 * self.available)
+        at_limit = (self.available > 0) & (applied >= 0.999 * self.available)
+        if not self._all_enabled:
+            at_limit &= self.enabled
         self.steps += 1
         self.steps_at_limit += at_limit
         self._at_limit_run = np.where(at_limit, self._at_limit_run + dt, 0.0)
         hot, overloaded = self.temperature >= spec.temperature_limit, self._at_limit_run >= spec.overload_time - 1e-12
-        if not (self.enabled & (hot | overloaded)).any():  # nothing to raise (the common case: no Python loop)
-            return []
+        alarming = hot | overloaded
+        if not (alarming.any() if self._all_enabled else (self.enabled & alarming).any()):
+            return []  # nothing to raise (the common case: no Python loop)
         time = self.steps * dt
         raised = []
         for i in np.flatnonzero(self.enabled):
@@ -128,6 +139,7 @@ class ServoBank:
             self.alarms.append(alarm)
             if alarm.reason in spec.alarm_shutdown:
                 self.enabled[alarm.servo] = False
+                self._all_enabled = False
         return raised
 
     @property

@@ -156,9 +156,9 @@ def make_world(engine: str | None = None, *, model: PhantomXModel | None = None,
 class EngineWorld:
     """The engine-neutral half of every World: the servo bank, the control period, the drawn
     dynamics, the state and the sanity check. An engine adds `_build` (everything of one reset,
-    the robot standing at `stance`), `_physics_step` (one step with the servo's setpoint, rate and
-    torque limit, then `_position`, `_velocity`, `_effort` and the contact ledger brought up to
-    date), `_base` (pose and twist) and `_feet_down` (a bool per leg)."""
+    the robot standing at `stance`), `_command` (the servo bank advanced one physics step, and what
+    it tells the engine's motors), `_physics_step` (one step with that command, then `_position`,
+    `_velocity`, `_effort` and the contact ledger brought up to date), `_base` (pose and twist) and `_feet_down` (a bool per leg)."""
 
     engine = ""  # its name in ENGINES
 
@@ -241,7 +241,7 @@ class EngineWorld:
         if targets is not None:
             servos.set_goal(targets)
         for _ in range(n):
-            self._physics_step(*servos.step(self._position, self._velocity))
+            self._physics_step(self._command())
             servos.account(self._effort)
         self._steps += n
         self.time = self._steps / self.physics.physics_rate

@@ -57,9 +57,10 @@ def main() -> None:
                     folder.mkdir()
                     wall, results = timed(ev, jobs(opts.trials, opts.duration, folder))
                     times[name].append(wall)
-                    if r == 0:
-                        reference = results if name == "local pool" else reference
-                        assert results == reference, "the cluster's results differ from the local pool's"
+                    if name == "local pool":
+                        reference = results
+                    elif results != reference:
+                        raise SystemExit("the cluster's results differ from the local pool's")
     finally:
         local.close()
         dask.close()

@@ -132,7 +132,7 @@ def _header(run, records, complete, partial) -> str:
              f"`{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s "
              f"(`hex-trial --genome best.yaml --course {c.course} --seed {c.course_seed} --duration {c.duration:g}"
              + (f" --engine {c.engine}" if c.engine != "pybullet" else "") + "` "
-             f"in the run folder runs it again).",
+             "in the run folder runs it again).",
              "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
              "generation 23, fitness about 6 for 6.2 m."]
     if c.model != MODEL_VERSION:

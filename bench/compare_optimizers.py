@@ -25,7 +25,9 @@ stopwatch would not, but counts the time a trial's worker was paused or shared i
 tested in both engines (the PyBullet columns say whether what was selected transfers).
 Finished runs are kept and interrupted ones resumed (hex-evolve --resume), so the command can be
 run again until done; `--finished-only` starts nothing and tables the runs finished so far.
-Writes OUT/comparison.json and OUT/comparison.md (the table) and prints the table.
+A second table says how each chosen genome's test walks ended (turned, tipped, backed up, a servo
+shut down, the time limit) and at what distances. Writes OUT/comparison.json and OUT/comparison.md
+(the tables) and prints the tables.
 """
 from __future__ import annotations
 
@@ -164,6 +166,21 @@ def table(rows: list[dict], seeds: list[int], engines: list[str]) -> str:
     return "\n".join(out)
 
 
+def ends_table(rows: list[dict], engines: list[str]) -> str:
+    """How each chosen genome's test walks ended, per engine: each end with the distances it came at
+    (a walk stopped at the incline's foot backs up or tips there, a few cm either side of the goal line)."""
+    def ends(results: list[dict]) -> str:
+        by = {}
+        for t in results:
+            by.setdefault(t["end_reason"], []).append(t["distance"])
+        return ", ".join(f"{reason} {len(d)} ({min(d):.2f}" + (f"-{max(d):.2f}" if len(d) > 1 else "") + " m)"
+                         for reason, d in sorted(by.items(), key=lambda kv: (-len(kv[1]), kv[0])))
+    out = [f"| configuration | optimizer seed | {' | '.join(f'{e}: how the test walks ended' for e in engines)} |",
+           "|" + "---|" * (2 + len(engines))]
+    out += [f"| {r['config']} | {r['seed']} | {' | '.join(ends(r['tests'][e]) for e in engines)} |" for r in rows]
+    return "\n".join(out)
+
+
 def _plan(configs: str, runs: int) -> list[tuple[str, int]]:
     """[(configuration, optimizer seed)] seed by seed, from 'NAME[:N],...'."""
     counts = {}
@@ -203,9 +220,9 @@ def main(argv=None) -> int:
         print(f"no run of {opts.configs} has finished in {opts.out}")
         return 0
     test_chosen(rows, seeds, engines, opts)
-    text = table(rows, seeds, engines)
+    text = table(rows, seeds, engines) + "\n\n" + ends_table(rows, engines)
     if len(rows) < len(plan):
-        text += f"\n\n{len(rows)} of the {len(plan)} runs have finished."
+        text += f"\n\n{len(rows)} of the {len(plan)} runs {'has' if len(rows) == 1 else 'have'} finished."
     meta = {"command": " ".join([Path(sys.argv[0]).name, *(argv if argv is not None else sys.argv[1:])]),
             "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
             "budget": opts.budget, "population": opts.population, "duration": opts.duration, "test_seeds": seeds,

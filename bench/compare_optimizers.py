@@ -41,6 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from hex_evolver.cli.evolve import main as evolve
+from hex_evolver.evolution.seeds import seed_sets
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
@@ -48,6 +49,7 @@ from hex_controller.genome_io import load_gait
 from hex_sim.world import ENGINES, PhysicsConfig
 
 INCLINE_FOOT = 5.9  # [m] the foot of the paper course's incline (the issue's goal line)
+COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
 CONFIGS = ("paper", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
 
 
@@ -86,7 +88,9 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
         run = f"{name}-s{seed}{suffix}"
         options = [o.replace("{archive}", str(opts.out / archive)) if archive else o for o in options]
         args = ["--inproc", "--workers", str(opts.workers), "--seed", str(seed), "--generations", str(generations),
-                "--duration", str(opts.duration), "--course", "paper", "--no-record", "--no-report",
+                "--duration", str(opts.duration), "--course", "paper", "--course-seed", str(COURSE_SEED),
+                "--test-seeds", str(RUN_TEST_SEEDS), "--validation-seeds", str(RUN_VALIDATION_SEEDS),
+                "--no-record", "--no-report",
                 "--engine", opts.engine, "--out", str(opts.out), "--name", run, *options]
         if (opts.out / run / "heldout.json").exists():
             pass  # done in an earlier invocation
@@ -181,6 +185,17 @@ def ends_table(rows: list[dict], engines: list[str]) -> str:
     return "\n".join(out)
 
 
+def _selection_seeds(plan: list[tuple[str, int]]) -> set[int]:
+    """Every course seed a planned run trains or validates on (the common test seeds must avoid them)."""
+    used = set()
+    for name, _ in plan:
+        for _, options, _ in _phases(name, 1, 1):
+            train = int(options[options.index("--train-seeds") + 1]) if "--train-seeds" in options else 1
+            sets = seed_sets(COURSE_SEED, train, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS)
+            used |= set(sets["train"]) | set(sets["validation"])
+    return used
+
+
 def _plan(configs: str, runs: int) -> list[tuple[str, int]]:
     """[(configuration, optimizer seed)] seed by seed, from 'NAME[:N],...'."""
     counts = {}
@@ -208,12 +223,17 @@ def main(argv=None) -> int:
     p.add_argument("--finished-only", action="store_true", help="start nothing; table the runs finished so far")
     opts = p.parse_args(argv)
     a, _, b = opts.test_seeds.partition("-")
+    if not (a.isdigit() and (b or a).isdigit() and int(a) <= int(b or a)):
+        p.error(f"--test-seeds {opts.test_seeds!r}: give A-B with whole numbers A <= B, e.g. 100-109")
     seeds = list(range(int(a), int(b or a) + 1))
     engines = list(dict.fromkeys([opts.engine, "pybullet"]))
     try:
         plan = _plan(opts.configs, opts.runs)
     except SystemExit as err:  # a bad --configs: refused before anything starts, exit 2
         p.error(str(err))
+    if overlap := sorted(set(seeds) & _selection_seeds(plan)):
+        p.error(f"--test-seeds {opts.test_seeds}: the runs train or validate on seed(s) {', '.join(map(str, overlap))}; "
+                f"choose test seeds above {max(_selection_seeds(plan))}")
     opts.out.mkdir(parents=True, exist_ok=True)
     rows = [row for name, seed in plan if (row := run_config(name, seed, opts, start=not opts.finished_only))]
     if not rows:

@@ -19,7 +19,7 @@ Every run's chosen genome (best of its finalists on its validation seeds) is the
 the same test seeds (`--test-seeds`, disjoint from every run's training and validation seeds,
 nominal dynamics), so the columns compare like with like: training distance, test distance
 mean +- sd, how many test seeds reach the foot of the incline (x >= 5.9 m), and what the run
-cost: the simulated time its trials walked (early ends make a run cheaper; the same on any
+cost: the simulated time its evolution trials walked (early ends make a run cheaper; the same on any
 machine) and the sum of its trials' wall times (it survives interruptions and resumes, which a
 stopwatch would not, but counts the time a trial's worker was paused or shared its core). With `--engine mujoco` the runs evolve in MuJoCo and the chosen genomes are
 tested in both engines (the PyBullet columns say whether what was selected transfers).
@@ -35,6 +35,7 @@ import argparse
 import json
 import os
 import platform
+import re
 import sys
 from pathlib import Path
 
@@ -147,9 +148,14 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
                                      "at_incline": int((d >= INCLINE_FOOT).sum())}
 
 
-def table(rows: list[dict], seeds: list[int], engines: list[str]) -> str:
+def _by_config(rows: list[dict]) -> list[dict]:
+    """The rows grouped by configuration (in the order they first come), each group by optimizer seed."""
     order = {name: k for k, name in enumerate(dict.fromkeys(r["config"] for r in rows))}
-    rows = sorted(rows, key=lambda r: (order[r["config"]], r["seed"]))
+    return sorted(rows, key=lambda r: (order[r["config"]], r["seed"]))
+
+
+def table(rows: list[dict], seeds: list[int], engines: list[str]) -> str:
+    rows = _by_config(rows)
     span = f"seeds {seeds[0]}-{seeds[-1]}"
     heads = [h for e in engines for h in (f"test distance, {e}, {span}, mean +- sd [m]", f"{e}: test seeds at x >= {INCLINE_FOOT} m")]
     out = [f"| configuration | optimizer seed | trials walked | training distance [m] | {' | '.join(heads)} | simulated [h] | trial wall time [worker-h] |",
@@ -177,11 +183,11 @@ def ends_table(rows: list[dict], engines: list[str]) -> str:
         by = {}
         for t in results:
             by.setdefault(t["end_reason"], []).append(t["distance"])
-        return ", ".join(f"{reason} {len(d)} ({min(d):.2f}" + (f"-{max(d):.2f}" if len(d) > 1 else "") + " m)"
+        return ", ".join(f"{reason} {len(d)} ({min(d):.2f}" + (f" to {max(d):.2f}" if len(d) > 1 else "") + " m)"
                          for reason, d in sorted(by.items(), key=lambda kv: (-len(kv[1]), kv[0])))
     out = [f"| configuration | optimizer seed | {' | '.join(f'{e}: how the test walks ended' for e in engines)} |",
            "|" + "---|" * (2 + len(engines))]
-    out += [f"| {r['config']} | {r['seed']} | {' | '.join(ends(r['tests'][e]) for e in engines)} |" for r in rows]
+    out += [f"| {r['config']} | {r['seed']} | {' | '.join(ends(r['tests'][e]) for e in engines)} |" for r in _by_config(rows)]
     return "\n".join(out)
 
 
@@ -222,10 +228,12 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=Path("runs/compare"))
     p.add_argument("--finished-only", action="store_true", help="start nothing; table the runs finished so far")
     opts = p.parse_args(argv)
-    a, _, b = opts.test_seeds.partition("-")
-    if not (a.isdigit() and (b or a).isdigit() and int(a) <= int(b or a)):
-        p.error(f"--test-seeds {opts.test_seeds!r}: give A-B with whole numbers A <= B, e.g. 100-109")
-    seeds = list(range(int(a), int(b or a) + 1))
+    span = re.fullmatch(r"([0-9]+)(?:-([0-9]+))?", opts.test_seeds.strip())
+    if not span or int(span[1]) > int(span[2] or span[1]):
+        p.error(f"--test-seeds {opts.test_seeds!r}: give A-B (or A) with whole numbers A <= B, e.g. 100-109")
+    if opts.runs < 1:
+        p.error(f"--runs {opts.runs}: give at least 1 optimizer seed per configuration")
+    seeds = list(range(int(span[1]), int(span[2] or span[1]) + 1))
     engines = list(dict.fromkeys([opts.engine, "pybullet"]))
     try:
         plan = _plan(opts.configs, opts.runs)

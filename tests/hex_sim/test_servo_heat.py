@@ -40,6 +40,10 @@ def test_a_servo_held_at_stall_overheats_at_the_documented_time():
     assert len(heat) == 1 and heat[0].time == pytest.approx(expected, abs=2 * DT)
     assert heat[0].temperature == pytest.approx(spec.temperature_limit, abs=0.05)
     assert not bank.enabled[0] and bank.step(np.array([0.0]), np.array([0.0]))[2][0] == 0.0  # torque cut for good
+    bank.advance(np.array([0.0]))  # MuJoCo's path: the DC motor's torque alone
+    assert bank.available[0] == 0.0
+    with pytest.raises(ValueError):  # only an alarm cuts a servo (the bank's all-on shortcut relies on it)
+        bank.enabled[0] = True
 
 
 def test_overload_cuts_the_torque_after_the_overload_time_at_the_limit():

@@ -59,7 +59,7 @@ class ContactLedger:
         self._self_steps = 0
 
     def add_step(self, ground_contacts, self_contacts: bool = False) -> None:
-        """`ground_contacts`: iterable of (robot link index, normal force [N]) against the ground."""
+        """`ground_contacts`: iterable of (robot link index, normal force [N], a Python float) against the ground."""
         thorax, impulse, kinds, dt = False, self._impulse, self._kind, self._dt
         for link, force in ground_contacts:
             kind = kinds[link]
@@ -69,7 +69,7 @@ class ContactLedger:
         self._self_steps += bool(self_contacts)
 
     def take(self) -> ContactSample:
-        sample = ContactSample(np.array(self._impulse), self._thorax_steps * self._dt, self._self_steps * self._dt)
+        sample = ContactSample(np.array(self._impulse, dtype=float), self._thorax_steps * self._dt, self._self_steps * self._dt)
         self._impulse = [0.0] * len(LINK_KINDS)
         self._thorax_steps = self._self_steps = 0
         return sample

@@ -7,11 +7,12 @@ to zero at the no-load speed, while it drives; braking it can deliver the
 full stall torque. Near the goal the AX-12A is compliant: its controller asks
 for a torque that rises linearly with the position error over the Compliance
 Slope (factory 32 steps of 0.29 deg) to the full torque, so a held load
-deflects the joint until that torque carries it. The
-physics engine's joint motor tracks the slewing setpoint under the lower of
-the two limits, so neither the speed nor the torque of the datasheet can be
-exceeded by the motor itself, and a blocked or loaded joint gets the torque
-its position error asks for, not the motor's maximum.
+deflects the joint until that torque carries it. A position motor (Bullet's:
+`step`) tracks the slewing setpoint under the lower of the two limits, so
+neither the speed nor the torque of the datasheet can be exceeded by the
+motor itself, and a blocked or loaded joint gets the torque its position error
+asks for, not the motor's maximum; an engine whose actuator is the DC motor
+itself (MuJoCo's) takes only `advance`, for the torque available at speed.
 
 Heat and Alarm Shutdown (`account`, after every physics step): the current is the applied
 torque over the torque constant, its I^2 R loss heats a first-order thermal mass towards
@@ -58,9 +59,9 @@ class ServoBank:
         self.goal = self.setpoint.copy()
         n = len(self.lower)
         self.temperature = np.full(n, self.spec.ambient_temperature)  # [deg C]
-        self.torque_limit = np.full(n, self.spec.stall_torque)  # [N*m] of the last motor command
-        self.available = self.torque_limit.copy()  # [N*m] what the motor could give at its speed (DC curve)
-        self.enabled = np.ones(n, dtype=bool)  # torque on; False after an Alarm Shutdown
+        self.available = np.full(n, self.spec.stall_torque)  # [N*m] what the motor could give at its speed (DC curve)
+        self.enabled = np.ones(n, dtype=bool)  # torque on; False after an Alarm Shutdown (read-only: see account)
+        self.enabled.flags.writeable = False  # so that nothing but account() can cut a servo behind _all_enabled
         self._all_enabled = True  # every servo's torque still on (skips the masks of the common case)
         self.alarms: list[ServoAlarm] = []
         self._at_limit_run = np.zeros(n)  # [s] unbroken at the torque limit
@@ -102,8 +103,7 @@ class ServoBank:
         error = np.abs(self.goal - (np.asarray(position, dtype=float) + np.asarray(velocity, dtype=float) * self.dt))
         tau = self.spec.stall_torque
         compliance = tau * np.minimum(np.maximum(error / self.spec.compliance_slope, 0.0), 1.0)
-        self.torque_limit = np.minimum(self.available, compliance)
-        return self.setpoint, move / self.dt, self.torque_limit
+        return self.setpoint, move / self.dt, np.minimum(self.available, compliance)
 
     def account(self, applied: np.ndarray) -> list[ServoAlarm]:
         """Heat and alarms for one physics step in which the motors applied `applied` [N*m].
@@ -138,7 +138,9 @@ class ServoBank:
         for alarm in raised:
             self.alarms.append(alarm)
             if alarm.reason in spec.alarm_shutdown:
+                self.enabled.flags.writeable = True
                 self.enabled[alarm.servo] = False
+                self.enabled.flags.writeable = False
                 self._all_enabled = False
         return raised
 

@@ -31,6 +31,8 @@ from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_evolver.spec import TrialSpec
 from hex_sim.world import PhysicsConfig
+from hex_evolver.report.transfer import generation_genomes
+from _cli import count  # bench/_cli.py
 
 ROOT = Path(__file__).resolve().parents[1]
 GAITS = {"all_terrain": "all_terrain", "flat_tripod": "flat_tripod",
@@ -45,8 +47,11 @@ def spearman(a, b) -> float:
 
 
 def _physics(text: str) -> PhysicsConfig:
-    rate, iterations = text.split(":")
-    return PhysicsConfig(physics_rate=float(rate), solver_iterations=int(iterations))
+    rate, _, iterations = text.partition(":")
+    try:
+        return PhysicsConfig(physics_rate=float(rate), solver_iterations=int(iterations))
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"--settings {text!r}: give physics_rate:solver_iterations such as 240:10 ({err})") from None
 
 
 def _score(specs: dict, workers: int) -> dict:
@@ -59,10 +64,7 @@ def _score(specs: dict, workers: int) -> dict:
 
 
 def _generation_genomes(run: Path, generation: int, k: int) -> list[tuple]:
-    rows = [json.loads(line) for line in (run / "individuals.jsonl").read_text().splitlines() if line.strip()]
-    rows = [r for r in rows if r["generation"] == generation and not r.get("duplicate_of")]
-    rows.sort(key=lambda r: r["individual"])
-    return [tuple(r["genome"]) for r in rows[:k]]
+    return [genome for genome, _ in generation_genomes(run, generation, k)]
 
 
 def chaos_floor(run: Path, generation: int, k: int, workers: int) -> dict:
@@ -89,21 +91,26 @@ def chaos_floor(run: Path, generation: int, k: int, workers: int) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--settings", default="240:10", help="physics_rate:solver_iterations, comma separated")
-    ap.add_argument("--seeds", type=int, default=10)
-    ap.add_argument("--ranked", type=int, default=50, help="genomes of one generation to rank")
+    ap.add_argument("--seeds", type=count, default=10)
+    ap.add_argument("--ranked", type=int, default=50, help="genomes of one generation to rank (0: none)")
     ap.add_argument("--generation", type=int, default=5)
     ap.add_argument("--run", default=str(ROOT / "docs/runs/paper-preset-2"))
-    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--workers", type=count, default=os.cpu_count() or 1)
     ap.add_argument("--json", help="write the figures to this file")
     ap.add_argument("--chaos-only", action="store_true", help="part 3 only: the chaos floor at the default")
     opts = ap.parse_args()
+    try:
+        settings = [_physics(s) for s in opts.settings.split(",")]
+        if opts.ranked or opts.chaos_only:
+            _generation_genomes(Path(opts.run), opts.generation, opts.ranked)  # a bad --run refused before any trial
+    except (ValueError, OSError) as err:
+        ap.error(str(err))
     if opts.chaos_only:
         out = {"chaos_floor": chaos_floor(Path(opts.run), opts.generation, opts.ranked, opts.workers)}
         print(json.dumps(out, indent=2))
         if opts.json:
             Path(opts.json).write_text(json.dumps(out, indent=2) + "\n")
         return
-    settings = [_physics(s) for s in opts.settings.split(",")]
     everything = [*settings, REFERENCE]
     specs = {}
     for gait_name, gait in GAITS.items():

@@ -32,7 +32,17 @@ def _first_record(change):
     return damage
 
 
+def _folder_instead_of(name):
+    def damage(folder):
+        (folder / name).unlink()
+        (folder / name).mkdir()
+    return damage
+
+
 DAMAGES = {
+    "config.json a folder": (_folder_instead_of("config.json"), "config.json cannot be read (Is a directory)"),
+    "individuals.jsonl a folder": (_folder_instead_of("individuals.jsonl"),
+                                   "individuals.jsonl cannot be read (Is a directory)"),
     "config.json not JSON": (lambda f: (f / "config.json").write_text("{oops"), "config.json is not valid JSON"),
     "config.json a list": (lambda f: (f / "config.json").write_text("[1, 2]"), "config.json does not describe a run"),
     "config.json without ea": (_edit_config(lambda c: c.pop("ea")), "config.json does not describe a run"),
@@ -67,6 +77,14 @@ def test_resuming_a_damaged_log_is_refused_the_same_way(small_run, tmp_path, cap
     DAMAGES["a NaN fitness"][0](folder)
     assert evolve(["--resume", str(folder), "--inproc", "--workers", "1"]) == 2
     assert "individuals.jsonl:1: generation 0 individual 0 has no result with a finite fitness" in capsys.readouterr().err
+
+
+def test_resuming_from_a_checkpoint_that_is_not_a_mapping_is_refused(small_run, tmp_path, capsys):
+    folder = tmp_path / "damaged"
+    shutil.copytree(small_run, folder, ignore=shutil.ignore_patterns("trials", "report*"))
+    (folder / "checkpoint.json").write_text("[1]")
+    assert evolve(["--resume", str(folder), "--inproc", "--workers", "1"]) == 2
+    assert "checkpoint.json cannot be read (not a mapping)" in capsys.readouterr().err
 
 
 def test_a_torn_last_line_is_a_killed_run_not_damage(small_run, tmp_path):

@@ -87,7 +87,12 @@ def test_hex_transfer_ranks_one_generation_in_both_engines(mujoco_run, capsys):
 
 @pytest.mark.parametrize("args, message", [
     (["--seeds", "0-3"], "--seeds [0] were training seeds of mj chosen"),
-    (["--engines", "pybullet"], "--engines needs two engines or more"),
+    (["--engines", "pybullet"], "--engines needs two different engines or more"),
+    (["--engines", "mujoco,mujoco"], "--engines needs two different engines or more"),
+    (["--duration", "inf"], "--duration a positive number of seconds"),
+    (["--course", "moon"], "unknown course 'moon'"),
+    (["--json", "/nonexistent/out.json"], "--json /nonexistent/out.json: the folder /nonexistent does not exist"),
+    (["--generation", "1", "--genomes", "2"], "--genomes 2: a rank agreement needs at least 3 genomes"),
     (["--engines", "pybullet,ode"], "unknown physics engine 'ode'"),
     (["--seeds", "9-3"], "need 0 <= A <= B"),
     (["--generation", "7"], "has 0 genomes in generation 7")])
@@ -99,6 +104,9 @@ def test_hex_transfer_refuses_bad_input_with_exit_2_and_the_reason(mujoco_run, a
 def test_hex_transfer_refuses_a_folder_that_is_no_run(tmp_path, capsys):
     assert transfer([str(tmp_path)]) == 2
     assert "is not a run folder" in capsys.readouterr().err
+    (tmp_path / "config.json").write_text("[1, 2]")
+    assert transfer([str(tmp_path), "--generation", "1"]) == 2
+    assert "config.json does not describe a run" in capsys.readouterr().err
 
 
 def test_the_report_of_a_mujoco_run_says_so_and_reruns_its_best_in_mujoco(mujoco_run):

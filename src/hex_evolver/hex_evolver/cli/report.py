@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -27,11 +28,10 @@ def _parse(argv):
 
 
 def parse_range(text: str) -> tuple[int, int]:
-    try:
-        a, _, b = text.partition("-")
-        first, last = int(a), int(b or a)
-    except ValueError:
-        raise ValueError(f"--generations must be A-B such as 5-8, got {text!r}") from None
+    span = re.fullmatch(r"\s*([0-9]+)(?:-([0-9]+))?\s*", text)
+    if not span:
+        raise ValueError(f"--generations must be A-B such as 5-8 (or one generation A), got {text!r}")
+    first, last = int(span[1]), int(span[2] or span[1])
     if first < 0 or last < first:
         raise ValueError(f"--generations {text}: need 0 <= A <= B")
     return first, last
@@ -42,10 +42,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if opts.unseen < 0 or opts.workers < 1:
             raise ValueError("--unseen must be 0 or more and --workers at least 1")
-        requested = parse_range(opts.generations or DEFAULT_GENERATIONS)
+        requested = parse_range(DEFAULT_GENERATIONS if opts.generations is None else opts.generations)
         path = write_report(Path(opts.run_dir), requested, opts.generations is not None, opts.unseen, opts.workers,
                             progress=lambda text: print(text, flush=True))
-    except (ValueError, FileNotFoundError) as err:
+    except (ValueError, OSError) as err:
         print(f"hex-report: {err}", file=sys.stderr)
         return 2
     except RuntimeError as err:  # a trial of the report could not run; the previous report is untouched

@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from pathlib import Path
 
+from hex_common.paths import check_output_file
 from hex_controller.gait import GenomeError
-from hex_sim.course import CourseError
+from hex_sim.course import CourseError, load_course
 from hex_sim.world import ENGINES, check_engine
 
 from hex_evolver.report.transfer import (check_seeds, gait_subject, generation_genomes, rank_agreement, run_subject,
@@ -59,11 +61,14 @@ def main(argv: list[str] | None = None) -> int:
     opts = _parse(sys.argv[1:] if argv is None else argv)
     try:
         engines = [check_engine(e.strip()) for e in opts.engines.split(",") if e.strip()]
-        if len(engines) < 2:
-            raise ValueError(f"--engines needs two engines or more, got {opts.engines!r}")
-        if opts.workers < 1 or not opts.duration > 0:
-            raise ValueError("--workers must be at least 1 and --duration positive")
+        if len(set(engines)) < len(engines) or len(engines) < 2:
+            raise ValueError(f"--engines needs two different engines or more, got {opts.engines!r}")
+        if opts.workers < 1 or not (math.isfinite(opts.duration) and opts.duration > 0):
+            raise ValueError("--workers must be at least 1 and --duration a positive number of seconds")
         seeds = _seeds(opts.seeds)
+        load_course(opts.course)  # an unknown course is refused before any trial
+        if opts.json:
+            check_output_file(opts.json, "--json")
         if opts.generation is not None:
             if len(opts.runs) != 1 or opts.gait:
                 raise ValueError("--generation takes exactly one RUN_DIR and no --gait")
@@ -74,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
             if not subjects:
                 raise ValueError("name a RUN_DIR or a --gait to score")
             check_seeds(subjects, seeds)
-    except (ValueError, FileNotFoundError, GenomeError, CourseError) as err:
+    except (ValueError, OSError, GenomeError, CourseError) as err:
         print(f"hex-transfer: {err}", file=sys.stderr)
         return 2
     evaluator = InprocEvaluator(workers=opts.workers)

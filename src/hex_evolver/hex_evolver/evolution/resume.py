@@ -27,6 +27,8 @@ def check_resumable(run) -> None:
                          f"(hex-report still reads this one)")
     try:
         state = json.loads((folder / "checkpoint.json").read_text())
+        if not isinstance(state, dict):
+            raise TypeError("not a mapping")
         checkpointed = EAConfig(**state["config"]) if "config" in state else config.ea
         generation = int(state.get("generation", 0))
     except (OSError, json.JSONDecodeError, TypeError, ValueError) as err:

@@ -90,12 +90,16 @@ def drop_torn_line(path: Path) -> None:
 def read_config(folder: Path) -> dict:
     """config.json of a run folder as a mapping; ValueError naming the file if it is not one."""
     path = Path(folder) / "config.json"
+    if not Path(folder).is_dir():
+        raise FileNotFoundError(f"{folder} is not a run folder (give the folder that holds config.json)")
     try:
         data = json.loads(path.read_text())
     except FileNotFoundError:
         raise FileNotFoundError(f"{folder} is not a run folder (no config.json)") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as err:
         raise ValueError(f"{path} is not valid JSON ({err}): the run folder is damaged") from None
+    except OSError as err:
+        raise ValueError(f"{path} cannot be read ({err.strerror}): the run folder is damaged") from None
     if not isinstance(data, dict) or not isinstance(data.get("ea"), dict):
         raise ValueError(f"{path} does not describe a run (a mapping with the optimizer settings under \"ea\"): "
                          f"the run folder is damaged")
@@ -108,7 +112,10 @@ def read_records(path: Path) -> dict[tuple, dict]:
     path = Path(path)
     if not path.exists():
         return {}
-    lines = path.read_text().splitlines()
+    try:
+        lines = path.read_text().splitlines()
+    except (OSError, UnicodeDecodeError) as err:
+        raise ValueError(f"{path} cannot be read ({getattr(err, 'strerror', None) or err}): the log is damaged") from None
     records = {}
     for n, line in enumerate(lines, 1):
         try:

@@ -9,7 +9,6 @@ over the mean distance at home. The rank agreement of one generation's genomes b
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -20,6 +19,8 @@ from hex_controller.gait import GaitConfig
 from hex_controller.genome_io import load_gait
 from hex_sim.world import PhysicsConfig, check_engine
 
+from hex_evolver.evolution.run import Run
+from hex_evolver.evolution.runfiles import read_config, read_records
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 
@@ -38,19 +39,21 @@ class Subject:
 def run_subject(run_dir: Path) -> Subject:
     """A run's chosen genome (chosen.yaml, picked on validation seeds), else its best.yaml."""
     run_dir = Path(run_dir)
-    try:
-        config = json.loads((run_dir / "config.json").read_text())
-    except FileNotFoundError:
-        raise FileNotFoundError(f"{run_dir} is not a run folder (no config.json)") from None
-    except json.JSONDecodeError as err:
-        raise ValueError(f"{run_dir}/config.json is not JSON: {err}") from None
+    config = read_config(run_dir)
+    seed, n = _whole(config, "course_seed", 0, run_dir), _whole(config, "train_seeds", 1, run_dir)
     for name in ("chosen.yaml", "best.yaml"):
         if (run_dir / name).exists():
             genome, gait = load_gait(run_dir / name)
-            seed, n = int(config.get("course_seed", 0)), int(config.get("train_seeds", 1))
             return Subject(f"{run_dir.name} {name[:-5]}", tuple(genome), gait, config.get("engine", "pybullet"),
                            tuple(range(seed, seed + n)))
     raise FileNotFoundError(f"{run_dir} has neither chosen.yaml nor best.yaml: let the run finish first")
+
+
+def _whole(config: dict, key: str, default: int, run_dir: Path) -> int:
+    value = config.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise ValueError(f"{run_dir}/config.json: {key} must be a whole number, got {value!r}: the run folder is damaged")
+    return value
 
 
 def gait_subject(name: str) -> Subject:
@@ -110,14 +113,15 @@ def transfer_ratios(rows: list[dict]) -> list[dict]:
 def generation_genomes(run_dir: Path, generation: int, k: int) -> list[tuple[tuple, GaitConfig]]:
     """The first k distinct individuals of one generation of a run, with the run's gait."""
     run_dir = Path(run_dir)
-    config = json.loads((run_dir / "config.json").read_text())
-    default_gait = GaitConfig(**config["gait"]) if "gait" in config else load_gait(config["seed_gait"])[1]
-    rows = [json.loads(line) for line in (run_dir / "individuals.jsonl").read_text().splitlines() if line.strip()]
-    rows = sorted((r for r in rows if r["generation"] == generation and not r.get("duplicate_of")),
-                  key=lambda r: r["individual"])
+    if k < 3:
+        raise ValueError(f"--genomes {k}: a rank agreement needs at least 3 genomes")
+    run = Run.open(run_dir)  # config.json checked, its gait as the run used it
+    rows = sorted((r for (g, _), r in read_records(run_dir / "individuals.jsonl").items()
+                   if g == generation and not r.get("duplicate_of")), key=lambda r: r["individual"])[:k]
     if len(rows) < 3:
         raise ValueError(f"{run_dir} has {len(rows)} genomes in generation {generation}; need at least 3")
-    return [(tuple(r["genome"]), GaitConfig(**r["gait"]) if r.get("gait") else default_gait) for r in rows[:k]]
+    return [(tuple(r["genome"]), GaitConfig(**r["gait"]) if isinstance(r.get("gait"), dict) else run.gait)
+            for r in rows]
 
 
 def rank_agreement(genomes, engines: list[str], seed: int, evaluator, course: str = "paper",

@@ -228,7 +228,13 @@ def test_hex_trial_records_the_same_trial_in_process_and_through_the_graph(tmp_p
     assert frames[0] == frames[1] and len(frames[0]) == 31  # the same robot in 3D, tick for tick
     assert resimulate(graph).reproduced
     assert trial([*args, "--inproc", "--record", str(tmp_path / "trial.bag")]) == 2
-    assert "must be a .mcap file" in capsys.readouterr().err
+    assert "give a .mcap file" in capsys.readouterr().err
+    (tmp_path / "taken.mcap").mkdir()
+    assert trial([*args, "--inproc", "--record", str(tmp_path / "taken.mcap")]) == 2
+    assert "taken.mcap is a folder" in capsys.readouterr().err
+    for timeout in ("-1", "nan"):
+        assert trial([*args, "--timeout", timeout]) == 2
+        assert "--timeout must be a positive number of wall seconds" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("horizon", ["0", "3601"])

@@ -45,3 +45,16 @@ def test_render_course_refuses_an_unknown_course_and_a_missing_out(tmp_path):
     assert result.returncode == 2 and "unknown course 'moon'" in result.stderr
     result = hex_sim("--render-course", "paper")
     assert result.returncode == 2 and "needs --out" in result.stderr
+
+
+def test_what_hex_sim_cannot_write_or_build_is_refused_before_any_work(tmp_path):
+    for args, message in ((["--export-urdf", str(tmp_path)], "is a folder"),
+                          (["--export-urdf", str(tmp_path / "no" / "x.urdf")], "does not exist"),
+                          (["--render-course", "paper", "--out", str(tmp_path / "no" / "c.png")], "does not exist"),
+                          (["--render-course", "paper", "--out", str(tmp_path / "c.txt")], "give a .png file"),
+                          (["--render-course", "paper", "--out", str(tmp_path / "c.png"), "--seed", "-1"],
+                           "course seed must be a non-negative integer"),
+                          (["--ros-args", "-p", "dynamics:={bad"], "Failed to parse ROS arguments")):
+        result = hex_sim(*args)
+        assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr, args
+    assert not list(tmp_path.iterdir())

@@ -27,7 +27,8 @@ from trajectory_msgs.msg import JointTrajectory
 from hex_common import contract as c
 from hex_common.commands import CommandFilter, CommandRejected
 from hex_common.diagnostics import Diagnostics
-from hex_common.executor import run_nodes
+from hex_common.executor import RCLError, run_nodes
+from hex_common.paths import check_output_file
 from hex_common.parameters import describe
 from hex_common.messages import joint_state_msg, odometry_msg, tick_report_msg, time_msg
 from hex_common.urdf import urdf
@@ -250,10 +251,17 @@ def main(args: list[str] | None = None) -> int:
     argv = sys.argv if args is None else args
     from rclpy.utilities import remove_ros_args
 
-    opts = _parse(remove_ros_args(argv)[1:])
+    try:
+        opts = _parse(remove_ros_args(argv)[1:])
+    except RCLError as err:  # a malformed --ros-args section
+        print(f"hex-sim: {err}", file=sys.stderr)
+        return 2
     if opts.export_urdf:
-        with open(opts.export_urdf, "w") as f:
-            f.write(urdf())
+        try:
+            check_output_file(opts.export_urdf, "--export-urdf").write_text(urdf())
+        except (ValueError, OSError) as err:
+            print(f"hex-sim: {err}", file=sys.stderr)
+            return 2
         print(f"wrote {opts.export_urdf}")
         return 0
     if opts.render_course:
@@ -264,15 +272,16 @@ def main(args: list[str] | None = None) -> int:
 def _render(opts: argparse.Namespace) -> int:
     from .render import render_course
 
-    if not opts.out:
-        print("hex-sim: --render-course needs --out FILE.png", file=sys.stderr)
-        return 2
     try:
+        if not opts.out:
+            raise ValueError("--render-course needs --out FILE.png")
+        out = check_output_file(opts.out, "--out", (".png",))
         course = load_course(opts.render_course)
-    except CourseError as err:
+        build_terrain(course, opts.seed)  # a bad seed is refused before the render
+        render_course(course, opts.seed, out)
+    except (CourseError, ValueError, OSError) as err:
         print(f"hex-sim: {err}", file=sys.stderr)
         return 2
-    render_course(course, opts.seed, opts.out)
     print(f"wrote {opts.out}")
     return 0
 

@@ -8,6 +8,7 @@ import sys
 import time
 from pathlib import Path
 
+from hex_common.paths import check_output_file
 from hex_common.contract import HORIZON, MAX_HORIZON, TRIAL_DURATION, check_horizon
 from hex_common.timebase import control_period_ns
 from hex_controller.gait import GenomeError
@@ -105,12 +106,7 @@ def run_graph(spec: TrialSpec, single_process: bool = False, timeout: float | No
 def _record_path(text: str | None) -> Path | None:
     if text is None:
         return None
-    path = Path(text)
-    if path.suffix != ".mcap":
-        raise ValueError(f"--record {text}: the recording must be a .mcap file")
-    if not path.parent.is_dir():
-        raise ValueError(f"--record {text}: the folder {path.parent} does not exist")
-    return path
+    return check_output_file(text, "--record", (".mcap",))
 
 
 def _live(opts):
@@ -139,6 +135,8 @@ def main(argv: list[str] | None = None) -> int:
                          physics=PhysicsConfig(engine=opts.engine))
         record = _record_path(opts.record)
         check_horizon(opts.horizon)
+        if opts.timeout is not None and not (math.isfinite(opts.timeout) and opts.timeout > 0):
+            raise ValueError(f"--timeout must be a positive number of wall seconds, got {opts.timeout}")
         live = _live(opts)
         wall = time.perf_counter()
         try:

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from hex_common.paths import check_output_file
+
 FORMATS = (".gif", ".mp4")
 
 
@@ -36,9 +38,10 @@ def check_output(path: str | Path) -> Path:
     if path.suffix.lower() == ".mp4" and ffmpeg_executable() is None:
         raise VideoError(f"writing {path} needs an ffmpeg executable: install ffmpeg (apt-get install ffmpeg) or "
                          f"the imageio-ffmpeg wheel (pip install imageio-ffmpeg), or write a .gif instead")
-    if not path.parent.exists():
-        raise VideoError(f"cannot write {path}: the folder {path.parent} does not exist")
-    return path
+    try:
+        return check_output_file(path, "--out")
+    except ValueError as err:
+        raise VideoError(str(err)) from None
 
 
 def caption(frame: np.ndarray, text: str) -> np.ndarray:

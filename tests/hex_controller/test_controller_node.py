@@ -107,3 +107,17 @@ def test_a_horizon_or_control_rate_it_cannot_keep_is_refused(controller, values,
     _, _, set_params, _, _ = controller
     (result,) = set_params(**values)
     assert not result.successful and reason in result.reason
+
+
+@pytest.mark.parametrize("ros_args, message", [
+    (["-p", "genome:={bad"], "Couldn't parse parameter override rule"),
+    (["--params-file", "/nonexistent/params.yaml"], "Couldn't parse params file"),
+])
+def test_a_node_given_ros_args_that_do_not_parse_exits_2_with_the_reason(ros_args, message):
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "-m", "hex_controller.controller_node", "--ros-args", *ros_args],
+                            capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    assert "the --ros-args cannot be read" in result.stderr and message in result.stderr

@@ -257,6 +257,9 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     (["--seed-gait", "nonexistent"], "cannot read genome file"),
     (["--record-rate", "7"], "record_rate must divide the 40 Hz control rate"),
     (["--workers", "0"], "--workers must be at least 1 (or 0 with --worker NAMESPACE)"),
+    (["--workers", "0", "--worker", "bad ns!"], "--worker 'bad ns!' is not a ROS namespace"),
+    (["--robot", "/9lives"], "--robot '/9lives' is not a ROS namespace"),
+    (["--resume", ""], "--resume needs the run folder to continue"),
 ])
 def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, args, message):
     assert evolve([*args, "--out", str(tmp_path), "--name", "bad"]) == 2
@@ -267,6 +270,9 @@ def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, a
 def test_resume_of_a_folder_that_is_not_a_run_says_so(tmp_path, capsys):
     assert evolve(["--resume", str(tmp_path)]) == 2
     assert "is not a run folder" in capsys.readouterr().err
+    (tmp_path / "config.json").write_text("{}")
+    assert evolve(["--resume", str(tmp_path / "config.json")]) == 2  # a file of the run, not the run
+    assert "is not a run folder (give the folder that holds config.json)" in capsys.readouterr().err
 
 
 def test_a_worker_already_running_elsewhere_is_found_by_namespace(tmp_path, ros_domain, monkeypatch):

@@ -236,6 +236,17 @@ def test_render_refuses_what_it_cannot_write(small_run, tmp_path, monkeypatch, c
     assert "WIDTHxHEIGHT" in capsys.readouterr().err
     assert replay([path, "--render", "--out", str(tmp_path / "trial.gif"), "--fps", "8"]) == 2
     assert "must be 100/n" in capsys.readouterr().err
+    assert replay([path, "--render", "--out", str(tmp_path / "trial.gif"), "--fps", "inf"]) == 2
+    assert "--speed and --fps must be positive finite numbers" in capsys.readouterr().err
+    (tmp_path / "taken.gif").mkdir()
+    assert replay([path, "--render", "--out", str(tmp_path / "taken.gif")]) == 2
+    assert "taken.gif is a folder" in capsys.readouterr().err
+    for option, value, message in (("--tolerance", "-1", "--tolerance must be a finite number of 0 or more"),
+                                   ("--tolerance", "nan", "--tolerance must be a finite number of 0 or more"),
+                                   ("--namespace", "bad ns!", "--namespace 'bad ns!' is not a ROS namespace")):
+        assert replay([path, "--resimulate", option, value]) == 2
+        assert message in capsys.readouterr().err
+    (tmp_path / "taken.gif").rmdir()
     assert not list(tmp_path.iterdir())
     with pytest.raises(VideoError, match="no frames"):
         video.write_video(tmp_path / "x.gif", iter([]), 10)

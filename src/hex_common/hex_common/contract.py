@@ -6,6 +6,8 @@ client, the recorders and the replay take their names and QoS profiles from here
 """
 from __future__ import annotations
 
+import re
+
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from .timebase import NS_PER_S
@@ -64,6 +66,21 @@ def check_horizon(horizon) -> int:
         raise ValueError(f"--horizon must be a whole number of control ticks in 1..{MAX_HORIZON} (a 90 s trial at "
                          f"40 Hz), got {horizon!r}")
     return horizon
+
+
+_NAME_TOKEN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def check_namespace(namespace: str, option: str, empty: bool = False) -> str:
+    """`namespace` if ROS 2 takes it (tokens of letters, digits and '_', none starting with a digit, split by
+    single '/'; "" only if `empty`); ValueError naming `option` and the rule otherwise."""
+    tokens = namespace[1:].split("/") if namespace.startswith("/") else namespace.split("/")
+    if (namespace == "" and empty) or (namespace and all(_NAME_TOKEN.fullmatch(t) and "__" not in t for t in tokens)):
+        return namespace
+    raise ValueError(f"{option} {namespace!r} is not a ROS namespace: use letters, digits and '_' split by '/', "
+                     f"each part starting with a letter or '_' (e.g. /worker1)")
+
+
 LISTENER_TRIAL_PARAMETERS = ("duration", "finish_x", "max_body_contact", "tick_reports", "control_rate",
                              TRIAL_START)
 SIM_TRIAL_PARAMETERS = ("course", "course_yaml", "seed", "dynamics", "engine", "physics_rate", "control_rate",

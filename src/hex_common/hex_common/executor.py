@@ -29,6 +29,8 @@ from rclpy.signals import SignalHandlerGuardCondition  # private rclpy API
 
 from hex_common.network import local_only
 
+RCLError = _rclpy.RCLError  # what rcl raises for arguments it cannot parse (RCLInvalidROSArgsError is one)
+
 _IDLE_WAIT_NS = 2_000_000  # wait this long for a hot message before giving the executor a turn
 _IDLE_TURN_S = 0.05  # [s] the executor's turn when the hot subscriptions are idle: a blocking wait on all the
 #   nodes' entities, hot ones included (a turn that did not block kept an idle graph at 27 % of a core)
@@ -93,7 +95,11 @@ def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (Va
     exit with 2; Ctrl-C and an external shutdown exit with 0.
     """
     local_only()  # DDS on this machine only, unless the user opted in to the network
-    rclpy.init(args=args)
+    try:
+        rclpy.init(args=args)
+    except RCLError as err:  # a malformed --ros-args section: a parameter that does not parse, a missing params file
+        print(f"{prog}: the --ros-args cannot be read: {err}".rstrip(), file=sys.stderr)
+        return 2
     nodes = []
     try:
         nodes = make_nodes()

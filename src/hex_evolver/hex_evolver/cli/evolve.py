@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hex_common.contract import HORIZON, MAX_HORIZON, check_horizon
+from hex_common.contract import HORIZON, MAX_HORIZON, check_horizon, check_namespace
 from hex_controller.gait import GenomeError
 from hex_controller.genome_io import load_gait
 from hex_sim.course import CourseError
@@ -221,18 +221,23 @@ def main(argv: list[str] | None = None) -> int:
                                  or (opts.inproc and opts.workers < 1)):
             raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
         check_horizon(opts.horizon)
+        for option, names in (("--worker", opts.worker), ("--robot", opts.robot)):
+            for name in names:
+                check_namespace(name, option)
+        if opts.resume is not None and not opts.resume.strip():
+            raise ValueError("--resume needs the run folder to continue, e.g. --resume runs/evolve-20261216-120000")
         if opts.cluster and (opts.worker or opts.robot):
             raise ValueError("--cluster runs every trial on the cluster: leave out --worker and --robot")
         if opts.shared_storage and not opts.cluster:
             raise ValueError("--shared-storage is for --cluster")
-        config = None if opts.resume else _config(opts)  # bad options refused before a cluster is contacted
+        config = None if opts.resume is not None else _config(opts)  # bad options refused before a cluster is contacted
         if opts.live is not None and (config.record if config else Run.open(Path(opts.resume)).config.record) is False:
             raise ValueError("--live plays the best trial's recording: leave out --no-record")
         showcase = _showcase(opts.live)
         cluster = _connect(opts.cluster) if opts.cluster else None
-        run = Run.open(Path(opts.resume)) if opts.resume else Run.create(Path(opts.out), config, opts.name)
+        run = Run.open(Path(opts.resume)) if opts.resume is not None else Run.create(Path(opts.out), config, opts.name)
         run.check_resumable()
-    except (ValueError, GenomeError, CourseError, FileNotFoundError, FileExistsError) as err:
+    except (ValueError, GenomeError, CourseError, OSError) as err:
         if cluster is not None:
             cluster.close()
         if showcase is not None:

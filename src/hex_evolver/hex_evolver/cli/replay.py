@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import argparse
 import bisect
+import math
 import sys
 import time
 
+from hex_common.contract import check_namespace
 from hex_common.network import local_only
 from hex_sim.world import ENGINES, engine_version
 
@@ -58,6 +60,7 @@ def main(argv: list[str] | None = None) -> int:
     argv = remove_ros_args(sys.argv if argv is None else ["hex-replay", *argv])
     opts = _parse(argv[1:])
     try:
+        _check(opts)
         recording = load_recording(opts.recording)
         if opts.resimulate:
             return _resimulate(recording, opts.tolerance, opts.engine)
@@ -69,6 +72,15 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as err:  # RecordingError and VideoError are ValueErrors
         print(f"hex-replay: {err}", file=sys.stderr)
         return 2
+
+
+def _check(opts) -> None:
+    """The options every mode shares, refused before the recording is read."""
+    check_namespace(opts.namespace, "--namespace", empty=True)
+    for option, value in (("--tolerance", opts.tolerance), ("--wait-for-subscribers", opts.wait_for_subscribers),
+                          ("--linger", opts.linger)):
+        if not (math.isfinite(value) and value >= 0):
+            raise ValueError(f"{option} must be a finite number of 0 or more, got {value}")
 
 
 def _live(recording, opts) -> int:
@@ -126,8 +138,8 @@ def _render(recording, opts) -> int:
         raise ValueError("--render needs --out FILE.gif (or .mp4)")
     out = check_output(opts.out)
     size = _size(opts.size)
-    if not (opts.speed > 0 and opts.fps > 0):
-        raise ValueError("--speed and --fps must be positive")
+    if not all(math.isfinite(v) and v > 0 for v in (opts.speed, opts.fps)):
+        raise ValueError(f"--speed and --fps must be positive finite numbers, got {opts.speed:g} and {opts.fps:g}")
     if out.suffix.lower() == ".gif" and abs(100 / opts.fps - round(100 / opts.fps)) > 1e-9:
         raise ValueError(f"--fps {opts.fps:g}: a GIF's frame delay is a whole number of centiseconds, so its frame "
                          f"rate must be 100/n: 50, 25, 20, 10, 5, ... (or write an .mp4)")

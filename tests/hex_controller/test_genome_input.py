@@ -52,3 +52,14 @@ def test_strings_and_booleans_are_not_genes_however_float_reads_them():
         with pytest.raises(GenomeError, match="a genome is 24 numbers"):
             validate_genome(bad)
     np.testing.assert_array_equal(validate_genome(list(genome)), genome)
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(text=st.text(alphabet=st.sampled_from(list("ab1.: -[]{}'\"\n\t#&*!|>%@,?")), max_size=40))
+def test_any_text_as_a_genome_file_is_read_or_refused_in_one_line(tmp_path, text):
+    path = tmp_path / "g.yaml"
+    path.write_text(text)
+    try:
+        load_gait(str(path))
+    except GenomeError as err:
+        assert "\n" not in str(err) and str(path) in str(err)

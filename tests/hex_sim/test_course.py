@@ -5,8 +5,10 @@ from pathlib import Path
 import numpy as np
 import pybullet as pb
 import pytest
+from hypothesis import given, settings, strategies as st
 
-from hex_sim.course import CourseError, available_courses, build_terrain, load_course, parse_course
+from hex_sim.course import (CourseError, available_courses, build_terrain, load_course, parse_course,
+                            parse_course_text)
 from hex_sim.terrain_mesh import terrain_mesh
 from hex_sim.pybullet_world import PyBulletWorld
 
@@ -121,3 +123,12 @@ def test_a_course_the_sim_could_not_build_is_refused_naming_the_field(change, me
                               "step_field.yaml").read_text()), **change}
     with pytest.raises(CourseError, match=re.escape(message)):
         parse_course(data, "test")
+
+
+@settings(max_examples=300, deadline=None)
+@given(text=st.text(alphabet=st.sampled_from(list("ab1.: -[]{}'\"\n\t#&*!|>%@,?")), max_size=40))
+def test_any_text_as_a_course_file_is_read_or_refused_in_one_line(text):
+    try:
+        parse_course_text(text, "c.yaml")
+    except CourseError as err:
+        assert "\n" not in str(err) and "c.yaml" in str(err)

@@ -6,6 +6,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from hex_common.yaml_errors import describe as describe_yaml
+
 from .gait import GENE_NAMES, GaitConfig, GenomeError, validate_genome
 
 GAITS_DIR = Path(__file__).parent / "gaits"
@@ -62,7 +64,7 @@ def load_gait(name_or_path: str | Path) -> tuple[np.ndarray, GaitConfig]:
     except UnicodeDecodeError:
         raise GenomeError(f"genome file {path} is not text (a genome is a YAML file)") from None
     except yaml.YAMLError as err:
-        raise GenomeError(f"genome file {path} is not valid YAML: {err}") from err
+        raise GenomeError(f"genome file {path} is not valid YAML: {describe_yaml(err)}") from None
     return genome_from_mapping(data, str(path)), gait_config_from_mapping(data)
 
 

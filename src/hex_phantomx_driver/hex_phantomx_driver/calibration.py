@@ -8,6 +8,7 @@ from pathlib import Path
 import yaml
 
 from hex_common.robot_model import JOINT_NAMES
+from hex_common.yaml_errors import describe as describe_yaml
 
 from .protocol import RAD_PER_TICK, TICKS
 
@@ -56,7 +57,7 @@ def load_calibration(path: str | Path = DEFAULT_CALIBRATION) -> Calibration:
     except OSError as err:
         raise CalibrationError(f"cannot read {where}: {err.strerror}") from err
     except yaml.YAMLError as err:
-        raise CalibrationError(f"{where} is not valid YAML: {err}") from err
+        raise CalibrationError(f"{where} is not valid YAML: {describe_yaml(err)}") from None
     joints = (data or {}).get("joints") if isinstance(data, dict) else None
     if not isinstance(joints, dict):
         raise CalibrationError(f"{where}: expected a mapping 'joints' of joint name -> {{id, offset, direction}}")

@@ -20,6 +20,8 @@ from typing import Any
 import numpy as np
 import yaml
 
+from hex_common.yaml_errors import describe as describe_yaml
+
 from .materials import SURFACES
 
 COURSES_DIR = Path(__file__).parent / "courses"
@@ -200,7 +202,7 @@ def parse_course_text(text: str, source: str = "<text>") -> Course:
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as err:
-        raise CourseError(f"course file {source} is not valid YAML: {err}") from err
+        raise CourseError(f"course file {source} is not valid YAML: {describe_yaml(err)}") from None
     return parse_course(data, source=source)
 
 

@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from hex_common.robot_model import PhantomXModel
+from hex_common.yaml_errors import describe as describe_yaml
 
 from .materials import MATERIALS, pair
 
@@ -142,7 +143,7 @@ def load_profile(source) -> Profile:
         try:
             data = yaml.safe_load(path.read_text())
         except (yaml.YAMLError, UnicodeDecodeError) as err:
-            raise ProfileError(f"randomisation profile {text}: not YAML ({err})") from None
+            raise ProfileError(f"randomisation profile {text}: not YAML ({describe_yaml(err)})") from None
         if not isinstance(data, dict):
             raise ProfileError(f"randomisation profile {text}: must be a mapping of ranges, got {type(data).__name__}")
         data.setdefault("name", path.stem)

@@ -31,6 +31,7 @@ from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.inproc import run_inproc
 from hex_sim.course import load_course
 from hex_sim.world import PhysicsConfig, engine_version, make_world
+from _cli import count  # bench/_cli.py
 
 TRIAL, COURSE, SEED = 90.0, "paper", 0
 
@@ -99,7 +100,7 @@ def trial_run(engine: str) -> tuple[float, float, str]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=count, default=3)
     parser.add_argument("--json", help="write the figures to this file")
     parser.add_argument("--profile", action="store_true", help="profile the MuJoCo World's 90 s")
     opts = parser.parse_args()

@@ -30,6 +30,7 @@ from hex_controller.gait import joint_angles
 from hex_controller.genome_io import load_gait
 from hex_sim.course import load_course
 from hex_sim.world import make_world
+from _cli import count  # bench/_cli.py
 
 
 def old_tick_report(report, stamp) -> DiagnosticArray:
@@ -54,8 +55,8 @@ def old_parse(msg: DiagnosticArray):
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--ticks", type=int, default=3600)
-    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--ticks", type=count, default=3600)
+    ap.add_argument("--repeats", type=count, default=5)
     opts = ap.parse_args()
     genome, gait = load_gait("all_terrain")
     world = make_world()

@@ -31,6 +31,7 @@ from hex_evolver.spec import TrialSpec
 from hex_sim.course import load_course
 from hex_sim.render import TrialCamera, add_terrain_visuals, camera_image, render_poses
 from hex_sim.pybullet_world import PyBulletWorld
+from _cli import count  # bench/_cli.py
 
 SIZE = (480, 270)
 
@@ -70,8 +71,8 @@ def pipeline_frames(spec: TrialSpec, poses, frames: int, out: Path) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--frames", type=int, default=60)
+    parser.add_argument("--repeats", type=count, default=3)
+    parser.add_argument("--frames", type=count, default=60)
     opts = parser.parse_args()
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"Python {platform.python_version()}")

@@ -27,6 +27,7 @@ from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.spec import TrialSpec
 from hex_common.robot_model import PhantomXModel, ServoSpec
 from hex_sim.pybullet_world import PyBulletWorld
+from _cli import count  # bench/_cli.py
 
 VARIANTS = {"as shipped": {}}
 for _field in ("thermal_resistance", "thermal_time_constant", "overload_time"):
@@ -60,8 +61,8 @@ def _trial(job):
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--seeds", type=int, default=3)
-    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--seeds", type=count, default=3)
+    ap.add_argument("--workers", type=count, default=os.cpu_count() or 1)
     ap.add_argument("--json")
     opts = ap.parse_args()
     closed = {}

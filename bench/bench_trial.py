@@ -23,12 +23,15 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 
-from hex_common.contract import CONTROL_RATE
+from hex_common.contract import CONTROL_RATE, check_horizon
+from hex_controller.gait import GenomeError
 from hex_controller.genome_io import load_gait
 from hex_evolver.trials.client import TrialClient
 from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.trials.launcher import Graph
 from hex_evolver.spec import TrialSpec
+from hex_sim.course import CourseError, load_course
+from _cli import count  # bench/_cli.py
 
 TOPICS = {"/clock": Clock, "joint_states": JointState, "odom": Odometry, "sim/tick_report": DiagnosticArray,
           "joint_commands": JointTrajectory, "listener/status": DiagnosticStatus, "sim/status": DiagnosticStatus}
@@ -76,15 +79,20 @@ class GraphSession:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--repeats", type=count, default=3)
     parser.add_argument("--course", default="paper")
     parser.add_argument("--gait", default="all_terrain")
     parser.add_argument("--horizons", default="1,40", help="controller horizons [ticks] to compare, comma-separated")
     opts = parser.parse_args()
-    genome, config = load_gait(opts.gait)
+    try:
+        genome, config = load_gait(opts.gait)
+        load_course(opts.course)
+        horizons = [check_horizon(int(h) if h.strip().isdigit() else h) for h in opts.horizons.split(",")]
+    except (ValueError, GenomeError, CourseError) as err:
+        parser.error(str(err))
     spec = TrialSpec(genome=tuple(genome), gait=config, course=opts.course, seed=0, duration=90.0)
     sessions = {f"graph, {n}, horizon {h}": GraphSession(single, horizon=h)
-                for h in map(int, opts.horizons.split(",")) for n, single in (("3 processes", False), ("1 process", True))}
+                for h in horizons for n, single in (("3 processes", False), ("1 process", True))}
     times = {name: [] for name in ["in process", *sessions]}
     cpu = {name: [] for name in times}
     results = {}

@@ -48,6 +48,7 @@ from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
 from hex_sim.world import ENGINES, PhysicsConfig
+from _cli import count, positive  # bench/_cli.py
 
 INCLINE_FOOT = 5.9  # [m] the foot of the paper course's incline (the goal line)
 COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
@@ -216,11 +217,11 @@ def _plan(configs: str, runs: int) -> list[tuple[str, int]]:
 
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--budget", type=int, default=4600, help="trials per run (default 4,600, the paper's)")
-    p.add_argument("--population", type=int, default=200)
-    p.add_argument("--runs", type=int, default=3, help="optimizer seeds per configuration")
-    p.add_argument("--duration", type=float, default=90.0)
-    p.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--budget", type=count, default=4600, help="trials per run (default 4,600, the paper's)")
+    p.add_argument("--population", type=count, default=200)
+    p.add_argument("--runs", type=count, default=3, help="optimizer seeds per configuration")
+    p.add_argument("--duration", type=positive, default=90.0)
+    p.add_argument("--workers", type=count, default=os.cpu_count() or 1)
     p.add_argument("--configs", default="paper:1,paper-train5,cmaes,map-elites-bred",
                    help=f"NAME[:SEEDS],... of {', '.join(CONFIGS)} (default: the paper EA with one seed, the rest --runs)")
     p.add_argument("--engine", choices=ENGINES, default="pybullet", help="the engine the runs evolve in")
@@ -231,8 +232,10 @@ def main(argv=None) -> int:
     span = re.fullmatch(r"([0-9]+)(?:-([0-9]+))?", opts.test_seeds.strip())
     if not span or int(span[1]) > int(span[2] or span[1]):
         p.error(f"--test-seeds {opts.test_seeds!r}: give A-B (or A) with whole numbers A <= B, e.g. 100-109")
-    if opts.runs < 1:
-        p.error(f"--runs {opts.runs}: give at least 1 optimizer seed per configuration")
+    if opts.population < 2:
+        p.error(f"--population {opts.population}: an optimizer needs at least 2 genomes per generation")
+    if opts.out.exists() and not opts.out.is_dir():
+        p.error(f"--out {opts.out} is a file: give a folder for the runs (it is created if missing)")
     seeds = list(range(int(span[1]), int(span[2] or span[1]) + 1))
     engines = list(dict.fromkeys([opts.engine, "pybullet"]))
     try:

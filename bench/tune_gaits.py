@@ -19,6 +19,7 @@ from hex_controller.feasibility import feasibility
 from hex_controller.gait import GaitConfig
 from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.spec import TrialSpec
+from _cli import count  # bench/_cli.py
 
 TASKS = {"flat": ("flat", (0,), 34.8), "step_field": ("step_field", (0, 1), 45.0)}
 
@@ -40,7 +41,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("task", choices=TASKS)
     parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--candidates", type=int, default=80)
+    parser.add_argument("--candidates", type=count, default=80)
     opts = parser.parse_args()
     course, seeds, duration = TASKS[opts.task]
     rng = np.random.default_rng(opts.seed)

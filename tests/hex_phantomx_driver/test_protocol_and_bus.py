@@ -7,7 +7,7 @@ import pytest
 from hex_phantomx_driver.bus import BusError, ServoBus
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
-from hex_phantomx_driver.protocol import checksum, packet, split_packets, sync_write
+from hex_phantomx_driver.protocol import TORQUE_ENABLE, checksum, packet, split_packets, sync_write
 
 
 def test_sync_write_of_two_goals_is_exactly_the_protocol_1_packet():
@@ -33,7 +33,12 @@ def wait_for(predicate, timeout: float) -> bool:
 
 
 @pytest.fixture
-def bus():
+def bus(monkeypatch):
+    import dynamixel_sdk.port_handler as port_handler
+
+    # the emulator answers from a thread of this process: on a machine whose cores are busy it may take longer
+    # than the SDK's 34 ms packet timeout (2 x its 16 ms USB latency timer), which a real bus never needs
+    monkeypatch.setattr(port_handler, "LATENCY_TIMER", 100)
     with EmulatedBus(range(1, 19)) as emulated:
         names = load_calibration().ids
         b = ServoBus(emulated.port, names=names)
@@ -93,3 +98,18 @@ def test_ticks_and_radians_at_both_ends_of_the_range():
     for name in ("j_thigh_lm", "j_tibia_rr"):
         for ticks in (0, 300, 1023):
             assert cal.to_ticks(name, cal.to_angle(name, ticks)) == ticks
+
+
+def test_torque_off_reaches_every_servo_though_one_overheats_and_names_one_that_cannot_confirm(bus):
+    emulated, b = bus
+    for servo in emulated.servos.values():
+        servo.table[TORQUE_ENABLE] = 1
+    emulated.servos[4].error = 0x04  # overheating: every status packet carries it
+    b.torque_off(range(1, 19))  # not refused for the alarm: torque off is what an alarm asks for
+    assert all(s.table[TORQUE_ENABLE] == 0 for s in emulated.servos.values())
+    for servo in emulated.servos.values():
+        servo.table[TORQUE_ENABLE] = 1
+    emulated.servos[7].silent = True
+    with pytest.raises(BusError, match=r"servo id 7 \(j_c1_rr\) did not confirm torque off: cut the servo power"):
+        b.torque_off(range(1, 19))
+    assert all(s.table[TORQUE_ENABLE] == 0 for s in emulated.servos.values())  # the broadcast reached it too

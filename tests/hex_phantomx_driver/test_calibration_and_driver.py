@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 import yaml
 
-from hex_phantomx_driver.calibration import CalibrationError, load_calibration
+from hex_phantomx_driver.calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from hex_phantomx_driver.driver import DriverCore, DriverLimits
 from hex_common.robot_model import JOINT_NAMES
 
@@ -34,7 +34,7 @@ def test_a_bad_calibration_names_the_joint_or_field(tmp_path, edit, message):
 
 def make_core(**kw):
     core = DriverCore(load_calibration(), DriverLimits(**kw))
-    core.start(np.zeros(18))
+    core.start(np.zeros(18), now=0.0)
     return core
 
 
@@ -80,7 +80,7 @@ def test_parking_walks_to_the_pose_at_the_speed_limit_tick_by_tick_and_ignores_c
     core = make_core(max_speed=2.0, command_timeout=0.5)
     stance = neutral_stance(PhantomXModel(), STANCE_FEMUR, STANCE_CLEARANCE)
     core.park(stance, now=0.0, timeout=5.0)
-    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=0.0) is False  # not while parking
+    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=0.0) == "the robot is parking for a reset"
     goals, t = [core.goal.copy()], 0.0
     while core.parking is not None:
         t += 0.05
@@ -90,7 +90,42 @@ def test_parking_walks_to_the_pose_at_the_speed_limit_tick_by_tick_and_ignores_c
     assert steps.max() <= 2.0 * 0.05 + 1e-12  # never faster than the limit, though no command came
     assert core.park_outcome == "parked" and np.abs(goals[-2] - stance).max() <= 1e-3
     assert t == pytest.approx(0.05 * (np.ceil(np.abs(stance).max() / 0.1) + 1))
-    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=t) is True  # commands count again
+    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=t) == ""  # commands count again
+
+
+def test_commands_are_followed_only_for_the_trial_time_after_torque_on_or_a_reset():
+    """A controller left publishing by an evolver that died cannot walk the robot away."""
+    core = make_core(max_speed=4.0, command_timeout=0.5, trial_timeout=2.0)
+    t = 0.0
+    while t < 2.0:  # a controller that keeps publishing every tick
+        assert core.command(list(JOINT_NAMES), [0.4 * np.sin(t)] * 18, now=t) == ""
+        core.step(0.05, t, core.goal)
+        t = round(t + 0.05, 10)
+    t += 0.05  # past the 2 s
+    reason = core.command(list(JOINT_NAMES), [0.6] * 18, now=t)
+    assert "the trial time (2 s) is over" in reason and core.ignored == 1
+    held = core.goal.copy()
+    for k in range(20):  # commands go on arriving; the robot holds where it is
+        core.command(list(JOINT_NAMES), [0.6] * 18, now=t + 0.05 * k)
+        core.step(0.05, t + 0.05 * k, held)
+    assert core.stopped and core.trial_over and np.array_equal(core.goal, held) and core.ignored == 21
+    core.arm(now=t + 1.0)  # the next trial's reset
+    assert core.command(list(JOINT_NAMES), [0.6] * 18, now=t + 1.0) == ""
+    core.step(0.05, t + 1.0, held)
+    assert not core.stopped and not np.array_equal(core.goal, held)
+
+
+def test_a_calibration_that_leaves_a_joint_no_range_is_refused_before_anything_moves(tmp_path):
+    joints = yaml.safe_load(DEFAULT_CALIBRATION.read_text())["joints"]
+    joints["j_c1_lf"]["offset"] = 30.0  # degrees where radians belong
+    with pytest.raises(ValueError, match=r"calibration of j_c1_lf: the servo's range .* leaves nothing of the joint's"):
+        DriverCore(load_calibration(_write(tmp_path, joints)), DriverLimits())
+
+
+@pytest.mark.parametrize("trial", [0.0, -1.0, float("nan"), 3601.0, True])
+def test_a_trial_timeout_outside_0_to_an_hour_is_refused(trial):
+    with pytest.raises(ValueError, match="trial_timeout must be in"):
+        DriverLimits(trial_timeout=trial)
 
 
 def test_parking_that_cannot_finish_in_time_ends_as_timed_out():

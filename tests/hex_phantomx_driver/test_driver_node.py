@@ -150,3 +150,48 @@ def test_a_serial_port_that_disappears_is_reported_and_the_driver_stays_up(robot
     lost = lambda: any(s.level == DiagnosticStatus.ERROR and "serial port" in s.message for s in statuses)  # noqa: E731
     assert probe.spin_until(lost, 20), [s.message for s in statuses[-3:]]
     assert driver.proc.poll() is None, driver.log()  # still up, still saying what is wrong
+
+
+def test_a_servo_that_overheats_while_driven_turns_torque_off_for_all_until_it_is_cool(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    bus.servos[6].error = 0x04  # j_tibia_lf overheating
+    assert probe.spin_until(lambda: all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values()), 10)
+    latched = "torque off for every servo: servo id 6 (j_tibia_lf) reports overheating"
+    assert probe.spin_until(lambda: latched in statuses[-1].message, 5), statuses[-1].message
+    refused = probe.call(torque, SetBool.Request(data=True), resend_after=3.0)
+    assert not refused.success and "torque stays off: servo id 6 (j_tibia_lf) reports overheating" in refused.message
+    assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
+    bus.servos[6].error = 0  # cooled down
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    assert probe.spin_until(lambda: statuses[-1].level == DiagnosticStatus.OK, 5), statuses[-1].message
+
+
+def test_the_driver_starts_with_torque_off_whatever_a_killed_driver_left(start_node, probe):
+    with EmulatedBus(range(1, 19)) as bus:
+        for servo in bus.servos.values():
+            servo.table[TORQUE_ENABLE] = 1  # a driver killed with the robot standing
+        statuses = []
+        probe.node.create_subscription(DiagnosticStatus, "driver/status", statuses.append, 10)
+        driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}")
+        assert probe.spin_until(lambda: statuses, 20), driver.log()
+        assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
+        assert dict((v.key, v.value) for v in statuses[-1].values)["torque"] == "False"
+
+
+@pytest.mark.driver_params("max_speed:=0.3")  # the shutdown walk to the stance takes seconds
+def test_a_second_ctrl_c_while_parking_skips_the_walk_but_not_the_torque_off(robot, probe):
+    import os
+    import signal
+
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    writes = sum(s.writes for s in bus.servos.values())
+    os.killpg(driver.proc.pid, signal.SIGINT)
+    assert probe.spin_until(lambda: sum(s.writes for s in bus.servos.values()) > writes + 18, 10)  # walking
+    os.killpg(driver.proc.pid, signal.SIGINT)
+    assert driver.proc.wait(15) == 0
+    assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values()), driver.log()
+    cal = load_calibration()
+    femur = bus.servos[cal.joints["j_thigh_lf"].servo_id]
+    assert cal.to_angle("j_thigh_lf", femur.get(30)) < 0.45  # stopped short of the stance's 0.5 rad

@@ -5,7 +5,7 @@ import functools
 
 from dynamixel_sdk import COMM_SUCCESS, GroupSyncWrite, PacketHandler, PortHandler
 
-from .protocol import GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE, \
+from .protocol import BROADCAST_ID, GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE, \
     TORQUE_ENABLE, describe_errors
 
 
@@ -87,6 +87,10 @@ class ServoBus:
 
     @_port_lost
     def set_torque(self, ids, on: bool) -> None:
+        """Torque on for every servo (BusError at the first that does not take it or reports an error), or off
+        (`torque_off`)."""
+        if not on:
+            return self.torque_off(ids)
         for servo_id in ids:
             result, error = self.packets.write1ByteTxRx(self.port, servo_id, TORQUE_ENABLE, 1 if on else 0)
             if result != COMM_SUCCESS:
@@ -94,3 +98,21 @@ class ServoBus:
                                f"{self.packets.getTxRxResult(result)}")
             if error:
                 raise BusError(f"{self._who(servo_id)} reports {describe_errors(error)}")
+
+    @_port_lost
+    def torque_off(self, ids) -> None:
+        """Every servo's torque off, whatever any of them reports: one broadcast WRITE (which no servo answers and
+        none can refuse), then each servo's Torque Enable read back and written again if still set. A servo's
+        alarm bits do not stop this. BusError, after trying them all, naming those still on or not answering."""
+        self.packets.write1ByteTxOnly(self.port, BROADCAST_ID, TORQUE_ENABLE, 0)
+        failed = []
+        for servo_id in ids:
+            for _ in range(PING_ATTEMPTS):
+                value, result, _ = self.packets.read1ByteTxRx(self.port, servo_id, TORQUE_ENABLE)
+                if result == COMM_SUCCESS and value == 0:
+                    break
+                self.packets.write1ByteTxRx(self.port, servo_id, TORQUE_ENABLE, 0)
+            else:
+                failed.append(self._who(servo_id))
+        if failed:
+            raise BusError(f"{', '.join(failed)} did not confirm torque off: cut the servo power")

@@ -17,16 +17,22 @@ from .calibration import Calibration
 
 
 MAX_COMMAND_TIMEOUT = 10.0  # [s] a robot left walking on a command older than this is not being controlled
+MAX_TRIAL_TIMEOUT = 3600.0  # [s] the longest a driver follows commands after one torque-on or sim/reset
 
 
 @dataclass(frozen=True)
 class DriverLimits:
     max_speed: float = 4.0  # [rad/s] goals move no faster; below the AX-12A's 6.18 rad/s no-load speed
     command_timeout: float = 0.5  # [s] no new command for this long: hold where the servos are
+    trial_timeout: float = 100.0  # [s] after torque-on or a sim/reset, commands are followed this long (a 90 s
+    #   trial and a margin), then the robot holds: a controller left running by a dead evolver cannot walk it away
 
     def __post_init__(self):
         top = ServoSpec().no_load_speed
-        speed, timeout = self.max_speed, self.command_timeout
+        speed, timeout, trial = self.max_speed, self.command_timeout, self.trial_timeout
+        if isinstance(trial, bool) or not isinstance(trial, (int, float)) or not 0 < trial <= MAX_TRIAL_TIMEOUT:
+            raise ValueError(f"trial_timeout must be in (0, {MAX_TRIAL_TIMEOUT:g}] s, got {trial!r}: after a torque-on "
+                             f"or sim/reset the robot follows commands that long, then holds")
         if isinstance(speed, bool) or not isinstance(speed, (int, float)) or not 0 < speed <= top:
             raise ValueError(f"max_speed must be a speed in (0, {top:.2f}] rad/s (the AX-12A's no-load speed), "
                              f"got {speed!r}")
@@ -45,6 +51,11 @@ class DriverCore:
         ranges = [calibration.angle_range(n) for n in JOINT_NAMES]
         self.lower = np.array([max(joint_limits[n][0], r[0]) for n, r in zip(JOINT_NAMES, ranges)])
         self.upper = np.array([min(joint_limits[n][1], r[1]) for n, r in zip(JOINT_NAMES, ranges)])
+        for name, (low, high), lo, hi in zip(JOINT_NAMES, ranges, self.lower, self.upper):
+            if not lo < hi:  # e.g. an offset in degrees where radians belong: every goal would clip to one end
+                raise ValueError(f"calibration of {name}: the servo's range [{low:.2f}, {high:.2f}] rad leaves nothing "
+                                 f"of the joint's [{joint_limits[name][0]:.2f}, {joint_limits[name][1]:.2f}] rad; check "
+                                 f"its zero tick, offset (radians) and direction")
         self.commands: CommandFilter | None = None
         self.goal: np.ndarray | None = None  # [rad] last goal sent
         self.last_command = -np.inf
@@ -52,20 +63,35 @@ class DriverCore:
         self.parking: np.ndarray | None = None  # [rad] the pose being walked to, None when not parking
         self.park_deadline = 0.0
         self.park_outcome = ""  # "parked" or "timed out", once the last parking ended
+        self.trial_deadline = -np.inf  # commands are followed until then (arm)
+        self.last_step = -np.inf  # [s] the time of the last step
+        self.ignored = 0  # commands not followed: while parking or after the trial time
 
-    def start(self, present: np.ndarray) -> None:
-        """Begin from where the servos are: nothing moves until a command arrives."""
+    def start(self, present: np.ndarray, now: float) -> None:
+        """Begin from where the servos are: nothing moves until a command arrives; commands are followed
+        for the trial time from now."""
         self.goal = np.clip(present, self.lower, self.upper)
         self.commands = CommandFilter(goals=self.goal.copy())
+        self.arm(now)
 
-    def command(self, names, positions, now: float) -> bool:
-        """Take a joint command (CommandRejected if malformed; the previous one stays); False if
-        ignored because the robot is parking."""
-        if self.parking is not None:
-            return False
+    def arm(self, now: float) -> None:
+        """Follow commands for `limits.trial_timeout` from `now` (a torque-on, a trial's start)."""
+        self.trial_deadline = now + self.limits.trial_timeout
+
+    @property
+    def trial_over(self) -> bool:
+        return self.last_step > self.trial_deadline
+
+    def command(self, names, positions, now: float) -> str:
+        """Take a joint command (CommandRejected if malformed; the previous one stays); "" if taken, else
+        why it was ignored (the robot is parking, or the trial time is over)."""
+        if self.parking is not None or now > self.trial_deadline:
+            self.ignored += 1
+            return ("the robot is parking for a reset" if self.parking is not None else
+                    f"the trial time ({self.limits.trial_timeout:g} s) is over: sim/reset starts the next trial")
         self.commands.apply(names, positions)
         self.last_command = now
-        return True
+        return ""
 
     def park(self, pose: np.ndarray, now: float, timeout: float = 5.0) -> None:
         """Start walking to `pose` (clipped to the limits); `step` moves it, `parking` is None when done."""
@@ -86,9 +112,10 @@ class DriverCore:
 
     def step(self, dt: float, now: float, present: np.ndarray) -> dict[int, int]:
         """The goal ticks {servo id: tick} for this tick."""
+        self.last_step = now
         if self.parking is not None:
             self._parking_step(now)
-        stale = now - self.last_command > self.limits.command_timeout
+        stale = now - self.last_command > self.limits.command_timeout or (self.parking is None and self.trial_over)
         if stale and not self.stopped:
             self.goal = np.clip(present, self.lower, self.upper)  # stop in place
             self.commands.goals = self.goal.copy()

@@ -4,14 +4,22 @@ Subscribes `joint_commands` (trajectory_msgs/JointTrajectory, as the sim), publi
 `joint_states` read back from the servos and `driver/status` (diagnostic_msgs/DiagnosticStatus:
 servo errors, stale commands, rejected commands). Real time: a wall-clock timer at
 `control_rate` reads every servo, then writes all 18 goals in one SYNC_WRITE. Torque starts
-off; `driver/torque` (std_srvs/SetBool) turns it on (goals first set to where the servos are,
-so nothing jumps) or off. `sim/reset` walks to the neutral stance (a parking state of the core,
-stepped by the timer) and answers once there. On shutdown with torque on it walks the joints to the
-neutral stance at the speed limit, then turns torque off.
+off (written off at start-up, whatever an earlier process left); `driver/torque` (std_srvs/SetBool)
+turns it on (refused while a servo reports an error; goals first set to where the servos are, so
+nothing jumps) or off (a broadcast every servo takes, then each read back). `sim/reset` walks to
+the neutral stance (a parking state of the core, stepped by the timer) and answers once there.
+Commands are followed for `trial_timeout` after a torque-on or a reset, then the robot holds.
+A servo that reports overheating or overload while torque is on turns torque off for all of them
+(the robot sits down limp) and is latched on `driver/status` until torque is turned on again.
+On shutdown with torque on it walks the joints to the neutral stance at the speed limit, then
+turns torque off (a second Ctrl-C skips the walk, not the torque off): the body then drops
+the few centimetres of the stance's clearance.
 """
 from __future__ import annotations
 
 import json
+import signal
+import threading
 import time
 
 import numpy as np
@@ -34,9 +42,10 @@ from hex_common.robot_model import JOINT_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, 
 from .bus import BusError, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from .driver import DriverCore, DriverLimits
-from .protocol import describe_errors
+from .protocol import ERROR_BITS, describe_errors
 
 PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
+ALARMS = sum(bit for bit, name in ERROR_BITS.items() if name in ("overheating", "overload"))  # torque off for all
 MIN_CONTROL_RATE, MAX_CONTROL_RATE = 1.0, 50.0  # [Hz] 18 reads and a sync write take ~10 ms at 1 Mbaud
 _PARAMETERS = (
     ("port", "/dev/ttyUSB0", "serial device of the servo bus (USB2Dynamixel, U2D2, USB2AX)"),
@@ -45,6 +54,8 @@ _PARAMETERS = (
     ("control_rate", 20.0, f"[Hz] read all servos, then write all goals; {MIN_CONTROL_RATE:g}-{MAX_CONTROL_RATE:g}"),
     ("command_timeout", DriverLimits().command_timeout, "[s] no fresh joint command for this long: hold in place"),
     ("max_speed", DriverLimits().max_speed, "[rad/s] goals move no faster; at most the AX-12A's 6.18 rad/s"),
+    ("trial_timeout", DriverLimits().trial_timeout, "[s] commands are followed this long after a torque-on or a "
+     "sim/reset, then the robot holds (a controller left running cannot walk it away)"),
 )
 
 
@@ -58,16 +69,19 @@ class DriverNode(Node):
         if not MIN_CONTROL_RATE <= rate <= MAX_CONTROL_RATE:
             raise ValueError(f"control_rate must be in [{MIN_CONTROL_RATE:g}, {MAX_CONTROL_RATE:g}] Hz, got {rate}: "
                              f"one tick reads 18 servos and writes their goals on the bus")
-        limits = DriverLimits(float(get("max_speed")), float(get("command_timeout")))  # refused before the bus opens
+        limits = DriverLimits(float(get("max_speed")), float(get("command_timeout")),  # refused before the bus opens
+                              float(get("trial_timeout")))
         self.calibration = load_calibration(get("calibration") or DEFAULT_CALIBRATION)  # "": the shipped one
+        self.core = DriverCore(self.calibration, limits)
         self.ids = [self.calibration.joints[n].servo_id for n in JOINT_NAMES]
         self.bus = ServoBus(get("port"), int(get("baudrate")), self.calibration.ids)
         self.bus.ping_all(self.ids)
-        self.core = DriverCore(self.calibration, limits)
+        self.bus.torque_off(self.ids)  # off as the status says, whatever a killed driver left
         self.torque = False
         self.errors: dict[str, str] = {}
+        self._alarming: list[str] = []
         self.present = self._read_all()
-        self.core.start(self.present)
+        self.core.start(self.present, time.monotonic())
         self.period = 1.0 / rate
         self._stance = neutral_stance(PhantomXModel(), STANCE_FEMUR, STANCE_CLEARANCE)
         self._parked: Future | None = None
@@ -83,6 +97,7 @@ class DriverNode(Node):
 
     def _read_all(self) -> np.ndarray:
         angles = np.zeros(len(JOINT_NAMES)) if not hasattr(self, "present") else self.present.copy()
+        self._alarming = []
         for k, (name, servo_id) in enumerate(zip(JOINT_NAMES, self.ids)):
             try:
                 ticks, load, voltage, temperature, error = self.bus.read_state(servo_id)
@@ -93,6 +108,8 @@ class DriverNode(Node):
             if error:
                 self.errors[name] = f"servo id {servo_id} ({name}) reports {describe_errors(error)} " \
                                     f"(load {load}, {voltage / 10:.1f} V, {temperature} C)"
+                if error & ALARMS:
+                    self._alarming.append(self.errors[name])
             else:
                 self.errors.pop(name, None)
         return angles
@@ -101,15 +118,16 @@ class DriverNode(Node):
         if not msg.points:
             return
         try:
-            if not self.core.command(msg.joint_names, msg.points[0].positions, time.monotonic()):
-                self.get_logger().warning("ignored a joint command: the robot is parking for a reset",
-                                          throttle_duration_sec=1.0)
+            if ignored := self.core.command(msg.joint_names, msg.points[0].positions, time.monotonic()):
+                self.get_logger().warning(f"ignored a joint command: {ignored}", throttle_duration_sec=1.0)
         except CommandRejected as err:
             self.get_logger().warning(f"rejected joint command: {err} (held the previous command)",
                                       throttle_duration_sec=1.0)
 
     def _tick(self) -> None:
         self.present = self._read_all()
+        if self.torque and self._alarming:
+            self._alarm_stop()
         parking = self.core.parking is not None
         goals = self.core.step(self.period, time.monotonic(), self.present)
         if self.torque:
@@ -130,24 +148,49 @@ class DriverNode(Node):
     def _publish_status(self) -> None:
         level = DiagnosticStatus.ERROR if self.errors else DiagnosticStatus.OK
         values = {"torque": str(self.torque), "stopped": str(self.core.stopped),
-                  "rejected_commands": str(self.core.commands.rejected), **self.errors}
-        message = "; ".join(self.errors.values()) or ("holding: no fresh command" if self.core.stopped else "following")
+                  "rejected_commands": str(self.core.commands.rejected), "ignored_commands": str(self.core.ignored),
+                  **self.errors}
+        holding = ("holding: the trial time is over (sim/reset starts the next)" if self.core.trial_over else
+                   "holding: no fresh command")
+        message = "; ".join(self.errors.values()) or (holding if self.core.stopped else "following")
         status = DiagnosticStatus(level=level, name="hex_phantomx_driver", message=message,
                                   hardware_id=self.bus.port.getPortName(),
                                   values=[KeyValue(key=k, value=v) for k, v in values.items()])
         self.status_pub.publish(status)
         self.diagnostics.publish(status)
 
+    def _alarm_stop(self) -> None:
+        """A servo overheats or is overloaded while driven: every servo's torque off (limp), latched."""
+        why = "; ".join(self._alarming)
+        try:
+            self.bus.torque_off(self.ids)
+            self.torque = False
+            self.errors["alarm"] = f"torque off for every servo: {why}; let it cool, then driver/torque true"
+        except BusError as err:
+            self.errors["alarm"] = f"{why}; and torque off failed: {err}"
+        self.core.parking = None
+        self._parking_done(self.errors["alarm"])
+
     def _on_torque(self, request, response):
         try:
             if request.data and not self.torque:
                 self.present = self._read_all()
-                self.core.start(self.present)  # hold where they are: nothing jumps
+                servo_errors = [e for name, e in self.errors.items() if name in JOINT_NAMES]
+                if servo_errors:
+                    response.success = False
+                    response.message = f"torque stays off: {'; '.join(servo_errors)}"
+                    return response
+                self.core.start(self.present, time.monotonic())  # hold where they are: nothing jumps
                 self.bus.write_goals(self.core.step(self.period, time.monotonic(), self.present))
             self.bus.set_torque(self.ids, request.data)
         except BusError as err:
             response.success, response.message = False, str(err)
             return response
+        if request.data:
+            self.errors.pop("alarm", None)
+        elif self.core.parking is not None:  # a reset waiting for a walk that can no longer happen
+            self.core.parking = None
+            self._parking_done("torque was turned off while parking")
         self.torque = request.data
         response.success, response.message = True, f"torque {'on' if request.data else 'off'}"
         return response
@@ -168,6 +211,7 @@ class DriverNode(Node):
         if self._parked.result():
             response.success, response.message = False, self._parked.result()
             return response
+        self.core.arm(time.monotonic())  # the trial starts: commands are followed for trial_timeout
         now = self.get_clock().now().nanoseconds
         response.success, response.message = True, json.dumps({"trial_start": now / 1e9, "course": "real", "seed": 0})
         return response
@@ -192,9 +236,25 @@ class DriverNode(Node):
             self.park()
         except BusError as err:
             self.get_logger().error(f"could not park the robot: {err}")
+        except KeyboardInterrupt:  # a second Ctrl-C while parking: skip the walk, never the torque off
+            self.get_logger().warning("interrupted while parking: torque off where the robot stands")
         finally:
+            self._final_torque_off()
             self.bus.close()
             super().destroy_node()
+
+    def _final_torque_off(self) -> None:
+        """Torque off on the way out, a further Ctrl-C ignored while it is sent (in the main thread)."""
+        main = threading.current_thread() is threading.main_thread()
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            self.bus.torque_off(self.ids)
+            self.torque = False
+        except BusError as err:
+            self.get_logger().error(f"torque off failed on shutdown: {err}")
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
 
 
 def main(args: list[str] | None = None) -> int:

@@ -1,7 +1,7 @@
 """Eighteen emulated AX-12As on a pseudo-terminal: the bus the driver is tested against.
 
 The driver opens the pty's slave end like a USB2Dynamixel; a thread here reads the master
-end, answers Protocol 1.0 PING, READ, WRITE and SYNC_WRITE as AX-12As would (status
+end, answers Protocol 1.0 PING, READ, WRITE (to one id or broadcast) and SYNC_WRITE as AX-12As would (status
 packets with checksums, status return level 2), and moves each servo's present position
 towards its goal at the no-load speed while its torque is on. Faults can be injected: an
 error bit a servo reports, or a servo that stops answering.
@@ -14,7 +14,7 @@ import threading
 import time
 import tty
 
-from .protocol import (AX12A_MODEL, CENTRE_TICK, GOAL_POSITION, MODEL_NUMBER, PING, PRESENT_POSITION,
+from .protocol import (AX12A_MODEL, BROADCAST_ID, CENTRE_TICK, GOAL_POSITION, MODEL_NUMBER, PING, PRESENT_POSITION,
                        PRESENT_TEMPERATURE, PRESENT_VOLTAGE, RAD_PER_TICK, READ, SYNC_WRITE, TICKS,
                        TORQUE_ENABLE, WRITE, packet, split_packets)
 
@@ -105,6 +105,10 @@ class EmulatedBus:
                 servo = self.servos.get(params[k])
                 if servo is not None and ok:
                     self._write(servo, address, params[k + 1:k + 1 + size])
+            return
+        if servo_id == BROADCAST_ID and instruction == WRITE and ok:  # every servo executes it, none answers
+            for servo in self.servos.values():
+                self._write(servo, params[0], params[1:])
             return
         servo = self.servos.get(servo_id)
         if servo is None:

@@ -40,7 +40,7 @@ def make_core(**kw):
 
 def test_goals_respect_joint_limits_and_the_speed_limit():
     core = make_core(max_speed=2.0, command_timeout=1.0)
-    core.command(list(JOINT_NAMES), [3.0] * 18, now=0.0)  # beyond every joint's range
+    core.command(list(JOINT_NAMES), [[3.0] * 18], now=0.0)  # beyond every joint's range
     core.step(0.05, 0.0, np.zeros(18))
     assert np.allclose(core.goal, 2.0 * 0.05)  # 0.1 rad per 50 ms tick at 2 rad/s
     for k in range(1, 200):
@@ -51,7 +51,7 @@ def test_goals_respect_joint_limits_and_the_speed_limit():
 
 def test_a_stale_command_stops_the_robot_where_it_is():
     core = make_core(max_speed=4.0, command_timeout=0.5)
-    core.command(list(JOINT_NAMES), [0.5] * 18, now=0.0)
+    core.command(list(JOINT_NAMES), [[0.5] * 18], now=0.0)
     core.step(0.05, 0.1, np.zeros(18))
     present = np.full(18, 0.13)
     ticks = core.step(0.05, 0.7, present)  # no command for 0.7 s
@@ -59,7 +59,7 @@ def test_a_stale_command_stops_the_robot_where_it_is():
     assert ticks[load_calibration().joints["j_c1_lf"].servo_id] == load_calibration().to_ticks("j_c1_lf", 0.13)
     core.step(0.05, 0.8, np.zeros(18))
     assert np.allclose(core.goal, 0.13)  # holds, does not drift to new readings
-    core.command(list(JOINT_NAMES), [0.5] * 18, now=0.9)
+    core.command(list(JOINT_NAMES), [[0.5] * 18], now=0.9)
     core.step(0.05, 0.9, present)
     assert not core.stopped and np.allclose(core.goal, 0.13 + 0.2)
 
@@ -68,10 +68,15 @@ def test_a_malformed_command_is_refused_and_the_previous_one_held():
     from hex_common.commands import CommandRejected
 
     core = make_core()
-    core.command(["j_c1_lf"], [0.2], now=0.0)
+    core.command(["j_c1_lf"], [[0.2]], now=0.0)
     with pytest.raises(CommandRejected):
-        core.command(["j_c1_lf"], [float("nan")], now=0.1)
+        core.command(["j_c1_lf"], [[float("nan")]], now=0.1)
     assert core.commands.goals[0] == 0.2 and core.commands.rejected == 1
+    for points in ([], [[0.1], [0.2]]):  # the robot runs one tick per command
+        with pytest.raises(CommandRejected, match="a command for the robot has one trajectory point"):
+            core.command(["j_c1_lf"], points, now=0.2)
+    core.start(np.zeros(18), now=0.3)  # a torque-on
+    assert core.commands.rejected == 3 and "one trajectory point" in core.commands.last_reason
 
 
 def test_parking_walks_to_the_pose_at_the_speed_limit_tick_by_tick_and_ignores_commands():
@@ -80,7 +85,7 @@ def test_parking_walks_to_the_pose_at_the_speed_limit_tick_by_tick_and_ignores_c
     core = make_core(max_speed=2.0, command_timeout=0.5)
     stance = neutral_stance(PhantomXModel(), STANCE_FEMUR, STANCE_CLEARANCE)
     core.park(stance, now=0.0, timeout=5.0)
-    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=0.0) == "the robot is parking for a reset"
+    assert core.command(list(JOINT_NAMES), [[0.3] * 18], now=0.0) == "the robot is parking for a reset"
     goals, t = [core.goal.copy()], 0.0
     while core.parking is not None:
         t += 0.05
@@ -90,7 +95,7 @@ def test_parking_walks_to_the_pose_at_the_speed_limit_tick_by_tick_and_ignores_c
     assert steps.max() <= 2.0 * 0.05 + 1e-12  # never faster than the limit, though no command came
     assert core.park_outcome == "parked" and np.abs(goals[-2] - stance).max() <= 1e-3
     assert t == pytest.approx(0.05 * (np.ceil(np.abs(stance).max() / 0.1) + 1))
-    assert core.command(list(JOINT_NAMES), [0.3] * 18, now=t) == ""  # commands count again
+    assert core.command(list(JOINT_NAMES), [[0.3] * 18], now=t) == ""  # commands count again
 
 
 def test_commands_are_followed_only_for_the_trial_time_after_torque_on_or_a_reset():
@@ -98,19 +103,19 @@ def test_commands_are_followed_only_for_the_trial_time_after_torque_on_or_a_rese
     core = make_core(max_speed=4.0, command_timeout=0.5, trial_timeout=2.0)
     t = 0.0
     while t < 2.0:  # a controller that keeps publishing every tick
-        assert core.command(list(JOINT_NAMES), [0.4 * np.sin(t)] * 18, now=t) == ""
+        assert core.command(list(JOINT_NAMES), [[0.4 * np.sin(t)] * 18], now=t) == ""
         core.step(0.05, t, core.goal)
         t = round(t + 0.05, 10)
     t += 0.05  # past the 2 s
-    reason = core.command(list(JOINT_NAMES), [0.6] * 18, now=t)
+    reason = core.command(list(JOINT_NAMES), [[0.6] * 18], now=t)
     assert "the trial time (2 s) is over" in reason and core.ignored == 1
     held = core.goal.copy()
     for k in range(20):  # commands go on arriving; the robot holds where it is
-        core.command(list(JOINT_NAMES), [0.6] * 18, now=t + 0.05 * k)
+        core.command(list(JOINT_NAMES), [[0.6] * 18], now=t + 0.05 * k)
         core.step(0.05, t + 0.05 * k, held)
     assert core.stopped and core.trial_over and np.array_equal(core.goal, held) and core.ignored == 21
     core.arm(now=t + 1.0)  # the next trial's reset
-    assert core.command(list(JOINT_NAMES), [0.6] * 18, now=t + 1.0) == ""
+    assert core.command(list(JOINT_NAMES), [[0.6] * 18], now=t + 1.0) == ""
     core.step(0.05, t + 1.0, held)
     assert not core.stopped and not np.array_equal(core.goal, held)
 

@@ -195,3 +195,23 @@ def test_a_second_ctrl_c_while_parking_skips_the_walk_but_not_the_torque_off(rob
     cal = load_calibration()
     femur = bus.servos[cal.joints["j_thigh_lf"].servo_id]
     assert cal.to_angle("j_thigh_lf", femur.get(30)) < 0.45  # stopped short of the stance's 0.5 rad
+
+
+def test_a_servo_that_drops_its_own_torque_mid_walk_turns_torque_off_for_all(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    bus.servos[9].table[TORQUE_ENABLE] = 0  # a brown-out or its own Alarm Shutdown, with no error bit left
+    assert probe.spin_until(lambda: all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values()), 10)
+    dropped = "servo id 9 (j_thigh_rr) turned its own torque off"
+    assert probe.spin_until(lambda: dropped in statuses[-1].message, 5), statuses[-1].message
+
+
+def test_torque_on_is_refused_while_a_limp_joint_rests_outside_its_range(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    cal = load_calibration()
+    tibia = bus.servos[cal.joints["j_tibia_lf"].servo_id]
+    tibia.position = 0.0  # tick 0: -150 deg, far outside the tibia's range
+    refused = probe.call(torque, SetBool.Request(data=True), resend_after=3.0)
+    assert not refused.success and "j_tibia_lf is at -2.62 rad, outside its range" in refused.message
+    assert "move those joints into range by hand" in refused.message
+    assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())

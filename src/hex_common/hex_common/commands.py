@@ -47,6 +47,12 @@ class CommandFilter:
             self.last_reason = str(err)
             raise
 
+    def refuse(self, reason: str) -> CommandRejected:
+        """A command refused for `reason` (counted), to raise."""
+        self.rejected += 1
+        self.last_reason = reason
+        return CommandRejected(reason)
+
     def apply(self, names, positions) -> np.ndarray:
         """The new goals [rad] after `names`/`positions`, or CommandRejected with the reason."""
         indices = self.validate(names, positions)

@@ -75,15 +75,17 @@ class ServoBus:
             raise BusError(f"sync write failed: {self.packets.getTxRxResult(result)}")
 
     @_port_lost
-    def read_state(self, servo_id: int) -> tuple[int, int, int, int, int]:
-        """(position ticks, load, voltage [0.1 V], temperature [C], error bits) of one servo."""
-        data, result, error = self.packets.readTxRx(self.port, servo_id, PRESENT_POSITION,
-                                                    PRESENT_TEMPERATURE - PRESENT_POSITION + 1)
+    def read_state(self, servo_id: int) -> tuple[int, int, int, int, int, bool]:
+        """(position ticks, load, voltage [0.1 V], temperature [C], error bits, torque enabled) of one servo,
+        in one READ from Torque Enable to Present Temperature."""
+        data, result, error = self.packets.readTxRx(self.port, servo_id, TORQUE_ENABLE,
+                                                    PRESENT_TEMPERATURE - TORQUE_ENABLE + 1)
         if result != COMM_SUCCESS:
             raise BusError(f"{self._who(servo_id)} did not answer: {self.packets.getTxRxResult(result)}")
-        position = data[0] | data[1] << 8
-        load = data[PRESENT_LOAD - PRESENT_POSITION] | data[PRESENT_LOAD - PRESENT_POSITION + 1] << 8
-        return position, load, data[PRESENT_VOLTAGE - PRESENT_POSITION], data[-1], error
+        at = lambda address: data[address - TORQUE_ENABLE]  # noqa: E731
+        position = at(PRESENT_POSITION) | at(PRESENT_POSITION + 1) << 8
+        load = at(PRESENT_LOAD) | at(PRESENT_LOAD + 1) << 8
+        return position, load, at(PRESENT_VOLTAGE), at(PRESENT_TEMPERATURE), error, bool(at(TORQUE_ENABLE))
 
     @_port_lost
     def set_torque(self, ids, on: bool) -> None:

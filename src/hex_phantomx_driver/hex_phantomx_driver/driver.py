@@ -71,8 +71,21 @@ class DriverCore:
         """Begin from where the servos are: nothing moves until a command arrives; commands are followed
         for the trial time from now."""
         self.goal = np.clip(present, self.lower, self.upper)
-        self.commands = CommandFilter(goals=self.goal.copy())
+        old = self.commands  # the counts of refused commands go on across torque-ons
+        self.commands = CommandFilter(goals=self.goal.copy(), rejected=old.rejected if old else 0,
+                                      last_reason=old.last_reason if old else "")
         self.arm(now)
+
+    def outside(self, present: np.ndarray, tolerance: float = 0.05) -> list[str]:
+        """The joints whose `present` angle [rad] is more than `tolerance` outside their range: torque on there
+        would jump them to the nearest end at full speed."""
+        return [n for n, a, lo, hi in zip(JOINT_NAMES, present, self.lower, self.upper)
+                if a < lo - tolerance or a > hi + tolerance]
+
+    def hold(self, present: np.ndarray) -> None:
+        """Goals back where the servos are (after goals that were not written: the next moves from there)."""
+        self.goal = np.clip(present, self.lower, self.upper)
+        self.commands.goals = self.goal.copy()
 
     def arm(self, now: float) -> None:
         """Follow commands for `limits.trial_timeout` from `now` (a torque-on, a trial's start)."""
@@ -82,9 +95,14 @@ class DriverCore:
     def trial_over(self) -> bool:
         return self.last_step > self.trial_deadline
 
-    def command(self, names, positions, now: float) -> str:
-        """Take a joint command (CommandRejected if malformed; the previous one stays); "" if taken, else
-        why it was ignored (the robot is parking, or the trial time is over)."""
+    def command(self, names, points: list, now: float) -> str:
+        """Take a joint command of one point's positions (CommandRejected if malformed, or of more or fewer
+        points: the driver runs one tick per command; the previous one stays); "" if taken, else why it
+        was ignored (the robot is parking, or the trial time is over)."""
+        if len(points) != 1:
+            raise self.commands.refuse(f"a command for the robot has one trajectory point, this one {len(points)} "
+                                       f"(run the controller with clock_source: wall, one tick per command)")
+        positions = points[0]
         if self.parking is not None or now > self.trial_deadline:
             self.ignored += 1
             return ("the robot is parking for a reset" if self.parking is not None else

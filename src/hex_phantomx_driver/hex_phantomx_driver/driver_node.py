@@ -100,7 +100,7 @@ class DriverNode(Node):
         self._alarming = []
         for k, (name, servo_id) in enumerate(zip(JOINT_NAMES, self.ids)):
             try:
-                ticks, load, voltage, temperature, error = self.bus.read_state(servo_id)
+                ticks, load, voltage, temperature, error, torque = self.bus.read_state(servo_id)
             except BusError as err:
                 self.errors[name] = str(err)
                 continue
@@ -112,13 +112,14 @@ class DriverNode(Node):
                     self._alarming.append(self.errors[name])
             else:
                 self.errors.pop(name, None)
+            if self.torque and not torque and not error & ALARMS:
+                self._alarming.append(f"servo id {servo_id} ({name}) turned its own torque off (an Alarm Shutdown "
+                                      f"or a brown-out: {voltage / 10:.1f} V)")
         return angles
 
     def _on_command(self, msg: JointTrajectory) -> None:
-        if not msg.points:
-            return
         try:
-            if ignored := self.core.command(msg.joint_names, msg.points[0].positions, time.monotonic()):
+            if ignored := self.core.command(msg.joint_names, [p.positions for p in msg.points], time.monotonic()):
                 self.get_logger().warning(f"ignored a joint command: {ignored}", throttle_duration_sec=1.0)
         except CommandRejected as err:
             self.get_logger().warning(f"rejected joint command: {err} (held the previous command)",
@@ -135,6 +136,7 @@ class DriverNode(Node):
                 self.bus.write_goals(goals)
             except BusError as err:
                 self.errors["bus"] = str(err)
+                self.core.hold(self.present)  # the next goals move from where the servos are, not from unsent ones
                 self.core.parking = None
                 self._parking_done(f"parking stopped: {err}")
         if parking and self.core.parking is None:
@@ -148,7 +150,8 @@ class DriverNode(Node):
     def _publish_status(self) -> None:
         level = DiagnosticStatus.ERROR if self.errors else DiagnosticStatus.OK
         values = {"torque": str(self.torque), "stopped": str(self.core.stopped),
-                  "rejected_commands": str(self.core.commands.rejected), "ignored_commands": str(self.core.ignored),
+                  "rejected_commands": str(self.core.commands.rejected), "last_rejection": self.core.commands.last_reason,
+                  "ignored_commands": str(self.core.ignored),
                   **self.errors}
         holding = ("holding: the trial time is over (sim/reset starts the next)" if self.core.trial_over else
                    "holding: no fresh command")
@@ -176,15 +179,25 @@ class DriverNode(Node):
             if request.data and not self.torque:
                 self.present = self._read_all()
                 servo_errors = [e for name, e in self.errors.items() if name in JOINT_NAMES]
-                if servo_errors:
+                outside = [f"{n} is at {a:.2f} rad, outside its range [{lo:.2f}, {hi:.2f}]"
+                           for n, a, lo, hi in zip(JOINT_NAMES, self.present, self.core.lower, self.core.upper)
+                           if n in self.core.outside(self.present)]
+                if servo_errors or outside:
                     response.success = False
-                    response.message = f"torque stays off: {'; '.join(servo_errors)}"
+                    response.message = (f"torque stays off: {'; '.join(servo_errors + outside)}" +
+                                        ("; move those joints into range by hand (torque on would jump them there)"
+                                         if outside else ""))
                     return response
                 self.core.start(self.present, time.monotonic())  # hold where they are: nothing jumps
                 self.bus.write_goals(self.core.step(self.period, time.monotonic(), self.present))
             self.bus.set_torque(self.ids, request.data)
         except BusError as err:
             response.success, response.message = False, str(err)
+            if request.data and not self.torque:  # some servos may have taken it: none is left on alone
+                try:
+                    self.bus.torque_off(self.ids)
+                except BusError as off:
+                    response.message += f"; and torque off failed: {off}"
             return response
         if request.data:
             self.errors.pop("alarm", None)

@@ -22,7 +22,8 @@ def robot(start_node, probe, request):
     extra = [a for p in (marker.args if marker else ()) for a in ("-p", p)]
     with EmulatedBus(range(1, 19)) as bus:
         driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}",
-                            "-p", "control_rate:=20.0", *extra)
+                            "-p", "control_rate:=20.0", "-p", "latency_timer:=100", *extra)  # the emulator: see
+        #   test_protocol_and_bus.EMULATOR_LATENCY
         states, statuses, commands = [], [], []
         node = probe.node
         node.create_subscription(JointState, "joint_states", states.append, 100)
@@ -93,7 +94,8 @@ def test_a_missing_port_or_servo_stops_the_node_with_the_reason(start_node):
     p = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", "port:=/dev/no-such-port")
     assert p.proc.wait(30) == 2 and "cannot open serial port /dev/no-such-port" in p.log()
     with EmulatedBus([i for i in range(1, 19) if i != 12]) as bus:
-        p = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}")
+        p = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}",
+                       "-p", "latency_timer:=100")
         assert p.proc.wait(30) == 2 and "servo id 12 (j_tibia_lr) did not answer a ping" in p.log()
 
 
@@ -173,7 +175,8 @@ def test_the_driver_starts_with_torque_off_whatever_a_killed_driver_left(start_n
             servo.table[TORQUE_ENABLE] = 1  # a driver killed with the robot standing
         statuses = []
         probe.node.create_subscription(DiagnosticStatus, "driver/status", statuses.append, 10)
-        driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}")
+        driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}",
+                            "-p", "latency_timer:=100")
         assert probe.spin_until(lambda: statuses, 20), driver.log()
         assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
         assert dict((v.key, v.value) for v in statuses[-1].values)["torque"] == "False"
@@ -214,4 +217,16 @@ def test_torque_on_is_refused_while_a_limp_joint_rests_outside_its_range(robot, 
     refused = probe.call(torque, SetBool.Request(data=True), resend_after=3.0)
     assert not refused.success and "j_tibia_lf is at -2.62 rad, outside its range" in refused.message
     assert "move those joints into range by hand" in refused.message
+    assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
+
+
+def test_sigterm_parks_the_robot_turns_torque_off_and_exits_cleanly(robot, probe):
+    import os
+    import signal
+
+    bus, driver, states, statuses, commands, torque = robot
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    os.killpg(driver.proc.pid, signal.SIGTERM)  # systemd, docker stop, a launch file shutting down
+    assert driver.proc.wait(15) == 0, driver.log()
+    assert "Traceback" not in driver.log()
     assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())

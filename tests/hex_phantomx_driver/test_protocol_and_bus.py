@@ -32,16 +32,15 @@ def wait_for(predicate, timeout: float) -> bool:
     return predicate()
 
 
-@pytest.fixture
-def bus(monkeypatch):
-    import dynamixel_sdk.port_handler as port_handler
+EMULATOR_LATENCY = 100  # [ms] the emulator answers from a thread of the test process: on a machine whose cores
+#   are busy it may answer later than a real bus's 34 ms packet timeout (2 x the adapter's 16 ms latency timer)
 
-    # the emulator answers from a thread of this process: on a machine whose cores are busy it may take longer
-    # than the SDK's 34 ms packet timeout (2 x its 16 ms USB latency timer), which a real bus never needs
-    monkeypatch.setattr(port_handler, "LATENCY_TIMER", 100)
+
+@pytest.fixture
+def bus():
     with EmulatedBus(range(1, 19)) as emulated:
         names = load_calibration().ids
-        b = ServoBus(emulated.port, names=names)
+        b = ServoBus(emulated.port, names=names, latency_ms=EMULATOR_LATENCY)
         yield emulated, b
         b.close()
 

@@ -12,7 +12,7 @@ from hex_phantomx_driver.protocol import TORQUE_ENABLE
 
 def test_the_trial_protocol_runs_on_the_robot_with_poses_from_motion_capture(start_node, probe):
     with EmulatedBus(range(1, 19)) as bus:
-        start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}")
+        start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}", "-p", "latency_timer:=100")
         start_node("hex_controller.controller_node", "--ros-args", "-p", "clock_source:=wall")
         start_node("hex_listener.listener_node")
         node = probe.node

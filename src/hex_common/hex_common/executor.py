@@ -106,6 +106,10 @@ def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (Va
         spin(nodes, [sub for node in nodes for sub in node.hot_subscriptions])
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RCLError:
+        if rclpy.ok():
+            raise
+        # a callback that was running when SIGTERM shut the context down (its publish had nowhere to go): a shutdown
     except (*user_errors, ParameterException) as err:  # ParameterException: a value outside its declared range
         print(f"{prog}: {err}", file=sys.stderr)
         return 2

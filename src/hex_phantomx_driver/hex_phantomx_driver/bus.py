@@ -9,7 +9,7 @@ from .protocol import BROADCAST_ID, GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITIO
     TORQUE_ENABLE, describe_errors
 
 
-PING_ATTEMPTS = 3
+PING_ATTEMPTS = 3  # tries of a ping, a read or a torque write before a servo counts as not answering
 
 
 class BusError(RuntimeError):
@@ -28,10 +28,27 @@ def _port_lost(method):
     return call
 
 
+LATENCY_TIMER = 16  # [ms] the USB serial adapter's latency timer (FTDI's default; a U2D2 may be set to 1)
+
+
+class _Port(PortHandler):
+    """The SDK's port with the adapter's latency timer as a setting (the SDK fixes it at 16 ms for every port):
+    a status packet is waited for 2 latency timers and 2 ms beyond its bytes' time on the wire."""
+
+    def __init__(self, name: str, latency_ms: float):
+        super().__init__(name)
+        self.latency_ms = latency_ms
+
+    def setPacketTimeout(self, packet_length):  # noqa: N802 (the SDK's name)
+        self.packet_start_time = self.getCurrentTime()
+        self.packet_timeout = self.tx_time_per_byte * packet_length + self.latency_ms * 2.0 + 2.0
+
+
 class ServoBus:
-    def __init__(self, port: str, baudrate: int = 1_000_000, names: dict | None = None):
+    def __init__(self, port: str, baudrate: int = 1_000_000, names: dict | None = None,
+                 latency_ms: float = LATENCY_TIMER):
         self.names = names or {}  # servo id -> joint name, for messages
-        self.port = PortHandler(port)
+        self.port = _Port(port, latency_ms)
         self.packets = PacketHandler(1.0)
         try:
             opened = self.port.openPort() and self.port.setBaudRate(baudrate)
@@ -78,8 +95,11 @@ class ServoBus:
     def read_state(self, servo_id: int) -> tuple[int, int, int, int, int, bool]:
         """(position ticks, load, voltage [0.1 V], temperature [C], error bits, torque enabled) of one servo,
         in one READ from Torque Enable to Present Temperature."""
-        data, result, error = self.packets.readTxRx(self.port, servo_id, TORQUE_ENABLE,
-                                                    PRESENT_TEMPERATURE - TORQUE_ENABLE + 1)
+        for _ in range(PING_ATTEMPTS):  # a lost or late status packet is not a silent servo
+            data, result, error = self.packets.readTxRx(self.port, servo_id, TORQUE_ENABLE,
+                                                        PRESENT_TEMPERATURE - TORQUE_ENABLE + 1)
+            if result == COMM_SUCCESS:
+                break
         if result != COMM_SUCCESS:
             raise BusError(f"{self._who(servo_id)} did not answer: {self.packets.getTxRxResult(result)}")
         at = lambda address: data[address - TORQUE_ENABLE]  # noqa: E731
@@ -94,9 +114,12 @@ class ServoBus:
         if not on:
             return self.torque_off(ids)
         for servo_id in ids:
-            result, error = self.packets.write1ByteTxRx(self.port, servo_id, TORQUE_ENABLE, 1 if on else 0)
+            for _ in range(PING_ATTEMPTS):  # writing Torque Enable again is harmless; a lost status packet is not a no
+                result, error = self.packets.write1ByteTxRx(self.port, servo_id, TORQUE_ENABLE, 1)
+                if result == COMM_SUCCESS:
+                    break
             if result != COMM_SUCCESS:
-                raise BusError(f"{self._who(servo_id)} did not take torque {'on' if on else 'off'}: "
+                raise BusError(f"{self._who(servo_id)} did not take torque on: "
                                f"{self.packets.getTxRxResult(result)}")
             if error:
                 raise BusError(f"{self._who(servo_id)} reports {describe_errors(error)}")

@@ -39,7 +39,7 @@ from hex_common.contract import COMMAND_DEPTH, DRIVER_NODE, DRIVER_STATUS, DRIVE
     SIM_RESET
 from hex_common.robot_model import JOINT_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel, neutral_stance
 
-from .bus import BusError, ServoBus
+from .bus import LATENCY_TIMER, BusError, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from .driver import DriverCore, DriverLimits
 from .protocol import ERROR_BITS, describe_errors
@@ -50,6 +50,8 @@ MIN_CONTROL_RATE, MAX_CONTROL_RATE = 1.0, 50.0  # [Hz] 18 reads and a sync write
 _PARAMETERS = (
     ("port", "/dev/ttyUSB0", "serial device of the servo bus (USB2Dynamixel, U2D2, USB2AX)"),
     ("baudrate", 1_000_000, "bus baud rate; the AX-12A's factory setting is 1 Mbaud"),
+    ("latency_timer", LATENCY_TIMER, "[ms] the USB adapter's latency timer (16: FTDI's default; 1-255): a servo's "
+     "answer is awaited twice this beyond its bytes' time"),
     ("calibration", str(DEFAULT_CALIBRATION), "calibration YAML: servo ids, zero ticks, directions, ranges"),
     ("control_rate", 20.0, f"[Hz] read all servos, then write all goals; {MIN_CONTROL_RATE:g}-{MAX_CONTROL_RATE:g}"),
     ("command_timeout", DriverLimits().command_timeout, "[s] no fresh joint command for this long: hold in place"),
@@ -74,7 +76,10 @@ class DriverNode(Node):
         self.calibration = load_calibration(get("calibration") or DEFAULT_CALIBRATION)  # "": the shipped one
         self.core = DriverCore(self.calibration, limits)
         self.ids = [self.calibration.joints[n].servo_id for n in JOINT_NAMES]
-        self.bus = ServoBus(get("port"), int(get("baudrate")), self.calibration.ids)
+        latency = int(get("latency_timer"))
+        if not 1 <= latency <= 255:
+            raise ValueError(f"latency_timer must be 1-255 ms (the adapter's latency timer), got {latency}")
+        self.bus = ServoBus(get("port"), int(get("baudrate")), self.calibration.ids, latency)
         self.bus.ping_all(self.ids)
         self.bus.torque_off(self.ids)  # off as the status says, whatever a killed driver left
         self.torque = False
@@ -134,6 +139,7 @@ class DriverNode(Node):
         if self.torque:
             try:
                 self.bus.write_goals(goals)
+                self.errors.pop("bus", None)  # the bus is back
             except BusError as err:
                 self.errors["bus"] = str(err)
                 self.core.hold(self.present)  # the next goals move from where the servos are, not from unsent ones

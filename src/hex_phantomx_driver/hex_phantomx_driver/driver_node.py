@@ -57,7 +57,7 @@ _PARAMETERS = (
     ("command_timeout", DriverLimits().command_timeout, "[s] no fresh joint command for this long: hold in place"),
     ("max_speed", DriverLimits().max_speed, "[rad/s] goals move no faster; at most the AX-12A's 6.18 rad/s"),
     ("trial_timeout", DriverLimits().trial_timeout, "[s] commands are followed this long after a torque-on or a "
-     "sim/reset, then the robot holds (a controller left running cannot walk it away)"),
+     "sim/reset, then the robot holds (a controller left running cannot walk it away); above the trials' --duration"),
 )
 
 

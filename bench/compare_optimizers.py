@@ -43,6 +43,7 @@ import numpy as np
 
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.evolution.seeds import seed_sets
+from hex_evolver.report.transfer import INCLINE_FOOT  # [m] the goal line, defined once
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
@@ -50,7 +51,6 @@ from hex_controller.genome_io import load_gait
 from hex_sim.world import ENGINES, PhysicsConfig
 from _cli import count, positive  # bench/_cli.py
 
-INCLINE_FOOT = 5.9  # [m] the foot of the paper course's incline (the goal line)
 COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
 CONFIGS = ("paper", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
 

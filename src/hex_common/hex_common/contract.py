@@ -31,7 +31,7 @@ REPLAY_NODE = "hex_replay"
 
 # -- topics ----------------------------------------------------------------------------------
 CLOCK = "/clock"  # rosgraph_msgs/Clock
-JOINT_COMMANDS = "joint_commands"  # trajectory_msgs/JointTrajectory, one point, JOINT_NAMES order
+JOINT_COMMANDS = "joint_commands"  # trajectory_msgs/JointTrajectory: 1..horizon points, JOINT_NAMES order
 JOINT_STATES = "joint_states"  # sensor_msgs/JointState
 ODOM = "odom"  # nav_msgs/Odometry, ground truth, frame ODOM_FRAME -> BASE_FRAME
 TICK_REPORT = "sim/tick_report"  # diagnostic_msgs/DiagnosticArray: contacts and servo heat per tick

@@ -1,4 +1,4 @@
-"""Obstacle courses: validated YAML data -> terrain boxes -> one static triangle mesh.
+"""Obstacle courses: validated YAML data -> terrain boxes (and incline slabs) for the engines.
 
 A course is a sequence of segments along +x (the course axis), between two
 walls. The random parts are drawn from the course seed: the same seed gives
@@ -6,9 +6,9 @@ the same terrain, another seed a new instance of the same course. Each
 segment draws from its own child seed (by position), so changing one
 segment's fields does not reshuffle the others.
 
-The whole course becomes one concave triangle mesh on top of a ground plane
-at z = 0: measured as fast as a bare plane in PyBullet, where the same step
-field as separate box bodies or as a heightfield is 1.4-2x slower.
+Each World builds the terrain on a ground plane at z = 0 from the same boxes
+and slabs: PyBullet as static compounds of boxes, MuJoCo as box geoms (robot
+model 1's single concave triangle mesh caught feet on its internal edges).
 """
 from __future__ import annotations
 

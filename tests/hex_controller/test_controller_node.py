@@ -121,3 +121,22 @@ def test_a_node_given_ros_args_that_do_not_parse_exits_2_with_the_reason(ros_arg
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2 and "Traceback" not in result.stderr
     assert "the --ros-args cannot be read" in result.stderr and message in result.stderr
+
+
+@pytest.mark.parametrize("source", ["sim", "wall"])
+def test_a_trial_start_given_at_start_up_arms_the_node(start_node, probe, source):
+    """`hex-controller --ros-args -p trial_start:=0.0` walks at once, as a later parameter set would."""
+    start_node("hex_controller.controller_node", "--ros-args", "-p", f"clock_source:={source}", "-p", "trial_start:=1.0")
+    commands = []
+    probe.node.create_subscription(JointTrajectory, "joint_commands", commands.append, 100)
+    clock = probe.node.create_publisher(Clock, "/clock", QoSProfile(depth=10))
+    if source == "sim":
+        assert probe.spin_until(lambda: clock.get_subscription_count() > 0, 10)
+        msg = Clock()
+        msg.clock.sec = 1
+        assert probe.spin_until(lambda: (clock.publish(msg), len(commands) >= 1)[1], 10)
+        assert (commands[0].header.stamp.sec, commands[0].header.stamp.nanosec) == (1, 0)
+        gait, config = load_gait("all_terrain")  # the node's default gait, at gait time zero
+        assert np.array(commands[0].points[0].positions) == pytest.approx(joint_angles(gait, 0.0, config), abs=1e-12)
+    else:  # the wall timer commands from the node's start (before the fix it never armed)
+        assert probe.spin_until(lambda: len(commands) >= 3, 10)

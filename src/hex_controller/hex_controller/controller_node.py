@@ -68,6 +68,7 @@ class ControllerNode(Node):
             self.create_timer(1.0 / float(self.get_parameter("control_rate").value), self._on_wall_tick)
         else:
             raise ValueError(f"parameter 'clock_source' must be 'sim' or 'wall', got {source!r}")
+        self._arm()  # a trial_start given at start-up (-p trial_start:=0.0) arms the node as a later set does
 
     def _load_gait_parameters(self) -> None:
         values = {name: self.get_parameter(name).value for name in _GAIT_PARAMETERS}
@@ -96,12 +97,16 @@ class ControllerNode(Node):
         if names & set(_GAIT_PARAMETERS):
             self._load_gait_parameters()
         if c.TRIAL_START in names:
-            start = float(self.get_parameter(c.TRIAL_START).value)
-            self.start_ns = seconds_to_ns(start) if start >= 0 else None
-            self._covered_ns = -1
-            self._armed_at = time.monotonic()
-            if self.last_clock is not None:
-                self._on_clock(self.last_clock)
+            self._arm()
+
+    def _arm(self) -> None:
+        """Take trial_start: gait time zero at that sim time (and, in wall mode, from now), or disarm."""
+        start = float(self.get_parameter(c.TRIAL_START).value)
+        self.start_ns = seconds_to_ns(start) if start >= 0 else None
+        self._covered_ns = -1
+        self._armed_at = time.monotonic()
+        if self.last_clock is not None:
+            self._on_clock(self.last_clock)
 
     def _on_clock(self, msg: Clock) -> None:
         """Answer a tick the last command did not cover, and one the sim re-sends: that is how a lost

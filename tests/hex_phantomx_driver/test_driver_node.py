@@ -150,7 +150,7 @@ def test_a_serial_port_that_disappears_is_reported_and_the_driver_stays_up(robot
     bus.close()  # the adapter is unplugged (the event: the pty's other end goes away)
     statuses.clear()
     lost = lambda: any(s.level == DiagnosticStatus.ERROR and "serial port" in s.message for s in statuses)  # noqa: E731
-    assert probe.spin_until(lost, 20), [s.message for s in statuses[-3:]]
+    assert probe.spin_until(lost, 20), ([s.message for s in statuses[-3:]], driver.log())
     assert driver.proc.poll() is None, driver.log()  # still up, still saying what is wrong
 
 

@@ -1,10 +1,11 @@
 """Protocol 1.0 bytes and the bus through dynamixel-sdk, against the emulated AX-12As."""
 import math
+import termios
 import time
 
 import pytest
 
-from hex_phantomx_driver.bus import BusError, ServoBus
+from hex_phantomx_driver.bus import BusError, PortLost, ServoBus
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
 from hex_phantomx_driver.protocol import TORQUE_ENABLE, checksum, packet, split_packets, sync_write
@@ -112,3 +113,17 @@ def test_torque_off_reaches_every_servo_though_one_overheats_and_names_one_that_
     with pytest.raises(BusError, match=r"servo id 7 \(j_c1_rr\) did not confirm torque off: cut the servo power"):
         b.torque_off(range(1, 19))
     assert all(s.table[TORQUE_ENABLE] == 0 for s in emulated.servos.values())  # the broadcast reached it too
+
+
+@pytest.mark.parametrize("failure", [OSError(5, "Input/output error"), termios.error(5, "Input/output error")])
+def test_a_port_that_fails_mid_call_is_a_port_lost_naming_it_and_frees_the_port(bus, failure):
+    """An unplugged adapter fails in pyserial's read (an OSError) or in its flush of the tty (termios.error,
+    which is not one): either is the port lost, not a crash of the driver; the next call may use the port."""
+    emulated, b = bus
+
+    def unplugged():
+        raise failure
+    b.port.ser.reset_input_buffer = unplugged
+    with pytest.raises(PortLost, match=f"serial port {emulated.port} failed"):
+        b.read_state(1)
+    assert b.port.is_using is False

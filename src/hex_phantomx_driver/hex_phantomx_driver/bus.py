@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import functools
+import termios
 
 from dynamixel_sdk import COMM_SUCCESS, GroupSyncWrite, PacketHandler, PortHandler
 
@@ -16,15 +17,23 @@ class BusError(RuntimeError):
     """The port or a servo failed; the message names the port or the servo id."""
 
 
+class PortLost(BusError):
+    """The serial port itself failed (unplugged adapter, lost power): no servo can be reached through it."""
+
+
+_PORT_FAILURES = (OSError, termios.error)  # pyserial's SerialException is an OSError; a flush of a gone tty is not
+
+
 def _port_lost(method):
-    """The bus call, with a failing serial port (unplugged adapter, lost power: pyserial's
-    SerialException is an OSError) as a BusError that names the port, like every other bus fault."""
+    """The bus call, with a failing serial port (unplugged adapter, lost power) as a PortLost that names
+    the port, like every other bus fault."""
     @functools.wraps(method)
     def call(self, *args, **kwargs):
         try:
             return method(self, *args, **kwargs)
-        except OSError as err:
-            raise BusError(f"serial port {self.port.getPortName()} failed: {err} (unplugged or unpowered?)") from err
+        except _PORT_FAILURES as err:
+            self.port.is_using = False  # the SDK's busy flag, left set by the call the failure interrupted
+            raise PortLost(f"serial port {self.port.getPortName()} failed: {err} (unplugged or unpowered?)") from err
     return call
 
 
@@ -62,7 +71,7 @@ class ServoBus:
         if self.port.is_open:
             try:
                 self.port.closePort()
-            except OSError:  # the device is already gone: nothing left to close
+            except _PORT_FAILURES:  # the device is already gone: nothing left to close
                 pass
 
     def _who(self, servo_id: int) -> str:

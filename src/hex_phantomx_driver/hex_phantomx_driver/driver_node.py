@@ -39,7 +39,7 @@ from hex_common.contract import COMMAND_DEPTH, DRIVER_NODE, DRIVER_STATUS, DRIVE
     SIM_RESET
 from hex_common.robot_model import JOINT_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel, neutral_stance
 
-from .bus import LATENCY_TIMER, BusError, ServoBus
+from .bus import LATENCY_TIMER, BusError, PortLost, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from .driver import DriverCore, DriverLimits
 from .protocol import ERROR_BITS, describe_errors
@@ -106,6 +106,9 @@ class DriverNode(Node):
         for k, (name, servo_id) in enumerate(zip(JOINT_NAMES, self.ids)):
             try:
                 ticks, load, voltage, temperature, error, torque = self.bus.read_state(servo_id)
+            except PortLost as err:  # no servo answers through a failed port: said once, not 18 timeouts a tick
+                self.errors["bus"] = str(err)
+                break
             except BusError as err:
                 self.errors[name] = str(err)
                 continue

@@ -10,7 +10,8 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
-from hex_phantomx_driver.protocol import TORQUE_ENABLE
+from hex_phantomx_driver.driver import DriverCore, DriverLimits
+from hex_phantomx_driver.protocol import CCW_ANGLE_LIMIT, CW_ANGLE_LIMIT, LOCK, MOVING_SPEED, TORQUE_ENABLE, moving_speed
 from hex_common.robot_model import JOINT_NAMES
 
 FEMUR = JOINT_NAMES.index("j_thigh_lf")
@@ -230,3 +231,28 @@ def test_sigterm_parks_the_robot_turns_torque_off_and_exits_cleanly(robot, probe
     assert driver.proc.wait(15) == 0, driver.log()
     assert "Traceback" not in driver.log()
     assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
+
+
+def test_the_joint_ranges_become_the_servos_own_limits_written_once(start_node, probe):
+    """Behind the driver's own clipping, each servo refuses goals outside its joint's range whatever sends
+    them; its EEPROM is written only when the limits differ, Moving Speed (RAM) at every start."""
+    expected = DriverCore(load_calibration(), DriverLimits(max_speed=2.0)).servo_limits()
+    with EmulatedBus(range(1, 19)) as bus:
+        for _ in range(2):  # the second start finds the limits in place
+            statuses = []
+            probe.node.create_subscription(DiagnosticStatus, "driver/status", statuses.append, 10)
+            driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}",
+                                "-p", "latency_timer:=100", "-p", "max_speed:=2.0")
+            assert probe.spin_until(lambda: statuses, 20), driver.log()
+            assert driver.stop(timeout=15) == 0
+            assert {i: (s.get(CW_ANGLE_LIMIT), s.get(CCW_ANGLE_LIMIT)) for i, s in bus.servos.items()} == expected
+            assert all(s.get(MOVING_SPEED) == moving_speed(2.0) for s in bus.servos.values())
+            assert all(s.eeprom_writes == 1 for s in bus.servos.values())
+        assert all(0 < cw < ccw < 1023 for cw, ccw in expected.values())  # narrower than the factory's 0..1023
+        bus.servos[7].table[LOCK] = 1
+        bus.servos[7].set(CW_ANGLE_LIMIT, 0)  # limits changed by another tool, and the EEPROM locked
+        driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={bus.port}",
+                            "-p", "latency_timer:=100", "-p", "max_speed:=2.0")
+        assert driver.proc.wait(30) == 2
+        assert "servo id 7 (j_c1_rr) did not keep its angle limits (is its EEPROM locked?" in driver.log()
+        assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())

@@ -4,11 +4,14 @@ import termios
 import time
 
 import pytest
+from hypothesis import given, strategies as st
 
 from hex_phantomx_driver.bus import BusError, PortLost, ServoBus
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
-from hex_phantomx_driver.protocol import TORQUE_ENABLE, checksum, packet, split_packets, sync_write
+from hex_phantomx_driver.protocol import (CCW_ANGLE_LIMIT, CW_ANGLE_LIMIT, GOAL_POSITION, LOCK, MOVING_SPEED, TORQUE_ENABLE,
+                                         checksum, describe_errors, moving_speed, packet, speed_of, split_packets,
+                                         sync_write)
 
 
 def test_sync_write_of_two_goals_is_exactly_the_protocol_1_packet():
@@ -113,6 +116,37 @@ def test_torque_off_reaches_every_servo_though_one_overheats_and_names_one_that_
     with pytest.raises(BusError, match=r"servo id 7 \(j_c1_rr\) did not confirm torque off: cut the servo power"):
         b.torque_off(range(1, 19))
     assert all(s.table[TORQUE_ENABLE] == 0 for s in emulated.servos.values())  # the broadcast reached it too
+
+
+@given(st.floats(min_value=0.011, max_value=6.18))
+def test_moving_speed_is_the_slowest_setting_that_keeps_up_with_the_speed_asked_for(speed):
+    units = moving_speed(speed)
+    assert 1 <= units <= 1023 and speed_of(units) >= speed
+    assert units == 1 or speed_of(units - 1) < speed
+    assert moving_speed(4.0) == 345  # 4 rad/s = 38.2 rpm, at ~0.111 rpm per unit
+
+
+def test_the_servos_own_angle_limits_refuse_a_goal_outside_them_and_say_so(bus):
+    emulated, b = bus
+    servo = emulated.servos[3]
+    assert b.configure(3, 200, 800, moving_speed(1.0)) is True  # the factory's 0..1023 differ: written
+    assert (servo.get(CW_ANGLE_LIMIT), servo.get(CCW_ANGLE_LIMIT), servo.get(MOVING_SPEED)) == (200, 800, 87)
+    assert b.configure(3, 200, 800, moving_speed(1.0)) is False and servo.eeprom_writes == 1  # the same: not again
+    b.set_torque([3], True)
+    b.write_goals({3: 600})
+    assert wait_for(lambda: servo.get(GOAL_POSITION) == 600, 2.0)
+    b.write_goals({3: 900})  # past CCW: whatever sent it, the servo keeps its goal and reports the error
+    assert wait_for(lambda: servo.writes == 2, 2.0)
+    assert servo.get(GOAL_POSITION) == 600 and "angle limit" in describe_errors(b.read_state(3)[4])
+    with pytest.raises(ValueError, match="0 <= cw < ccw"):
+        b.configure(3, 0, 0, 1)  # both 0 is wheel mode: refused before anything is written
+
+
+def test_a_servo_that_does_not_keep_its_angle_limits_is_named(bus):
+    emulated, b = bus
+    emulated.servos[5].table[LOCK] = 1  # EEPROM locked until a power cycle
+    with pytest.raises(BusError, match=r"servo id 5 \(j_tibia_rf\) did not keep its angle limits \(is its EEPROM locked"):
+        b.configure(5, 100, 900, 345)
 
 
 @pytest.mark.parametrize("failure", [OSError(5, "Input/output error"), termios.error(5, "Input/output error")])

@@ -6,8 +6,8 @@ import termios
 
 from dynamixel_sdk import COMM_SUCCESS, GroupSyncWrite, PacketHandler, PortHandler
 
-from .protocol import BROADCAST_ID, GOAL_POSITION, PRESENT_LOAD, PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE, \
-    TORQUE_ENABLE, describe_errors
+from .protocol import BROADCAST_ID, CW_ANGLE_LIMIT, GOAL_POSITION, MOVING_SPEED, PRESENT_LOAD, PRESENT_POSITION, \
+    PRESENT_TEMPERATURE, PRESENT_VOLTAGE, TORQUE_ENABLE, describe_errors
 
 
 PING_ATTEMPTS = 3  # tries of a ping, a read or a torque write before a servo counts as not answering
@@ -115,6 +115,38 @@ class ServoBus:
         position = at(PRESENT_POSITION) | at(PRESENT_POSITION + 1) << 8
         load = at(PRESENT_LOAD) | at(PRESENT_LOAD + 1) << 8
         return position, load, at(PRESENT_VOLTAGE), at(PRESENT_TEMPERATURE), error, bool(at(TORQUE_ENABLE))
+
+    def _read(self, servo_id: int, address: int, length: int) -> bytes:
+        for _ in range(PING_ATTEMPTS):
+            data, result, _ = self.packets.readTxRx(self.port, servo_id, address, length)
+            if result == COMM_SUCCESS:
+                return bytes(data)
+        raise BusError(f"{self._who(servo_id)} did not answer: {self.packets.getTxRxResult(result)}")
+
+    def _write_checked(self, servo_id: int, address: int, data: bytes, what: str) -> None:
+        """Write `data` at `address`, then read it back: BusError naming `what` if the servo did not keep it."""
+        for _ in range(PING_ATTEMPTS):
+            result, _ = self.packets.writeTxRx(self.port, servo_id, address, len(data), list(data))
+            if result == COMM_SUCCESS:
+                break
+        if self._read(servo_id, address, len(data)) != data:
+            raise BusError(f"{self._who(servo_id)} did not keep its {what}")
+
+    @_port_lost
+    def configure(self, servo_id: int, cw: int, ccw: int, speed: int) -> bool:
+        """The servo's own limits: CW/CCW Angle Limits `cw`..`ccw` [ticks] (EEPROM: written only if they differ,
+        its cells wear out; a goal outside them is refused by the servo itself) and Moving Speed `speed`
+        (RAM, lost at a power cycle or brown-out: written every time). Each read back. True if the EEPROM
+        was written."""
+        if not 0 <= cw < ccw <= 1023:  # (both 0 would be wheel mode: endless turning)
+            raise ValueError(f"angle limits must be 0 <= cw < ccw <= 1023 ticks, got {cw}, {ccw}")
+        limits = cw.to_bytes(2, "little") + ccw.to_bytes(2, "little")
+        written = self._read(servo_id, CW_ANGLE_LIMIT, 4) != limits
+        if written:
+            self._write_checked(servo_id, CW_ANGLE_LIMIT, limits, "angle limits (is its EEPROM locked? Lock is "
+                                                                  "cleared by a power cycle)")
+        self._write_checked(servo_id, MOVING_SPEED, speed.to_bytes(2, "little"), "moving speed")
+        return written
 
     @_port_lost
     def set_torque(self, ids, on: bool) -> None:

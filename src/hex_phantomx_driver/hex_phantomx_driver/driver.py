@@ -76,6 +76,16 @@ class DriverCore:
                                       last_reason=old.last_reason if old else "")
         self.arm(now)
 
+    def servo_limits(self) -> dict[int, tuple[int, int]]:
+        """{servo id: (CW, CCW Angle Limit) [ticks]}: the joint's range as the servo's own limits. Every goal
+        `step` sends lies within them (it is clipped to the same range and converted the same way)."""
+        cal = self.calibration
+        out = {}
+        for name, lo, hi in zip(JOINT_NAMES, self.lower, self.upper):
+            a, b = cal.to_ticks(name, lo), cal.to_ticks(name, hi)
+            out[cal.joints[name].servo_id] = (min(a, b), max(a, b))
+        return out
+
     def outside(self, present: np.ndarray, tolerance: float = 0.05) -> list[str]:
         """The joints whose `present` angle [rad] is more than `tolerance` outside their range: torque on there
         would jump them to the nearest end at full speed."""

@@ -6,7 +6,9 @@ servo errors, stale commands, rejected commands). Real time: a wall-clock timer 
 `control_rate` reads every servo, then writes all 18 goals in one SYNC_WRITE. Torque starts
 off (written off at start-up, whatever an earlier process left); `driver/torque` (std_srvs/SetBool)
 turns it on (refused while a servo reports an error; goals first set to where the servos are, so
-nothing jumps) or off (a broadcast every servo takes, then each read back). `sim/reset` walks to
+nothing jumps) or off (a broadcast every servo takes, then each read back). At start-up and before each torque-on the
+joint ranges are written as the servos' own Angle Limits (only where they differ: EEPROM) and
+`max_speed` as their Moving Speed, each read back. `sim/reset` walks to
 the neutral stance (a parking state of the core, stepped by the timer) and answers once there.
 Commands are followed for `trial_timeout` after a torque-on or a reset, then the robot holds.
 A servo that reports overheating or overload while torque is on turns torque off for all of them
@@ -42,7 +44,7 @@ from hex_common.robot_model import JOINT_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, 
 from .bus import LATENCY_TIMER, BusError, PortLost, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from .driver import DriverCore, DriverLimits
-from .protocol import ERROR_BITS, describe_errors
+from .protocol import ERROR_BITS, describe_errors, moving_speed
 
 PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
 ALARMS = sum(bit for bit, name in ERROR_BITS.items() if name in ("overheating", "overload"))  # torque off for all
@@ -83,6 +85,7 @@ class DriverNode(Node):
         self.bus.ping_all(self.ids)
         self.bus.torque_off(self.ids)  # off as the status says, whatever a killed driver left
         self.torque = False
+        self._configure_servos()
         self.errors: dict[str, str] = {}
         self._alarming: list[str] = []
         self.present = self._read_all()
@@ -99,6 +102,14 @@ class DriverNode(Node):
         # own, so the waiting reset does not hold the group of the timer and the other callbacks.
         self.create_service(Trigger, SIM_RESET, self._on_reset, callback_group=MutuallyExclusiveCallbackGroup())
         self.create_timer(self.period, self._tick)
+
+    def _configure_servos(self) -> None:
+        """The servos' own limits, a second line behind the core's: the joint ranges as Angle Limits (a goal
+        outside them is refused by the servo, whatever sends it) and max_speed as Moving Speed."""
+        speed = moving_speed(self.core.limits.max_speed)
+        written = [i for i, (cw, ccw) in self.core.servo_limits().items() if self.bus.configure(i, cw, ccw, speed)]
+        if written:
+            self.get_logger().info(f"wrote the joint ranges as angle limits to servo id(s) {written}")
 
     def _read_all(self) -> np.ndarray:
         angles = np.zeros(len(JOINT_NAMES)) if not hasattr(self, "present") else self.present.copy()
@@ -197,6 +208,7 @@ class DriverNode(Node):
                                         ("; move those joints into range by hand (torque on would jump them there)"
                                          if outside else ""))
                     return response
+                self._configure_servos()  # Moving Speed is RAM: a brown-out since start-up reset it
                 self.core.start(self.present, time.monotonic())  # hold where they are: nothing jumps
                 self.bus.write_goals(self.core.step(self.period, time.monotonic(), self.present))
             self.bus.set_torque(self.ids, request.data)

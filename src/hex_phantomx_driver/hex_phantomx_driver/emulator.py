@@ -3,8 +3,11 @@
 The driver opens the pty's slave end like a USB2Dynamixel; a thread here reads the master
 end, answers Protocol 1.0 PING, READ, WRITE (to one id or broadcast) and SYNC_WRITE as AX-12As would (status
 packets with checksums, status return level 2), and moves each servo's present position
-towards its goal at the no-load speed while its torque is on. Faults can be injected: an
-error bit a servo reports, or a servo that stops answering.
+towards its goal at its Moving Speed (the no-load speed at most) while its torque is on. A goal
+outside the servo's CW/CCW Angle Limits sets its Angle Limit error bit until a goal inside them
+arrives, and is not taken (the manual says only that the bit is set: keeping the last goal is
+the cautious reading); a locked EEPROM (Lock = 1) ignores writes to the EEPROM area. Faults can
+be injected: an error bit a servo reports, or a servo that stops answering.
 """
 from __future__ import annotations
 
@@ -14,9 +17,12 @@ import threading
 import time
 import tty
 
-from .protocol import (AX12A_MODEL, BROADCAST_ID, CENTRE_TICK, GOAL_POSITION, MODEL_NUMBER, PING, PRESENT_POSITION,
-                       PRESENT_TEMPERATURE, PRESENT_VOLTAGE, RAD_PER_TICK, READ, SYNC_WRITE, TICKS,
-                       TORQUE_ENABLE, WRITE, packet, split_packets)
+from .protocol import (AX12A_MODEL, BROADCAST_ID, CCW_ANGLE_LIMIT, CENTRE_TICK, CW_ANGLE_LIMIT, GOAL_POSITION, LOCK,
+                       MODEL_NUMBER, MOVING_SPEED, PING, PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE,
+                       RAD_PER_TICK, READ, SYNC_WRITE, TICKS, TORQUE_ENABLE, WRITE, packet, speed_of, split_packets)
+
+EEPROM_END = 24  # addresses below this are the EEPROM area
+ANGLE_LIMIT_ERROR = 0x02
 
 NO_LOAD_SPEED = 6.18  # [rad/s] AX-12A at 12 V
 
@@ -27,11 +33,15 @@ class EmulatedServo:
         self.table[MODEL_NUMBER:MODEL_NUMBER + 2] = AX12A_MODEL.to_bytes(2, "little")
         self.table[3] = servo_id
         self.table[PRESENT_VOLTAGE], self.table[PRESENT_TEMPERATURE] = 120, 35
+        self.set(CW_ANGLE_LIMIT, 0)  # the factory's limits: the whole 300 deg
+        self.set(CCW_ANGLE_LIMIT, TICKS - 1)
         self.position = float(CENTRE_TICK)
         self.set(GOAL_POSITION, CENTRE_TICK)
-        self.error = 0
+        self.error = 0  # injected error bits
+        self.limit_error = 0  # ANGLE_LIMIT_ERROR while the last goal written was outside the angle limits
         self.silent = False
         self.writes = 0  # goal positions received
+        self.eeprom_writes = 0  # writes that changed the EEPROM area (its cells wear out)
 
     def get(self, address: int, size: int = 2) -> int:
         return int.from_bytes(self.table[address:address + size], "little")
@@ -41,7 +51,8 @@ class EmulatedServo:
 
     def advance(self, dt: float) -> None:
         if self.table[TORQUE_ENABLE]:
-            goal, step = self.get(GOAL_POSITION), NO_LOAD_SPEED / RAD_PER_TICK * dt
+            speed = min(NO_LOAD_SPEED, speed_of(self.get(MOVING_SPEED)))
+            goal, step = self.get(GOAL_POSITION), speed / RAD_PER_TICK * dt
             self.position += max(-step, min(step, goal - self.position))
         self.set(PRESENT_POSITION, round(self.position))
 
@@ -96,7 +107,7 @@ class EmulatedBus:
 
     def _reply(self, servo: EmulatedServo, params: bytes = b"", error: int = 0) -> None:
         if not servo.silent:
-            os.write(self.master, packet(servo.table[3], servo.error | error, params))
+            os.write(self.master, packet(servo.table[3], servo.error | servo.limit_error | error, params))
 
     def _execute(self, servo_id: int, instruction: int, params: bytes, ok: bool) -> None:
         if instruction == SYNC_WRITE:
@@ -128,7 +139,18 @@ class EmulatedBus:
 
     @staticmethod
     def _write(servo: EmulatedServo, address: int, data: bytes) -> None:
+        if address < EEPROM_END:
+            if servo.table[LOCK]:
+                return
+            if servo.table[address:address + len(data)] != data:
+                servo.eeprom_writes += 1
         if address == GOAL_POSITION and len(data) >= 2:
             servo.writes += 1
-            data = min(int.from_bytes(data[:2], "little"), TICKS - 1).to_bytes(2, "little") + data[2:]
+            goal = min(int.from_bytes(data[:2], "little"), TICKS - 1)
+            if not servo.get(CW_ANGLE_LIMIT) <= goal <= servo.get(CCW_ANGLE_LIMIT):
+                servo.limit_error = ANGLE_LIMIT_ERROR  # the goal is not taken
+                data = servo.table[GOAL_POSITION:GOAL_POSITION + 2] + data[2:]
+            else:
+                servo.limit_error = 0
+                data = goal.to_bytes(2, "little") + data[2:]
         servo.table[address:address + len(data)] = data

@@ -13,9 +13,12 @@ BROADCAST_ID = 0xFE
 PING, READ, WRITE, SYNC_WRITE = 0x01, 0x02, 0x03, 0x83
 
 # AX-12A control table (addresses; two-byte values are little-endian)
-MODEL_NUMBER, TORQUE_ENABLE, GOAL_POSITION, MOVING_SPEED = 0, 24, 30, 32
+MODEL_NUMBER, CW_ANGLE_LIMIT, CCW_ANGLE_LIMIT = 0, 6, 8  # EEPROM: kept through power cycles
+TORQUE_ENABLE, GOAL_POSITION, MOVING_SPEED = 24, 30, 32  # RAM: reset at power-up
 PRESENT_POSITION, PRESENT_SPEED, PRESENT_LOAD, PRESENT_VOLTAGE, PRESENT_TEMPERATURE = 36, 38, 40, 42, 43
+LOCK = 47  # 1: the EEPROM area cannot be written until a power cycle
 AX12A_MODEL = 12
+RPM_PER_SPEED_UNIT = 0.111  # Moving Speed in joint mode: ~0.111 rpm per unit, 1..1023; 0 = no speed control
 
 TICKS = 1024  # goal positions 0..1023 over 300 degrees
 CENTRE_TICK = 512
@@ -23,6 +26,17 @@ RAD_PER_TICK = math.radians(300.0) / (TICKS - 1)
 
 ERROR_BITS = {0x01: "input voltage", 0x02: "angle limit", 0x04: "overheating", 0x08: "range",
               0x10: "checksum", 0x20: "overload", 0x40: "instruction"}
+
+
+def moving_speed(rad_per_s: float) -> int:
+    """The Moving Speed value for a joint speed [rad/s]: rounded up (the servo is never slower than the
+    speed asked for, so it keeps up with goals that move at it), 1..1023."""
+    return max(1, min(1023, math.ceil(rad_per_s * 60.0 / (2.0 * math.pi) / RPM_PER_SPEED_UNIT - 1e-9)))
+
+
+def speed_of(units: int) -> float:
+    """[rad/s] of a Moving Speed value (0: no speed control, inf here)."""
+    return units * RPM_PER_SPEED_UNIT * 2.0 * math.pi / 60.0 if units else math.inf
 
 
 def checksum(body: bytes) -> int:

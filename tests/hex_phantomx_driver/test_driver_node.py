@@ -11,7 +11,8 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
 from hex_phantomx_driver.driver import DriverCore, DriverLimits
-from hex_phantomx_driver.protocol import CCW_ANGLE_LIMIT, CW_ANGLE_LIMIT, LOCK, MOVING_SPEED, TORQUE_ENABLE, moving_speed
+from hex_phantomx_driver.protocol import (CCW_ANGLE_LIMIT, CW_ANGLE_LIMIT, GOAL_POSITION, LOCK, MOVING_SPEED, TORQUE_ENABLE,
+                                         moving_speed)
 from hex_common.robot_model import JOINT_NAMES
 
 FEMUR = JOINT_NAMES.index("j_thigh_lf")
@@ -256,3 +257,39 @@ def test_the_joint_ranges_become_the_servos_own_limits_written_once(start_node, 
         assert driver.proc.wait(30) == 2
         assert "servo id 7 (j_c1_rr) did not keep its angle limits (is its EEPROM locked?" in driver.log()
         assert all(s.table[TORQUE_ENABLE] == 0 for s in bus.servos.values())
+
+
+def test_a_serial_port_that_comes_back_is_reopened_and_the_robot_holds_where_it_stands(start_node, probe, tmp_path):
+    """The adapter unplugged and plugged back in under the same name (a udev symlink keeps it): the driver
+    finds the servos again and holds them where they stand, not at the goal it sent before the loss."""
+    link = tmp_path / "ttyPhantomX"
+    statuses = []
+    probe.node.create_subscription(DiagnosticStatus, "driver/status", statuses.append, 100)
+    torque = probe.node.create_client(SetBool, "driver/torque")
+    limits = DriverCore(load_calibration()).servo_limits()
+    with EmulatedBus(range(1, 19)) as first:
+        link.symlink_to(first.port)
+        driver = start_node("hex_phantomx_driver.driver_node", "--ros-args", "-p", f"port:={link}",
+                            "-p", "latency_timer:=100")
+        assert probe.spin_until(lambda: statuses, 20), driver.log()
+        assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    lost = lambda: statuses and "serial port" in statuses[-1].message  # noqa: E731
+    assert probe.spin_until(lost, 20), driver.log()
+    with EmulatedBus(range(1, 19)) as second:  # the same servos, still powered, where the robot now stands
+        for servo_id, servo in second.servos.items():
+            servo.table[TORQUE_ENABLE] = 1
+            servo.position = float(sum(limits[servo_id]) // 2 + 7)
+            servo.set(GOAL_POSITION, round(servo.position))
+        link.unlink()
+        link.symlink_to(second.port)
+        statuses.clear()
+        back = lambda: statuses and statuses[-1].level == DiagnosticStatus.OK  # noqa: E731
+        assert probe.spin_until(back, 20), ([s.message for s in statuses[-3:]], driver.log())
+        values = dict((v.key, v.value) for v in statuses[-1].values)
+        assert values["torque"] == "True" and "is back: holding where the robot stands" in driver.log()
+        assert probe.spin_until(lambda: all(s.writes > 0 for s in second.servos.values()), 10)
+        for servo_id, servo in second.servos.items():  # held where it stood, within its own limits again
+            assert servo.get(GOAL_POSITION) == pytest.approx(sum(limits[servo_id]) // 2 + 7, abs=1)
+            assert (servo.get(CW_ANGLE_LIMIT), servo.get(CCW_ANGLE_LIMIT)) == limits[servo_id]
+        assert driver.stop(timeout=15) == 0
+        assert all(s.table[TORQUE_ENABLE] == 0 for s in second.servos.values())

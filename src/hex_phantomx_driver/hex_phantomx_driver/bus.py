@@ -67,6 +67,15 @@ class ServoBus:
             raise BusError(f"cannot open serial port {port} at {baudrate} baud")
         self._goals = GroupSyncWrite(self.port, self.packets, GOAL_POSITION, 2)
 
+    @_port_lost
+    def reopen(self) -> None:
+        """Open the port again (after a PortLost: the adapter plugged back in under the same name; a udev
+        symlink such as /dev/serial/by-id/... keeps it); PortLost while it is still gone."""
+        self.close()
+        self.port.is_using = False
+        if not self.port.openPort():
+            raise PortLost(f"cannot open serial port {self.port.getPortName()} again")
+
     def close(self) -> None:
         if self.port.is_open:
             try:

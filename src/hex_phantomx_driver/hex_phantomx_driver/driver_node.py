@@ -1,21 +1,18 @@
-"""The PhantomX driver node: the sim node's contract, spoken to 18 AX-12As.
+"""The PhantomX driver node: the sim node's contract, spoken to 18 AX-12As (docs/interfaces.md).
 
-Subscribes `joint_commands` (trajectory_msgs/JointTrajectory, as the sim), publishes
-`joint_states` read back from the servos and `driver/status` (diagnostic_msgs/DiagnosticStatus:
-servo errors, stale commands, rejected commands). Real time: a wall-clock timer at
-`control_rate` reads every servo, then writes all 18 goals in one SYNC_WRITE. Torque starts
-off (written off at start-up, whatever an earlier process left); `driver/torque` (std_srvs/SetBool)
-turns it on (refused while a servo reports an error; goals first set to where the servos are, so
-nothing jumps) or off (a broadcast every servo takes, then each read back). At start-up and before each torque-on the
-joint ranges are written as the servos' own Angle Limits (only where they differ: EEPROM) and
-`max_speed` as their Moving Speed, each read back. `sim/reset` walks to
+Subscribes `joint_commands` (as the sim), publishes `joint_states` read back from the servos and
+`driver/status` (servo errors, stale or rejected commands). A wall-clock timer at `control_rate`
+reads every servo, then writes all 18 goals in one SYNC_WRITE. Torque starts off (written off at
+start-up); `driver/torque` turns it on (refused while a servo reports an error or rests outside
+its range; goals first set to where the servos are) or off (a broadcast, then each read back).
+At start-up and before each torque-on the joint ranges become the servos' own Angle Limits
+(EEPROM, written only where they differ) and `max_speed` their Moving Speed. `sim/reset` walks to
 the neutral stance (a parking state of the core, stepped by the timer) and answers once there.
 Commands are followed for `trial_timeout` after a torque-on or a reset, then the robot holds.
-A servo that reports overheating or overload while torque is on turns torque off for all of them
-(the robot sits down limp) and is latched on `driver/status` until torque is turned on again.
-On shutdown with torque on it walks the joints to the neutral stance at the speed limit, then
-turns torque off (a second Ctrl-C skips the walk, not the torque off): the body then drops
-the few centimetres of the stance's clearance.
+An overheating or overloaded servo turns torque off for all (latched until torque-on). A lost
+serial port is reopened on each tick; once back, the robot holds where it stands. On shutdown
+with torque on it parks in the neutral stance, then turns torque off (a second Ctrl-C skips the
+walk, not the torque off).
 """
 from __future__ import annotations
 
@@ -85,6 +82,7 @@ class DriverNode(Node):
         self.bus.ping_all(self.ids)
         self.bus.torque_off(self.ids)  # off as the status says, whatever a killed driver left
         self.torque = False
+        self._port_lost = False  # the serial port failed: reopened on each tick until it is back
         self._configure_servos()
         self.errors: dict[str, str] = {}
         self._alarming: list[str] = []
@@ -104,8 +102,7 @@ class DriverNode(Node):
         self.create_timer(self.period, self._tick)
 
     def _configure_servos(self) -> None:
-        """The servos' own limits, a second line behind the core's: the joint ranges as Angle Limits (a goal
-        outside them is refused by the servo, whatever sends it) and max_speed as Moving Speed."""
+        """The servos' own limits behind the core's: joint ranges as Angle Limits, max_speed as Moving Speed."""
         speed = moving_speed(self.core.limits.max_speed)
         written = [i for i, (cw, ccw) in self.core.servo_limits().items() if self.bus.configure(i, cw, ccw, speed)]
         if written:
@@ -119,6 +116,7 @@ class DriverNode(Node):
                 ticks, load, voltage, temperature, error, torque = self.bus.read_state(servo_id)
             except PortLost as err:  # no servo answers through a failed port: said once, not 18 timeouts a tick
                 self.errors["bus"] = str(err)
+                self._port_lost = True
                 break
             except BusError as err:
                 self.errors[name] = str(err)
@@ -144,7 +142,27 @@ class DriverNode(Node):
             self.get_logger().warning(f"rejected joint command: {err} (held the previous command)",
                                       throttle_duration_sec=1.0)
 
+    def _reconnect(self) -> bool:
+        """After a lost port: open it, find every servo, write its limits again (a power loss resets the RAM)
+        and hold where they stand; a servo whose torque went off with its power raises the alarm as ever."""
+        try:
+            self.bus.reopen()
+            self.bus.ping_all(self.ids)
+            self._configure_servos()
+        except BusError as err:
+            self.errors["bus"] = f"{err}; trying again every tick"
+            return False
+        self._port_lost = False
+        self.errors.pop("bus", None)
+        self.present = self._read_all()
+        self.core.hold(self.present)
+        self.get_logger().warning(f"serial port {self.bus.port.getPortName()} is back: holding where the robot stands")
+        return True
+
     def _tick(self) -> None:
+        if self._port_lost and not self._reconnect():
+            self._publish_status()
+            return
         self.present = self._read_all()
         if self.torque and self._alarming:
             self._alarm_stop()
@@ -156,6 +174,7 @@ class DriverNode(Node):
                 self.errors.pop("bus", None)  # the bus is back
             except BusError as err:
                 self.errors["bus"] = str(err)
+                self._port_lost = isinstance(err, PortLost)
                 self.core.hold(self.present)  # the next goals move from where the servos are, not from unsent ones
                 self.core.parking = None
                 self._parking_done(f"parking stopped: {err}")

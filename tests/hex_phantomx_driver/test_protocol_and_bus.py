@@ -137,7 +137,8 @@ def test_the_servos_own_angle_limits_refuse_a_goal_outside_them_and_say_so(bus):
     assert wait_for(lambda: servo.get(GOAL_POSITION) == 600, 2.0)
     b.write_goals({3: 900})  # past CCW: whatever sent it, the servo keeps its goal and reports the error
     assert wait_for(lambda: servo.writes == 2, 2.0)
-    assert servo.get(GOAL_POSITION) == 600 and "angle limit" in describe_errors(b.read_state(3)[4])
+    error = b.read_state(3)[4]  # answered after the write was taken (one thread serves the bus in order)
+    assert servo.get(GOAL_POSITION) == 600 and "angle limit" in describe_errors(error)
     with pytest.raises(ValueError, match="0 <= cw < ccw"):
         b.configure(3, 0, 0, 1)  # both 0 is wheel mode: refused before anything is written
 
@@ -161,3 +162,20 @@ def test_a_port_that_fails_mid_call_is_a_port_lost_naming_it_and_frees_the_port(
     with pytest.raises(PortLost, match=f"serial port {emulated.port} failed"):
         b.read_state(1)
     assert b.port.is_using is False
+
+
+def test_a_ctrl_c_in_the_middle_of_a_packet_leaves_the_bus_usable_for_the_shutdown(bus):
+    """SIGINT lands while a status packet is awaited: the SDK has marked the port busy and never clears it,
+    so the shutdown's walk to the stance and its torque off would both be refused as 'port in use'."""
+    emulated, b = bus
+    b.set_torque(range(1, 19), True)
+    receive = b.packets.rxPacket
+
+    def interrupted(port):
+        b.packets.rxPacket = receive  # once
+        raise KeyboardInterrupt
+    b.packets.rxPacket = interrupted
+    with pytest.raises(KeyboardInterrupt):
+        b.read_state(1)
+    b.write_goals({i: 500 for i in range(1, 19)})  # what the driver's shutdown does next (its walk to the stance)
+    assert wait_for(lambda: all(s.get(30) == 500 for s in emulated.servos.values()), 2.0)

@@ -26,14 +26,18 @@ _PORT_FAILURES = (OSError, termios.error)  # pyserial's SerialException is an OS
 
 def _port_lost(method):
     """The bus call, with a failing serial port (unplugged adapter, lost power) as a PortLost that names
-    the port, like every other bus fault."""
+    the port, like every other bus fault. Whatever interrupts a call (a failure, a Ctrl-C mid-packet) releases
+    the SDK's busy flag it leaves set, which would refuse every later call: the shutdown's park and torque off."""
     @functools.wraps(method)
     def call(self, *args, **kwargs):
         try:
             return method(self, *args, **kwargs)
         except _PORT_FAILURES as err:
-            self.port.is_using = False  # the SDK's busy flag, left set by the call the failure interrupted
+            self.port.is_using = False
             raise PortLost(f"serial port {self.port.getPortName()} failed: {err} (unplugged or unpowered?)") from err
+        except BaseException:
+            self.port.is_using = False
+            raise
     return call
 
 
@@ -113,23 +117,19 @@ class ServoBus:
     def read_state(self, servo_id: int) -> tuple[int, int, int, int, int, bool]:
         """(position ticks, load, voltage [0.1 V], temperature [C], error bits, torque enabled) of one servo,
         in one READ from Torque Enable to Present Temperature."""
-        for _ in range(PING_ATTEMPTS):  # a lost or late status packet is not a silent servo
-            data, result, error = self.packets.readTxRx(self.port, servo_id, TORQUE_ENABLE,
-                                                        PRESENT_TEMPERATURE - TORQUE_ENABLE + 1)
-            if result == COMM_SUCCESS:
-                break
-        if result != COMM_SUCCESS:
-            raise BusError(f"{self._who(servo_id)} did not answer: {self.packets.getTxRxResult(result)}")
+        data, error = self._read(servo_id, TORQUE_ENABLE, PRESENT_TEMPERATURE - TORQUE_ENABLE + 1)
         at = lambda address: data[address - TORQUE_ENABLE]  # noqa: E731
         position = at(PRESENT_POSITION) | at(PRESENT_POSITION + 1) << 8
         load = at(PRESENT_LOAD) | at(PRESENT_LOAD + 1) << 8
         return position, load, at(PRESENT_VOLTAGE), at(PRESENT_TEMPERATURE), error, bool(at(TORQUE_ENABLE))
 
-    def _read(self, servo_id: int, address: int, length: int) -> bytes:
+    def _read(self, servo_id: int, address: int, length: int) -> tuple[bytes, int]:
+        """(`length` bytes from `address`, the servo's error bits): a lost or late status packet is tried
+        again, not taken for a silent servo."""
         for _ in range(PING_ATTEMPTS):
-            data, result, _ = self.packets.readTxRx(self.port, servo_id, address, length)
+            data, result, error = self.packets.readTxRx(self.port, servo_id, address, length)
             if result == COMM_SUCCESS:
-                return bytes(data)
+                return bytes(data), error
         raise BusError(f"{self._who(servo_id)} did not answer: {self.packets.getTxRxResult(result)}")
 
     def _write_checked(self, servo_id: int, address: int, data: bytes, what: str) -> None:
@@ -138,7 +138,7 @@ class ServoBus:
             result, _ = self.packets.writeTxRx(self.port, servo_id, address, len(data), list(data))
             if result == COMM_SUCCESS:
                 break
-        if self._read(servo_id, address, len(data)) != data:
+        if self._read(servo_id, address, len(data))[0] != data:
             raise BusError(f"{self._who(servo_id)} did not keep its {what}")
 
     @_port_lost
@@ -150,7 +150,7 @@ class ServoBus:
         if not 0 <= cw < ccw <= 1023:  # (both 0 would be wheel mode: endless turning)
             raise ValueError(f"angle limits must be 0 <= cw < ccw <= 1023 ticks, got {cw}, {ccw}")
         limits = cw.to_bytes(2, "little") + ccw.to_bytes(2, "little")
-        written = self._read(servo_id, CW_ANGLE_LIMIT, 4) != limits
+        written = self._read(servo_id, CW_ANGLE_LIMIT, 4)[0] != limits
         if written:
             self._write_checked(servo_id, CW_ANGLE_LIMIT, limits, "angle limits (is its EEPROM locked? Lock is "
                                                                   "cleared by a power cycle)")

@@ -65,9 +65,9 @@ def _configurations(value):
 def _declared_parameters(package: str) -> dict:
     """Parameter name -> its default's type, as the node declares them (driver: its table, no serial port)."""
     if package == "hex_phantomx_driver":
-        from hex_phantomx_driver.driver_node import _PARAMETERS
+        from hex_phantomx_driver.parameters import PARAMETERS
 
-        return {name: type(default) for name, default, _ in _PARAMETERS}
+        return {name: type(default) for name, default, _ in PARAMETERS}
     import rclpy
 
     from hex_controller.controller_node import ControllerNode

@@ -49,6 +49,24 @@ def test_goals_respect_joint_limits_and_the_speed_limit():
     assert np.allclose(core.goal, core.upper) and core.upper[0] == pytest.approx(np.radians(81))  # NUKE coxa limit
 
 
+@pytest.mark.parametrize("beyond", [3.0, -3.0])
+def test_the_servos_angle_limits_are_the_ticks_the_goals_reach_at_each_end_of_the_range(beyond):
+    """Driven past either end of every joint's range, each goal lands on the servo's CW or CCW Angle Limit
+    (which one depends on how the servo is mounted: mirrored servos count ticks the other way) and not past it."""
+    core = make_core(max_speed=6.0)
+    core.command(list(JOINT_NAMES), [[beyond] * 18], now=0.0)
+    for k in range(200):
+        core.last_command = k * 0.05  # kept fresh
+        ticks = core.step(0.05, k * 0.05, np.zeros(18))
+    cal, limits = load_calibration(), core.servo_limits()
+    for name in JOINT_NAMES:
+        j = cal.joints[name]
+        cw, ccw = limits[j.servo_id]
+        assert 0 < cw < ccw < 1023  # the joint's range, narrower than the servo's 300 deg
+        assert ticks[j.servo_id] == (ccw if (beyond > 0) == (j.direction > 0) else cw)
+    assert {cal.joints[n].direction for n in JOINT_NAMES} == {1, -1}  # both mountings are checked
+
+
 def test_a_stale_command_stops_the_robot_where_it_is():
     core = make_core(max_speed=4.0, command_timeout=0.5)
     core.command(list(JOINT_NAMES), [[0.5] * 18], now=0.0)

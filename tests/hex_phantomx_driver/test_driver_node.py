@@ -11,8 +11,8 @@ from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
 from hex_phantomx_driver.driver import DriverCore, DriverLimits
-from hex_phantomx_driver.protocol import (CCW_ANGLE_LIMIT, CW_ANGLE_LIMIT, GOAL_POSITION, LOCK, MOVING_SPEED, TORQUE_ENABLE,
-                                         moving_speed)
+from hex_phantomx_driver.protocol import (CCW_ANGLE_LIMIT, CW_ANGLE_LIMIT, GOAL_POSITION, LOCK, MOVING_SPEED, SYNC_WRITE,
+                                         TORQUE_ENABLE, moving_speed)
 from hex_common.robot_model import JOINT_NAMES
 
 FEMUR = JOINT_NAMES.index("j_thigh_lf")
@@ -249,6 +249,8 @@ def test_the_joint_ranges_become_the_servos_own_limits_written_once(start_node, 
             assert {i: (s.get(CW_ANGLE_LIMIT), s.get(CCW_ANGLE_LIMIT)) for i, s in bus.servos.items()} == expected
             assert all(s.get(MOVING_SPEED) == moving_speed(2.0) for s in bus.servos.values())
             assert all(s.eeprom_writes == 1 for s in bus.servos.values())
+            for servo in bus.servos.values():
+                servo.set(MOVING_SPEED, 0)  # RAM, as after a power cycle: the next start writes it again
         assert all(0 < cw < ccw < 1023 for cw, ccw in expected.values())  # narrower than the factory's 0..1023
         bus.servos[7].table[LOCK] = 1
         bus.servos[7].set(CW_ANGLE_LIMIT, 0)  # limits changed by another tool, and the EEPROM locked
@@ -273,23 +275,33 @@ def test_a_serial_port_that_comes_back_is_reopened_and_the_robot_holds_where_it_
                             "-p", "latency_timer:=100")
         assert probe.spin_until(lambda: statuses, 20), driver.log()
         assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+        link.unlink()  # unplugged: the name is gone (a new pty may reuse the old one's device)
     lost = lambda: statuses and "serial port" in statuses[-1].message  # noqa: E731
     assert probe.spin_until(lost, 20), driver.log()
     with EmulatedBus(range(1, 19)) as second:  # the same servos, still powered, where the robot now stands
         for servo_id, servo in second.servos.items():
             servo.table[TORQUE_ENABLE] = 1
-            servo.position = float(sum(limits[servo_id]) // 2 + 7)
-            servo.set(GOAL_POSITION, round(servo.position))
-        link.unlink()
+            servo.position = float(sum(limits[servo_id]) // 2 + 7)  # standing at its goal, 7 ticks from the
+            servo.set(GOAL_POSITION, round(servo.position))  # one the driver last sent
         link.symlink_to(second.port)
         statuses.clear()
         back = lambda: statuses and statuses[-1].level == DiagnosticStatus.OK  # noqa: E731
         assert probe.spin_until(back, 20), ([s.message for s in statuses[-3:]], driver.log())
         values = dict((v.key, v.value) for v in statuses[-1].values)
         assert values["torque"] == "True" and "is back: holding where the robot stands" in driver.log()
-        assert probe.spin_until(lambda: all(s.writes > 0 for s in second.servos.values()), 10)
-        for servo_id, servo in second.servos.items():  # held where it stood, within its own limits again
-            assert servo.get(GOAL_POSITION) == pytest.approx(sum(limits[servo_id]) // 2 + 7, abs=1)
-            assert (servo.get(CW_ANGLE_LIMIT), servo.get(CCW_ANGLE_LIMIT)) == limits[servo_id]
-        assert driver.stop(timeout=15) == 0
+        def held():  # the goals the driver wrote last: where each servo stood, not the goals from before the loss
+            writes = [p for p in second.received if p[4] == SYNC_WRITE and p[5] == GOAL_POSITION]
+            if not writes:
+                return False
+            params = writes[-1][7:-1]  # id, low, high per servo
+            sent = {params[k]: params[k + 1] | params[k + 2] << 8 for k in range(0, len(params), 3)}
+            return sent.keys() == limits.keys() and all(abs(sent[i] - (sum(limits[i]) // 2 + 7)) <= 1 for i in sent)
+        assert probe.spin_until(held, 10)
+        assert all((s.get(CW_ANGLE_LIMIT), s.get(CCW_ANGLE_LIMIT)) == limits[i] for i, s in second.servos.items())
+        publisher = probe.node.create_publisher(JointTrajectory, "joint_commands", 10)
+        command = JointTrajectory(joint_names=list(JOINT_NAMES), points=[JointTrajectoryPoint(positions=[0.3] * 18)])
+        ignored = lambda: "ignored a joint command: the trial time" in driver.log()  # noqa: E731
+        assert probe.spin_until(lambda: (publisher.publish(command), ignored())[1], 10)  # a controller still running
+        assert held()  # does not walk the robot on: the trial ended with the port, sim/reset starts the next
+        assert driver.stop(timeout=15) == 0, driver.log()
         assert all(s.table[TORQUE_ENABLE] == 0 for s in second.servos.values())

@@ -101,6 +101,10 @@ class DriverCore:
         """Follow commands for `limits.trial_timeout` from `now` (a torque-on, a trial's start)."""
         self.trial_deadline = now + self.limits.trial_timeout
 
+    def disarm(self) -> None:
+        """The trial is over now: hold, and ignore commands until the next `arm` (a torque-on, a reset)."""
+        self.trial_deadline = -np.inf
+
     @property
     def trial_over(self) -> bool:
         return self.last_step > self.trial_deadline

@@ -23,7 +23,6 @@ import time
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from rclpy.task import Future
@@ -38,57 +37,32 @@ from hex_common.contract import COMMAND_DEPTH, DRIVER_NODE, DRIVER_STATUS, DRIVE
     SIM_RESET
 from hex_common.robot_model import JOINT_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel, neutral_stance
 
-from .bus import LATENCY_TIMER, BusError, PortLost, ServoBus
+from .bus import BusError, PortLost, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
-from .driver import DriverCore, DriverLimits
+from .driver import DriverCore
+from .parameters import declare_parameters
 from .protocol import ERROR_BITS, describe_errors, moving_speed
 
 PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
 ALARMS = sum(bit for bit, name in ERROR_BITS.items() if name in ("overheating", "overload"))  # torque off for all
-MIN_CONTROL_RATE, MAX_CONTROL_RATE = 1.0, 50.0  # [Hz] 18 reads and a sync write take ~10 ms at 1 Mbaud
-_PARAMETERS = (
-    ("port", "/dev/ttyUSB0", "serial device of the servo bus (USB2Dynamixel, U2D2, USB2AX)"),
-    ("baudrate", 1_000_000, "bus baud rate; the AX-12A's factory setting is 1 Mbaud"),
-    ("latency_timer", LATENCY_TIMER, "[ms] the USB adapter's latency timer (16: FTDI's default; 1-255): a servo's "
-     "answer is awaited twice this beyond its bytes' time"),
-    ("calibration", str(DEFAULT_CALIBRATION), "calibration YAML: servo ids, zero ticks, directions, ranges"),
-    ("control_rate", 20.0, f"[Hz] read all servos, then write all goals; {MIN_CONTROL_RATE:g}-{MAX_CONTROL_RATE:g}"),
-    ("command_timeout", DriverLimits().command_timeout, "[s] no fresh joint command for this long: hold in place"),
-    ("max_speed", DriverLimits().max_speed, "[rad/s] goals move no faster; at most the AX-12A's 6.18 rad/s"),
-    ("trial_timeout", DriverLimits().trial_timeout, "[s] commands are followed this long after a torque-on or a "
-     "sim/reset, then the robot holds (a controller left running cannot walk it away); above the trials' --duration"),
-)
-
-
 class DriverNode(Node):
     def __init__(self, **kwargs):
         super().__init__(DRIVER_NODE, **kwargs)
-        for name, default, description in _PARAMETERS:  # read at start only: refused while running
-            self.declare_parameter(name, default, ParameterDescriptor(description=description, read_only=True))
-        get = lambda name: self.get_parameter(name).value  # noqa: E731
-        rate = float(get("control_rate"))
-        if not MIN_CONTROL_RATE <= rate <= MAX_CONTROL_RATE:
-            raise ValueError(f"control_rate must be in [{MIN_CONTROL_RATE:g}, {MAX_CONTROL_RATE:g}] Hz, got {rate}: "
-                             f"one tick reads 18 servos and writes their goals on the bus")
-        limits = DriverLimits(float(get("max_speed")), float(get("command_timeout")),  # refused before the bus opens
-                              float(get("trial_timeout")))
-        self.calibration = load_calibration(get("calibration") or DEFAULT_CALIBRATION)  # "": the shipped one
-        self.core = DriverCore(self.calibration, limits)
+        settings = declare_parameters(self)  # refused before the bus opens
+        self.calibration = load_calibration(settings.calibration or DEFAULT_CALIBRATION)  # "": the shipped one
+        self.core = DriverCore(self.calibration, settings.limits)
         self.ids = [self.calibration.joints[n].servo_id for n in JOINT_NAMES]
-        latency = int(get("latency_timer"))
-        if not 1 <= latency <= 255:
-            raise ValueError(f"latency_timer must be 1-255 ms (the adapter's latency timer), got {latency}")
-        self.bus = ServoBus(get("port"), int(get("baudrate")), self.calibration.ids, latency)
+        self.bus = ServoBus(settings.port, settings.baudrate, self.calibration.ids, settings.latency_timer)
         self.bus.ping_all(self.ids)
         self.bus.torque_off(self.ids)  # off as the status says, whatever a killed driver left
         self.torque = False
         self._port_lost = False  # the serial port failed: reopened on each tick until it is back
-        self._configure_servos()
         self.errors: dict[str, str] = {}
+        self._configure_servos()
         self._alarming: list[str] = []
         self.present = self._read_all()
         self.core.start(self.present, time.monotonic())
-        self.period = 1.0 / rate
+        self.period = 1.0 / settings.control_rate
         self._stance = neutral_stance(PhantomXModel(), STANCE_FEMUR, STANCE_CLEARANCE)
         self._parked: Future | None = None
         self.joint_pub = self.create_publisher(JointState, JOINT_STATES, 10)
@@ -105,6 +79,7 @@ class DriverNode(Node):
         """The servos' own limits behind the core's: joint ranges as Angle Limits, max_speed as Moving Speed."""
         speed = moving_speed(self.core.limits.max_speed)
         written = [i for i, (cw, ccw) in self.core.servo_limits().items() if self.bus.configure(i, cw, ccw, speed)]
+        self.errors.pop("limits", None)
         if written:
             self.get_logger().info(f"wrote the joint ranges as angle limits to servo id(s) {written}")
 
@@ -143,27 +118,32 @@ class DriverNode(Node):
                                       throttle_duration_sec=1.0)
 
     def _reconnect(self) -> bool:
-        """After a lost port: open it, find every servo, write its limits again (a power loss resets the RAM)
-        and hold where they stand; a servo whose torque went off with its power raises the alarm as ever."""
+        """After a lost port: open it; the trial is over (commands wait for sim/reset or torque-on) and the
+        servos' limits are written again (a power loss resets their RAM). False while it is still gone."""
         try:
             self.bus.reopen()
-            self.bus.ping_all(self.ids)
-            self._configure_servos()
         except BusError as err:
             self.errors["bus"] = f"{err}; trying again every tick"
             return False
         self._port_lost = False
         self.errors.pop("bus", None)
-        self.present = self._read_all()
-        self.core.hold(self.present)
+        self.core.disarm()
+        try:
+            self._configure_servos()
+        except BusError as err:  # a servo that does not answer is reported per joint by the reads, as ever
+            self.errors["limits"] = f"servo limits not written after the port came back: {err}"
         self.get_logger().warning(f"serial port {self.bus.port.getPortName()} is back: holding where the robot stands")
         return True
 
     def _tick(self) -> None:
-        if self._port_lost and not self._reconnect():
+        reconnected = self._port_lost and self._reconnect()
+        if self._port_lost:
+            self._stop_parking("the serial port is lost")
             self._publish_status()
             return
         self.present = self._read_all()
+        if reconnected:
+            self.core.hold(self.present)  # from where the servos stand, not from a goal sent before the loss
         if self.torque and self._alarming:
             self._alarm_stop()
         parking = self.core.parking is not None
@@ -174,10 +154,9 @@ class DriverNode(Node):
                 self.errors.pop("bus", None)  # the bus is back
             except BusError as err:
                 self.errors["bus"] = str(err)
-                self._port_lost = isinstance(err, PortLost)
+                self._port_lost |= isinstance(err, PortLost)
                 self.core.hold(self.present)  # the next goals move from where the servos are, not from unsent ones
-                self.core.parking = None
-                self._parking_done(f"parking stopped: {err}")
+                self._stop_parking(f"parking stopped: {err}")
         if parking and self.core.parking is None:
             self._parking_done("" if self.core.park_outcome == "parked" else
                                f"the neutral stance was not reached within {PARK_TIMEOUT:g} s")
@@ -210,8 +189,7 @@ class DriverNode(Node):
             self.errors["alarm"] = f"torque off for every servo: {why}; let it cool, then driver/torque true"
         except BusError as err:
             self.errors["alarm"] = f"{why}; and torque off failed: {err}"
-        self.core.parking = None
-        self._parking_done(self.errors["alarm"])
+        self._stop_parking(self.errors["alarm"])
 
     def _on_torque(self, request, response):
         try:
@@ -242,8 +220,7 @@ class DriverNode(Node):
         if request.data:
             self.errors.pop("alarm", None)
         elif self.core.parking is not None:  # a reset waiting for a walk that can no longer happen
-            self.core.parking = None
-            self._parking_done("torque was turned off while parking")
+            self._stop_parking("torque was turned off while parking")
         self.torque = request.data
         response.success, response.message = True, f"torque {'on' if request.data else 'off'}"
         return response
@@ -254,8 +231,10 @@ class DriverNode(Node):
         The robot must be put back at the start of the course by hand (or by its handler)
         before the reset; torque must be on. The walk is the core's parking state, stepped by
         the control timer; this callback waits for it without blocking the executor."""
-        if not self.torque:
-            response.success, response.message = False, "torque is off: call driver/torque first"
+        if not self.torque or self._port_lost:
+            response.success = False
+            response.message = ("the serial port is lost: plug the adapter back in" if self._port_lost else
+                                "torque is off: call driver/torque first")
             return response
         self._parking_done("a newer sim/reset took over the parking")
         self._parked = Future()
@@ -268,6 +247,11 @@ class DriverNode(Node):
         now = self.get_clock().now().nanoseconds
         response.success, response.message = True, json.dumps({"trial_start": now / 1e9, "course": "real", "seed": 0})
         return response
+
+    def _stop_parking(self, error: str) -> None:
+        """End a walk to the stance that can no longer happen; a waiting reset answers `error`."""
+        self.core.parking = None
+        self._parking_done(error)
 
     def _parking_done(self, error: str = "") -> None:
         if self._parked is not None and not self._parked.done():

@@ -145,7 +145,6 @@ class EmulatedBus:
             if servo.table[address:address + len(data)] != data:
                 servo.eeprom_writes += 1
         if address == GOAL_POSITION and len(data) >= 2:
-            servo.writes += 1
             goal = min(int.from_bytes(data[:2], "little"), TICKS - 1)
             if not servo.get(CW_ANGLE_LIMIT) <= goal <= servo.get(CCW_ANGLE_LIMIT):
                 servo.limit_error = ANGLE_LIMIT_ERROR  # the goal is not taken
@@ -153,4 +152,7 @@ class EmulatedBus:
             else:
                 servo.limit_error = 0
                 data = goal.to_bytes(2, "little") + data[2:]
+            servo.table[address:address + len(data)] = data
+            servo.writes += 1  # counted once stored: a test that sees the count sees the goal
+            return
         servo.table[address:address + len(data)] = data

@@ -45,6 +45,8 @@ from .protocol import ERROR_BITS, describe_errors, moving_speed
 
 PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
 ALARMS = sum(bit for bit, name in ERROR_BITS.items() if name in ("overheating", "overload"))  # torque off for all
+
+
 class DriverNode(Node):
     def __init__(self, **kwargs):
         super().__init__(DRIVER_NODE, **kwargs)

@@ -305,3 +305,11 @@ def test_a_serial_port_that_comes_back_is_reopened_and_the_robot_holds_where_it_
         assert held()  # does not walk the robot on: the trial ended with the port, sim/reset starts the next
         assert driver.stop(timeout=15) == 0, driver.log()
         assert all(s.table[TORQUE_ENABLE] == 0 for s in second.servos.values())
+
+
+def test_torque_on_writes_moving_speed_again_after_a_brown_out_reset_it(robot, probe):
+    bus, driver, states, statuses, commands, torque = robot
+    for servo in bus.servos.values():
+        servo.set(MOVING_SPEED, 0)  # RAM back at power-up's: no speed control at all
+    assert probe.call(torque, SetBool.Request(data=True), resend_after=3.0).success
+    assert all(s.get(MOVING_SPEED) == moving_speed(4.0) for s in bus.servos.values())  # the default max_speed

@@ -10,8 +10,8 @@ from hex_phantomx_driver.bus import BusError, PortLost, ServoBus
 from hex_phantomx_driver.calibration import load_calibration
 from hex_phantomx_driver.emulator import EmulatedBus
 from hex_phantomx_driver.protocol import (CCW_ANGLE_LIMIT, CW_ANGLE_LIMIT, GOAL_POSITION, LOCK, MOVING_SPEED, TORQUE_ENABLE,
-                                         checksum, describe_errors, moving_speed, packet, speed_of, split_packets,
-                                         sync_write)
+                                         checksum, describe_errors, error_bits, moving_speed, packet, speed_of,
+                                         split_packets, sync_write)
 
 
 def test_sync_write_of_two_goals_is_exactly_the_protocol_1_packet():
@@ -141,6 +141,17 @@ def test_the_servos_own_angle_limits_refuse_a_goal_outside_them_and_say_so(bus):
     assert servo.get(GOAL_POSITION) == 600 and "angle limit" in describe_errors(error)
     with pytest.raises(ValueError, match="0 <= cw < ccw"):
         b.configure(3, 0, 0, 1)  # both 0 is wheel mode: refused before anything is written
+
+
+def test_a_servo_whose_alarm_shutdown_was_turned_off_gets_the_one_the_sim_assumes(bus):
+    """The simulated AX-12A cuts torque on overheating (70 C) and overload, as the factory setting does: a servo
+    set otherwise by another tool is set back, or a gait could overheat on the robot as it never did in the sim."""
+    emulated, b = bus
+    servo = emulated.servos[9]
+    servo.table[11], servo.table[18] = 85, 0x00  # Temperature Limit, Alarm Shutdown: nothing cuts torque
+    assert b.configure(9, 200, 800, 345) is True
+    assert (servo.table[11], servo.table[18]) == (70, 0x24) and servo.eeprom_writes == 3
+    assert error_bits(["overload", "overheating"]) == 0x24
 
 
 def test_a_servo_that_does_not_keep_its_angle_limits_is_named(bus):

@@ -6,8 +6,8 @@ import termios
 
 from dynamixel_sdk import COMM_SUCCESS, GroupSyncWrite, PacketHandler, PortHandler
 
-from .protocol import BROADCAST_ID, CW_ANGLE_LIMIT, GOAL_POSITION, MOVING_SPEED, PRESENT_LOAD, PRESENT_POSITION, \
-    PRESENT_TEMPERATURE, PRESENT_VOLTAGE, TORQUE_ENABLE, describe_errors
+from .protocol import ALARM_SHUTDOWN, BROADCAST_ID, CW_ANGLE_LIMIT, GOAL_POSITION, MOVING_SPEED, PRESENT_LOAD, \
+    PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE, TEMPERATURE_LIMIT, TORQUE_ENABLE, describe_errors
 
 
 PING_ATTEMPTS = 3  # tries of a ping, a read or a torque write before a servo counts as not answering
@@ -142,18 +142,26 @@ class ServoBus:
             raise BusError(f"{self._who(servo_id)} did not keep its {what}")
 
     @_port_lost
-    def configure(self, servo_id: int, cw: int, ccw: int, speed: int) -> bool:
-        """The servo's own limits: CW/CCW Angle Limits `cw`..`ccw` [ticks] (EEPROM: written only if they differ,
-        its cells wear out; a goal outside them is refused by the servo itself) and Moving Speed `speed`
-        (RAM, lost at a power cycle or brown-out: written every time). Each read back. True if the EEPROM
-        was written."""
+    def configure(self, servo_id: int, cw: int, ccw: int, speed: int, temperature_limit: int = 70,
+                  shutdown: int = 0x24) -> bool:
+        """The servo's own limits: CW/CCW Angle Limits `cw`..`ccw` [ticks] (a goal outside them is refused by the
+        servo itself), its Temperature Limit [deg C] and the error bits its Alarm Shutdown cuts torque on (the
+        sim's servo model assumes the factory's 70 C and 0x24, overheating and overload) in EEPROM, written only
+        where they differ (its cells wear out); Moving Speed `speed` in RAM (lost at a power cycle or brown-out:
+        written every time). Each read back. True if the EEPROM was written."""
         if not 0 <= cw < ccw <= 1023:  # (both 0 would be wheel mode: endless turning)
             raise ValueError(f"angle limits must be 0 <= cw < ccw <= 1023 ticks, got {cw}, {ccw}")
-        limits = cw.to_bytes(2, "little") + ccw.to_bytes(2, "little")
-        written = self._read(servo_id, CW_ANGLE_LIMIT, 4)[0] != limits
-        if written:
-            self._write_checked(servo_id, CW_ANGLE_LIMIT, limits, "angle limits (is its EEPROM locked? Lock is "
-                                                                  "cleared by a power cycle)")
+        eeprom, _ = self._read(servo_id, CW_ANGLE_LIMIT, ALARM_SHUTDOWN - CW_ANGLE_LIMIT + 1)
+        wanted = [(CW_ANGLE_LIMIT, cw.to_bytes(2, "little") + ccw.to_bytes(2, "little"), "angle limits"),
+                  (TEMPERATURE_LIMIT, bytes([temperature_limit]), "temperature limit"),
+                  (ALARM_SHUTDOWN, bytes([shutdown]), "alarm shutdown")]
+        written = False
+        for address, data, what in wanted:
+            at = address - CW_ANGLE_LIMIT
+            if eeprom[at:at + len(data)] != data:
+                self._write_checked(servo_id, address, data, f"{what} (is its EEPROM locked? Lock is cleared by a "
+                                                             f"power cycle)")
+                written = True
         self._write_checked(servo_id, MOVING_SPEED, speed.to_bytes(2, "little"), "moving speed")
         return written
 

@@ -47,7 +47,9 @@ class DriverCore:
     def __init__(self, calibration: Calibration, limits: DriverLimits = DriverLimits(),
                  model: PhantomXModel | None = None):
         self.calibration, self.limits = calibration, limits
-        joint_limits = (model or PhantomXModel()).joint_limits()
+        model = model or PhantomXModel()
+        joint_limits = model.joint_limits()
+        self.servo_spec: ServoSpec = model.servo  # the AX-12A the simulated robot assumes (heat and alarm limits)
         ranges = [calibration.angle_range(n) for n in JOINT_NAMES]
         self.lower = np.array([max(joint_limits[n][0], r[0]) for n, r in zip(JOINT_NAMES, ranges)])
         self.upper = np.array([min(joint_limits[n][1], r[1]) for n, r in zip(JOINT_NAMES, ranges)])

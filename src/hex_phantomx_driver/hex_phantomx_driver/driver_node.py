@@ -5,8 +5,9 @@ Subscribes `joint_commands` (as the sim), publishes `joint_states` read back fro
 reads every servo, then writes all 18 goals in one SYNC_WRITE. Torque starts off (written off at
 start-up); `driver/torque` turns it on (refused while a servo reports an error or rests outside
 its range; goals first set to where the servos are) or off (a broadcast, then each read back).
-At start-up and before each torque-on the joint ranges become the servos' own Angle Limits
-(EEPROM, written only where they differ) and `max_speed` their Moving Speed. `sim/reset` walks to
+At start-up and before each torque-on the joint ranges become the servos' own Angle Limits, their
+heat limit and Alarm Shutdown those the sim assumes (EEPROM, written only where they differ) and
+`max_speed` their Moving Speed. `sim/reset` walks to
 the neutral stance (a parking state of the core, stepped by the timer) and answers once there.
 Commands are followed for `trial_timeout` after a torque-on or a reset, then the robot holds.
 An overheating or overloaded servo turns torque off for all (latched until torque-on). A lost
@@ -41,7 +42,7 @@ from .bus import BusError, PortLost, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from .driver import DriverCore
 from .parameters import declare_parameters
-from .protocol import ERROR_BITS, describe_errors, moving_speed
+from .protocol import ERROR_BITS, describe_errors, error_bits, moving_speed
 
 PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
 ALARMS = sum(bit for bit, name in ERROR_BITS.items() if name in ("overheating", "overload"))  # torque off for all
@@ -79,11 +80,13 @@ class DriverNode(Node):
 
     def _configure_servos(self) -> None:
         """The servos' own limits behind the core's: joint ranges as Angle Limits, max_speed as Moving Speed."""
-        speed = moving_speed(self.core.limits.max_speed)
-        written = [i for i, (cw, ccw) in self.core.servo_limits().items() if self.bus.configure(i, cw, ccw, speed)]
+        speed, spec = moving_speed(self.core.limits.max_speed), self.core.servo_spec
+        heat, alarms = round(spec.temperature_limit), error_bits(spec.alarm_shutdown)  # what the sim's servos assume
+        written = [i for i, (cw, ccw) in self.core.servo_limits().items()
+                   if self.bus.configure(i, cw, ccw, speed, heat, alarms)]
         self.errors.pop("limits", None)
         if written:
-            self.get_logger().info(f"wrote the joint ranges as angle limits to servo id(s) {written}")
+            self.get_logger().info(f"wrote angle limits, temperature limit or alarm shutdown to servo id(s) {written}")
 
     def _read_all(self) -> np.ndarray:
         angles = np.zeros(len(JOINT_NAMES)) if not hasattr(self, "present") else self.present.copy()

@@ -17,9 +17,10 @@ import threading
 import time
 import tty
 
-from .protocol import (AX12A_MODEL, BROADCAST_ID, CCW_ANGLE_LIMIT, CENTRE_TICK, CW_ANGLE_LIMIT, GOAL_POSITION, LOCK,
-                       MODEL_NUMBER, MOVING_SPEED, PING, PRESENT_POSITION, PRESENT_TEMPERATURE, PRESENT_VOLTAGE,
-                       RAD_PER_TICK, READ, SYNC_WRITE, TICKS, TORQUE_ENABLE, WRITE, packet, speed_of, split_packets)
+from .protocol import (ALARM_SHUTDOWN, AX12A_MODEL, BROADCAST_ID, CCW_ANGLE_LIMIT, CENTRE_TICK, CW_ANGLE_LIMIT,
+                       GOAL_POSITION, LOCK, MODEL_NUMBER, MOVING_SPEED, PING, PRESENT_POSITION, PRESENT_TEMPERATURE,
+                       PRESENT_VOLTAGE, RAD_PER_TICK, READ, SYNC_WRITE, TEMPERATURE_LIMIT, TICKS, TORQUE_ENABLE, WRITE,
+                       packet, speed_of, split_packets)
 
 EEPROM_END = 24  # addresses below this are the EEPROM area
 ANGLE_LIMIT_ERROR = 0x02
@@ -33,8 +34,9 @@ class EmulatedServo:
         self.table[MODEL_NUMBER:MODEL_NUMBER + 2] = AX12A_MODEL.to_bytes(2, "little")
         self.table[3] = servo_id
         self.table[PRESENT_VOLTAGE], self.table[PRESENT_TEMPERATURE] = 120, 35
-        self.set(CW_ANGLE_LIMIT, 0)  # the factory's limits: the whole 300 deg
-        self.set(CCW_ANGLE_LIMIT, TICKS - 1)
+        self.set(CW_ANGLE_LIMIT, 0)  # the factory's limits: the whole 300 deg, 70 C, shutdown on overheating and
+        self.set(CCW_ANGLE_LIMIT, TICKS - 1)  # overload
+        self.table[TEMPERATURE_LIMIT], self.table[ALARM_SHUTDOWN] = 70, 0x24
         self.position = float(CENTRE_TICK)
         self.set(GOAL_POSITION, CENTRE_TICK)
         self.error = 0  # injected error bits

@@ -14,6 +14,7 @@ PING, READ, WRITE, SYNC_WRITE = 0x01, 0x02, 0x03, 0x83
 
 # AX-12A control table (addresses; two-byte values are little-endian)
 MODEL_NUMBER, CW_ANGLE_LIMIT, CCW_ANGLE_LIMIT = 0, 6, 8  # EEPROM: kept through power cycles
+TEMPERATURE_LIMIT, ALARM_SHUTDOWN = 11, 18  # EEPROM: [deg C] Overheating above it; error bits that cut torque
 TORQUE_ENABLE, GOAL_POSITION, MOVING_SPEED = 24, 30, 32  # RAM: reset at power-up
 PRESENT_POSITION, PRESENT_SPEED, PRESENT_LOAD, PRESENT_VOLTAGE, PRESENT_TEMPERATURE = 36, 38, 40, 42, 43
 LOCK = 47  # 1: the EEPROM area cannot be written until a power cycle
@@ -74,6 +75,12 @@ def split_packets(buffer: bytearray) -> list[tuple[int, int, bytes, bool]]:
         body, check = bytes(buffer[2:3 + length]), buffer[3 + length]
         del buffer[:4 + length]
         out.append((body[0], body[2], body[3:], checksum(body) == check))
+
+
+def error_bits(names) -> int:
+    """The error byte of the named errors ("overheating", "overload", ...), as Alarm Shutdown takes them."""
+    by_name = {name: bit for bit, name in ERROR_BITS.items()}
+    return sum(by_name[n] for n in set(names))
 
 
 def describe_errors(error: int) -> str:

@@ -149,9 +149,12 @@ def test_a_servo_whose_alarm_shutdown_was_turned_off_gets_the_one_the_sim_assume
     emulated, b = bus
     servo = emulated.servos[9]
     servo.table[11], servo.table[18] = 85, 0x00  # Temperature Limit, Alarm Shutdown: nothing cuts torque
-    assert b.configure(9, 200, 800, 345) is True
+    assert b.configure(9, 200, 800, 345) is True  # the defaults: the factory's, which the sim assumes
     assert (servo.table[11], servo.table[18]) == (70, 0x24) and servo.eeprom_writes == 3
     assert error_bits(["overload", "overheating"]) == 0x24
+    assert b.configure(9, 200, 800, 345, temperature_limit=65, shutdown=0x20) is True
+    assert (servo.table[11], servo.table[18]) == (65, 0x20) and servo.eeprom_writes == 5  # only those two again
+    assert b.configure(9, 200, 800, 345, temperature_limit=65, shutdown=0x20) is False and servo.eeprom_writes == 5
 
 
 def test_a_servo_that_does_not_keep_its_angle_limits_is_named(bus):

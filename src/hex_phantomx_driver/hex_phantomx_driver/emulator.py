@@ -43,7 +43,7 @@ class EmulatedServo:
         self.limit_error = 0  # ANGLE_LIMIT_ERROR while the last goal written was outside the angle limits
         self.silent = False
         self.writes = 0  # goal positions received
-        self.eeprom_writes = 0  # writes that changed the EEPROM area (its cells wear out)
+        self.eeprom_writes = 0  # writes to the EEPROM area (its cells wear out)
 
     def get(self, address: int, size: int = 2) -> int:
         return int.from_bytes(self.table[address:address + size], "little")
@@ -144,8 +144,7 @@ class EmulatedBus:
         if address < EEPROM_END:
             if servo.table[LOCK]:
                 return
-            if servo.table[address:address + len(data)] != data:
-                servo.eeprom_writes += 1
+            servo.eeprom_writes += 1  # each one wears the cells, changed or not
         if address == GOAL_POSITION and len(data) >= 2:
             goal = min(int.from_bytes(data[:2], "little"), TICKS - 1)
             if not servo.get(CW_ANGLE_LIMIT) <= goal <= servo.get(CCW_ANGLE_LIMIT):

@@ -132,12 +132,18 @@ class ServoBus:
                 return bytes(data), error
         raise BusError(f"{self._who(servo_id)} did not answer: {self.packets.getTxRxResult(result)}")
 
-    def _write_checked(self, servo_id: int, address: int, data: bytes, what: str) -> None:
-        """Write `data` at `address`, then read it back: BusError naming `what` if the servo did not keep it."""
+    def _write(self, servo_id: int, address: int, data: bytes) -> tuple[int, int]:
+        """(the SDK's result, the servo's error bits) of writing `data` at `address`, tried again after a lost or
+        late status packet (writing the same value twice is harmless)."""
         for _ in range(PING_ATTEMPTS):
-            result, _ = self.packets.writeTxRx(self.port, servo_id, address, len(data), list(data))
+            result, error = self.packets.writeTxRx(self.port, servo_id, address, len(data), list(data))
             if result == COMM_SUCCESS:
                 break
+        return result, error
+
+    def _write_checked(self, servo_id: int, address: int, data: bytes, what: str) -> None:
+        """Write `data` at `address`, then read it back: BusError naming `what` if the servo did not keep it."""
+        self._write(servo_id, address, data)
         if self._read(servo_id, address, len(data))[0] != data:
             raise BusError(f"{self._who(servo_id)} did not keep its {what}")
 
@@ -172,10 +178,7 @@ class ServoBus:
         if not on:
             return self.torque_off(ids)
         for servo_id in ids:
-            for _ in range(PING_ATTEMPTS):  # writing Torque Enable again is harmless; a lost status packet is not a no
-                result, error = self.packets.write1ByteTxRx(self.port, servo_id, TORQUE_ENABLE, 1)
-                if result == COMM_SUCCESS:
-                    break
+            result, error = self._write(servo_id, TORQUE_ENABLE, b"\x01")
             if result != COMM_SUCCESS:
                 raise BusError(f"{self._who(servo_id)} did not take torque on: "
                                f"{self.packets.getTxRxResult(result)}")

@@ -36,16 +36,16 @@ from hex_common.diagnostics import Diagnostics
 from hex_common.executor import run_nodes
 from hex_common.contract import COMMAND_DEPTH, DRIVER_NODE, DRIVER_STATUS, DRIVER_TORQUE, JOINT_COMMANDS, JOINT_STATES, \
     SIM_RESET
-from hex_common.robot_model import JOINT_NAMES, STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel, neutral_stance
+from hex_common.robot_model import JOINT_NAMES, SERVO_ALARMS, STANCE_CLEARANCE, STANCE_FEMUR, PhantomXModel, neutral_stance
 
 from .bus import BusError, PortLost, ServoBus
 from .calibration import DEFAULT_CALIBRATION, CalibrationError, load_calibration
 from .driver import DriverCore
 from .parameters import declare_parameters
-from .protocol import ERROR_BITS, describe_errors, error_bits, moving_speed
+from .protocol import describe_errors, error_bits, moving_speed
 
 PARK_TIMEOUT = 5.0  # [s] to walk to the neutral stance at the speed limit
-ALARMS = sum(bit for bit, name in ERROR_BITS.items() if name in ("overheating", "overload"))  # torque off for all
+ALARMS = error_bits(SERVO_ALARMS)  # overheating, overload: torque off for all
 
 
 class DriverNode(Node):

@@ -31,23 +31,42 @@ def _report():
     return tick_report_msg(TickReport(ContactSample.zero(), np.full(len(JOINT_NAMES), 25.0)), time_msg(10**9))
 
 
-@settings(max_examples=200, deadline=None)
-@given(st.sampled_from(["impulse", "thorax_time", "self_contact_time", "servo_temperatures"]),
-       st.text(max_size=30))
-def test_a_value_that_is_not_its_numbers_is_refused_naming_the_report(key, text):
+_KEYS = {"impulse": len(LINK_KINDS), "thorax_time": 1, "self_contact_time": 1, "servo_temperatures": len(JOINT_NAMES)}
+
+
+def _with(key: str, text: str):
     msg = _report()
-    kv = next(v for v in msg.status[0].values if v.key == key)
-    kv.value = text
-    expected = {"impulse": len(LINK_KINDS), "servo_temperatures": len(JOINT_NAMES)}.get(key, 1)
-    try:
-        if key in ("impulse", "servo_temperatures"):
-            valid = np.array(text.split(), dtype=float).shape == (expected,)
-        else:
-            valid = float(text) is not None
-    except ValueError:
-        valid = False
-    if valid:
-        tick_report_from_msg(msg)
+    next(v for v in msg.status[0].values if v.key == key).value = text
+    return msg
+
+
+def _parsed(report: TickReport, key: str) -> list[float]:
+    c = report.contacts
+    return {"impulse": list(c.impulse), "thorax_time": [c.thorax_time], "self_contact_time": [c.self_contact_time],
+            "servo_temperatures": list(report.servo_temperatures)}[key]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.sampled_from(sorted(_KEYS)), st.data(), st.sampled_from([" ", "  ", "\t", " \n "]))
+def test_a_value_of_its_numbers_written_any_way_reads_back_as_them(key, data, gap):
+    numbers = data.draw(st.lists(FLOATS, min_size=_KEYS[key], max_size=_KEYS[key]))
+    _, back = tick_report_from_msg(_with(key, gap.join(map(repr, numbers))))
+    assert _parsed(back, key) == numbers
+
+
+_TOKEN = st.one_of(FLOATS.map(repr), st.sampled_from(["nan", "inf", "-inf", "NaN", "1e999"]),
+                   st.text(st.sampled_from(list("xyz,;_()")), min_size=1, max_size=4))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(sorted(_KEYS)), st.lists(_TOKEN, max_size=25))
+def test_a_value_that_is_not_its_count_of_finite_numbers_is_refused_naming_the_report(key, tokens):
+    def finite(token):
+        return token not in ("nan", "inf", "-inf", "NaN", "1e999") and not set(token) & set("xyz,;_()")
+    good = len(tokens) == _KEYS[key] and all(finite(t) for t in tokens)  # rule stated apart from the parser
+    msg = _with(key, " ".join(tokens))
+    if good:
+        assert _parsed(tick_report_from_msg(msg)[1], key) == [float(t) for t in tokens]
     else:
         with pytest.raises(ValueError, match="malformed sim/tick_report message"):
             tick_report_from_msg(msg)

@@ -128,6 +128,9 @@ def tick_report_from_msg(msg: DiagnosticArray) -> tuple[int, TickReport]:
             raise ValueError(f"{len(impulse)} impulses and {len(temps)} temperatures, not {len(LINK_KINDS)} "
                              f"and {len(JOINT_NAMES)}")
         sample = ContactSample(impulse, float(values["thorax_time"]), float(values["self_contact_time"]))
+        if not (np.isfinite(impulse).all() and np.isfinite(temps).all()
+                and np.isfinite([sample.thorax_time, sample.self_contact_time]).all()):
+            raise ValueError("a value is not finite (a World never publishes a state that is not)")
     except StopIteration:
         raise ValueError(f"malformed sim/tick_report message: no {TICK_REPORT_STATUS} status") from None
     except (KeyError, ValueError) as err:

@@ -55,7 +55,12 @@ DAMAGES = {
     "a generation that is text": (_first_record(lambda r: r.update(generation="x")),
                                   "individuals.jsonl:1: a record needs a whole generation and individual"),
     "a genome of strings": (_first_record(lambda r: r.update(genome=["a"] * 24)),
-                            "individuals.jsonl:1: generation 0 individual 0 has no genome of finite numbers"),
+                            "individuals.jsonl:1: generation 0 individual 0 has no genome of 24 finite numbers"),
+    "a genome of 23 genes": (_first_record(lambda r: r.update(genome=r["genome"][:23])),
+                             "individuals.jsonl:1: generation 0 individual 0 has no genome of 24 finite numbers"),
+    "a record written twice": (lambda f: (f / "individuals.jsonl").write_text(
+        (f / "individuals.jsonl").read_text() + _lines(f / "individuals.jsonl")[0] + "\n"),
+        "generation 0 individual 0 is already recorded on line 1"),
 }
 
 
@@ -104,12 +109,15 @@ def test_any_json_line_in_the_log_is_a_record_or_a_refusal_naming_its_line(small
     lines = _lines(small_run / "individuals.jsonl")
     log = tmp_path / "individuals.jsonl"
     log.write_text("\n".join([*lines[:where], json.dumps(line), *lines[where:]]) + "\n")
+    original = read_records(small_run / "individuals.jsonl")
     try:
         records = read_records(log)
     except ValueError as err:
-        assert f"individuals.jsonl:{where + 1}" in str(err)
-    else:
-        assert all(isinstance(r["genome"], list) and isinstance(r["result"], dict) for r in records.values())
+        assert f"individuals.jsonl:{where + 1}" in str(err) or (  # or the original line it would replace
+            f"is already recorded on line {where + 1}" in str(err))
+    else:  # a record of its own, and every original record still there, unchanged
+        assert len(records) == len(original) + 1 and all(records[k] == r for k, r in original.items())
+        assert all(len(r["genome"]) == 24 and isinstance(r["result"], dict) for r in records.values())
 
 
 @pytest.mark.parametrize("out", ["/dev/null/runs", "/proc/1/runs"])

@@ -10,6 +10,8 @@ import os
 import sys
 from pathlib import Path
 
+from hex_controller.gait import GENES
+
 
 def versions() -> dict:
     from importlib.metadata import PackageNotFoundError, version
@@ -116,7 +118,7 @@ def read_records(path: Path) -> dict[tuple, dict]:
         lines = path.read_text().splitlines()
     except (OSError, UnicodeDecodeError) as err:
         raise ValueError(f"{path} cannot be read ({getattr(err, 'strerror', None) or err}): the log is damaged") from None
-    records = {}
+    records, lines_of = {}, {}
     for n, line in enumerate(lines, 1):
         try:
             r = json.loads(line)
@@ -126,7 +128,11 @@ def read_records(path: Path) -> dict[tuple, dict]:
             raise ValueError(f"{path}:{n} is not a JSON record: the log is damaged") from None
         if problem := _record_problem(r):
             raise ValueError(f"{path}:{n}: {problem}: the log is damaged (or was edited)")
-        records[(r["generation"], r["individual"])] = r
+        key = (r["generation"], r["individual"])
+        if key in records:  # a run appends each individual once: a second line would silently replace the first
+            raise ValueError(f"{path}:{n}: generation {key[0]} individual {key[1]} is already recorded on line "
+                             f"{lines_of[key]}: the log is damaged (or was edited)")
+        records[key], lines_of[key] = r, n
     return records
 
 
@@ -140,8 +146,8 @@ def _record_problem(r) -> str:
     if not isinstance(r, dict) or not whole(r.get("generation")) or not whole(r.get("individual")):
         return "a record needs a whole generation and individual"
     genome = r.get("genome")
-    if not (isinstance(genome, list) and genome and all(number(g) for g in genome)):
-        return f"generation {r['generation']} individual {r['individual']} has no genome of finite numbers"
+    if not (isinstance(genome, list) and len(genome) == len(GENES) and all(number(g) for g in genome)):
+        return f"generation {r['generation']} individual {r['individual']} has no genome of {len(GENES)} finite numbers"
     result = r.get("result")
     if not (isinstance(result, dict) and all(number(result.get(k)) for k in ("fitness", "distance"))):
         return (f"generation {r['generation']} individual {r['individual']} has no result with a finite fitness "

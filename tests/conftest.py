@@ -115,18 +115,21 @@ class Probe:
                 futures.append(client.call_async(request))
         return next(f for f in futures if f.done()).result()
 
-    def parameter_setter(self, node_name: str, timeout: float = 20.0):
-        """set(**values) -> the SetParametersResult list of `node_name`'s set_parameters service."""
-        from rcl_interfaces.srv import SetParameters
+    def parameter_setter(self, node_name: str, timeout: float = 20.0, atomic: bool = False):
+        """set(**values) -> the SetParametersResult list of `node_name`'s set_parameters service
+        (atomic: its set_parameters_atomically service, as the evolver's trial client uses; one result)."""
+        from rcl_interfaces.srv import SetParameters, SetParametersAtomically
         from rclpy.parameter import Parameter
 
-        client = self.node.create_client(SetParameters, f"{node_name}/set_parameters")
+        srv, name = (SetParametersAtomically, "set_parameters_atomically") if atomic else (SetParameters, "set_parameters")
+        client = self.node.create_client(srv, f"{node_name}/{name}")
         if not client.wait_for_service(timeout_sec=timeout):
-            raise TimeoutError(f"{node_name}/set_parameters did not appear in {timeout} s")
+            raise TimeoutError(f"{node_name}/{name} did not appear in {timeout} s")
 
         def set_values(**values):
             params = [Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]
-            return self.call(client, SetParameters.Request(parameters=params), resend_after=3.0).results
+            response = self.call(client, srv.Request(parameters=params), resend_after=3.0)
+            return [response.result] if atomic else response.results
 
         return set_values
 

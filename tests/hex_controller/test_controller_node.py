@@ -47,9 +47,24 @@ def test_a_bad_genome_is_refused_with_its_reason_and_the_gait_is_unchanged(contr
 
 
 def test_a_bad_genome_set_with_good_parameters_applies_none_of_them(controller):
-    probe, _, set_params, genome, _ = controller
-    results = set_params(genome=[9.0] * 24)
-    assert not results[0].successful
+    """As the evolver's trial client sets them: genome, frequency and horizon in one atomic request."""
+    probe, _, _, _, _ = controller
+    getter = probe.node.create_client(GetParameters, "hex_controller/get_parameters")
+    names = ["genome", "frequency", "horizon"]
+
+    def values():
+        response = probe.call(getter, GetParameters.Request(names=names), resend_after=3.0)
+        genome, frequency, horizon = response.values
+        return list(genome.double_array_value), frequency.double_value, horizon.integer_value
+
+    before = values()
+    assert before[1] != 2.0 and before[2] != 5
+    set_atomically = probe.parameter_setter("hex_controller", atomic=True)
+    (result,) = set_atomically(genome=[9.0] * 24, frequency=2.0, horizon=5)
+    assert not result.successful and "is 9.0" in result.reason
+    assert values() == before
+    (result,) = set_atomically(frequency=2.0, horizon=5)  # the same good values alone are applied
+    assert result.successful and values()[1:] == (2.0, 5)
 
 
 def test_commands_follow_the_clock_once_armed_stamped_with_the_tick(controller):

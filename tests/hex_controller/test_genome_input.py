@@ -4,7 +4,7 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from hex_controller.gait import GenomeError, validate_genome
+from hex_controller.gait import GENES, GaitConfig, GenomeError, validate_genome
 from hex_controller.genome_io import dump_gait, load_gait
 
 _scalar = st.one_of(st.none(), st.booleans(), st.integers(-5, 5), st.floats(allow_nan=True, allow_infinity=True),
@@ -24,6 +24,28 @@ def test_any_yaml_genome_file_loads_or_is_refused_with_a_genome_error(tmp_path, 
         return
     np.testing.assert_array_equal(validate_genome(values), values)  # what loads is a valid genome and gait
     assert config.frequency > 0
+
+
+_gene = [st.sampled_from(g.discrete) if g.discrete else st.floats(g.low, g.high) for g in GENES]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(genome=st.tuples(*_gene), frequency=st.floats(0.01, 10.0), coxa=st.floats(0.0, 1.5),
+       bad=st.none() | st.tuples(st.integers(0, len(GENES) - 1), st.sampled_from(["below", "above", "nan"])))
+def test_a_genome_in_bounds_loads_as_written_and_one_gene_out_of_bounds_is_named(tmp_path, genome, frequency, coxa,
+                                                                                bad):
+    genome = list(genome)
+    if bad:  # one gene pushed out of its bounds (or made NaN): refused, naming that gene
+        i, how = bad
+        genome[i] = {"below": GENES[i].low - 0.5, "above": GENES[i].high + 0.5, "nan": float("nan")}[how]
+    path = tmp_path / "g.yaml"
+    path.write_text(yaml.safe_dump({"gait": {"frequency": frequency, "coxa_amplitude": coxa}, "genome": genome}))
+    if bad:
+        with pytest.raises(GenomeError, match=f"gene {GENES[bad[0]].name} is "):
+            load_gait(str(path))
+        return
+    values, config = load_gait(str(path))
+    assert values.tolist() == genome and config == GaitConfig(frequency=frequency, coxa_amplitude=coxa)
 
 
 @pytest.mark.parametrize("content, message", [

@@ -81,8 +81,17 @@ def test_hex_transfer_ranks_one_generation_in_both_engines(mujoco_run, capsys):
     assert transfer([str(mujoco_run), "--generation", "1", "--genomes", "3", "--seeds", "100", "--duration", "3",
                      "--workers", "1"]) == 0
     line = capsys.readouterr().out
-    rho = float(line.rsplit(" ", 1)[1])
-    assert "3 genomes of generation 1, course seed 100" in line and -1.0 <= rho <= 1.0
+    from scipy.stats import spearmanr
+    from hex_evolver.report.transfer import generation_genomes
+    from hex_evolver.spec import TrialSpec
+    from hex_evolver.trials.inproc import run_inproc
+    from hex_sim.world import PhysicsConfig
+
+    fitness = {e: [run_inproc(TrialSpec(genome=g, gait=gait, course="paper", seed=100, duration=3.0,
+                                        physics=PhysicsConfig(engine=e))).fitness
+                   for g, gait in generation_genomes(mujoco_run, 1, 3)] for e in ("pybullet", "mujoco")}
+    rho = spearmanr(fitness["pybullet"], fitness["mujoco"]).statistic  # the same genomes, walked here in each engine
+    assert f"3 genomes of generation 1, course seed 100: Spearman's rho of their fitness, pybullet vs mujoco {rho:.2f}" in line
 
 
 @pytest.mark.parametrize("args, message", [

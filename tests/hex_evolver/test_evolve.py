@@ -155,7 +155,11 @@ def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path, optimizer):
     proc.wait()
     done = records(tmp_path / "k")
     assert 3 <= len(done) < 12
-    assert all(read_trial(tmp_path / "k" / r["trial_file"]) for r in done.values())  # every finished MCAP reads
+    for record in done.values():  # every finished MCAP reads back whole: its genome, and the result the log has
+        metadata, messages = read_trial(tmp_path / "k" / record["trial_file"])
+        assert metadata["genome"] == record["genome"]
+        values = {kv.key: kv.value for kv in messages["/listener/result"][-1][1].values}
+        assert float(values["fitness"]) == record["result"]["fitness"]
     assert evolve(["--resume", str(tmp_path / "k"), "--inproc", "--workers", "1", "--no-report"]) == 0
     assert len(records(tmp_path / "k")) == 12
     assert not list((tmp_path / "k" / "trials").glob("*.part"))  # the trial in flight was run again

@@ -92,6 +92,7 @@ def test_a_map_elites_run_writes_a_repertoire_one_gait_per_class_it_made_progres
         best = max(e["scores"][c] for e in rep["elites"])
         assert entry["score"] == best > 0
         genome, _ = load_gait(str(map_elites_run / "repertoire" / entry["file"]))  # a genome hex-trial takes
+        np.testing.assert_array_equal(genome, records[(entry["generation"], entry["individual"])]["genome"])
     seeds = load_repertoire(map_elites_run / "repertoire")
     assert [name for name, _ in seeds] == [rep["classes"][c]["file"] for c in rep["classes"]]
 

@@ -45,7 +45,7 @@ def test_it_asks_valid_genomes_and_finishes_after_its_budget(name):
         told += 1
         assert opt.generation == told
     assert told == CONFIG.generations
-    with pytest.raises(RuntimeError):
+    with pytest.raises(RuntimeError, match=f"the run is complete after {CONFIG.generations} generations"):
         opt.ask()
 
 
@@ -56,7 +56,7 @@ def test_bad_tells_are_refused_and_change_nothing(name):
     genomes = opt.ask()
     before = json.dumps(opt.state())
     for bad in ([0.0] * (CONFIG.population - 1), [0.0] * (CONFIG.population - 1) + [float("nan")]):
-        with pytest.raises(ValueError):
+        with pytest.raises(ValueError, match=rf"tell\(\) needs {CONFIG.population} finite fitnesses, in ask\(\) order"):
             opt.tell(bad, results(genomes)[:len(bad)])
     assert json.dumps(opt.state()) == before
     tell(opt, genomes)

@@ -9,6 +9,7 @@ from hex_controller.gait import GENE_NAMES, GENES
 from hex_controller.genome_io import load_gait
 from hex_evolver.report import analysis as rp
 from hex_evolver.cli.report import main as report
+from hex_evolver.evolution.run import Run
 from hex_evolver.report.document import FIGURES, two_best_table
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -155,8 +156,11 @@ def test_the_report_tables_agree_with_the_run_log(written_report, small_run):
         gen = [r for r in records if r["generation"] == g]
         top = max(gen, key=lambda r: r["result"]["fitness"])
         assert f"| {g} | {top['result']['fitness']:.4f} | {top['result']['distance']:.3f} |" in text
-    assert "## The best gait on 2 unseen course seeds" in text
-    assert "| 1 |" in text and "| 2 |" in text
+    section = text.split("## The best gait on 2 unseen course seeds")[1].split("\n## ")[0]
+    run = Run.open(small_run)
+    seeds = rp.unseen_seeds(run.config.course_seed + run.config.train_seeds - 1, 2)
+    for r in rp.evaluate_on_seeds(lambda s: run.spec(run.vector(best), s), seeds):  # the best, walked again
+        assert f"| {r.seed} | {r.distance:.3f} | {r.fitness:.4f} | {r.end_reason} | {r.elapsed:.1f} |" in section
 
 
 def test_the_report_shows_the_best_gaits_servo_load_from_a_real_trial(written_report, small_run):

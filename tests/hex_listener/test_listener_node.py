@@ -94,6 +94,7 @@ def test_a_physics_blow_up_reported_by_the_sim_ends_the_trial_at_the_last_good_p
 
     probe, results, set_params, pose = listener
     status = probe.node.create_publisher(DiagnosticStatus, "sim/status", LATCHED)
+    assert probe.spin_until(lambda: status.get_subscription_count() > 0, 10)  # so the status goes out at once
     set_params(trial_start=2.0)
     pose.first()
     blow_up = DiagnosticStatus(level=DiagnosticStatus.ERROR, name="hex_sim", message="physics blew up: ...",

@@ -20,8 +20,8 @@ def test_poses_and_reports_in_any_interleaving_come_out_paired_in_tick_order_onc
             t = next(per_topic[kind])
             out += joiner.add_pose(t, f"p{t}") if kind == "pose" else joiner.add_report(t, f"r{t}")
         stamps = [s for s, _, _ in out]
-        assert stamps == sorted(set(stamps)) and all(p == f"p{s}" and r == f"r{s}" for s, p, r in out)
-        assert stamps[-1] == 29
+        # each topic arrives in tick order, so both halves of tick t come before those of t + 1: every tick pairs
+        assert stamps == list(range(30)) and all(p == f"p{s}" and r == f"r{s}" for s, p, r in out)
 
 
 def test_without_reports_a_pose_passes_at_once_and_a_repeat_does_not():

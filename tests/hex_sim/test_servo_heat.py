@@ -42,7 +42,7 @@ def test_a_servo_held_at_stall_overheats_at_the_documented_time():
     assert not bank.enabled[0] and bank.step(np.array([0.0]), np.array([0.0]))[2][0] == 0.0  # torque cut for good
     bank.advance(np.array([0.0]))  # MuJoCo's path: the DC motor's torque alone
     assert bank.available[0] == 0.0
-    with pytest.raises(ValueError):  # only an alarm cuts a servo (the bank's all-on shortcut relies on it)
+    with pytest.raises(ValueError, match="read-only"):  # only an alarm cuts a servo (the bank's all-on shortcut relies on it)
         bank.enabled[0] = True
 
 

@@ -34,6 +34,13 @@ def test_no_drift_and_no_jitter_for_30_s(standing):
     assert joint_speeds[40:].max() < 0.001  # [rad/s] then still
 
 
+def test_the_ground_carries_the_robots_whole_weight_and_no_more(standing):
+    world, _, states = standing
+    last = states[-round(10 * world.physics.control_rate):]  # the last 10 s, settled on flat ground
+    weight = sum(s.report.contacts.impulse.sum() for s in last) / 10.0  # [N] normal impulse per second
+    assert weight == pytest.approx(world.model.total_mass * world.physics.gravity, rel=0.02)
+
+
 def test_holding_the_stance_is_within_the_servo_torque(standing):
     _, _, states = standing
     efforts = np.array([s.joint_efforts for s in states])

@@ -147,7 +147,7 @@ def test_non_finite_targets_never_reach_the_physics():
         bad[4] = math.nan
         with pytest.raises(ValueError, match="18 finite joint angles"):
             world.step(bad)
-        with pytest.raises(ValueError):
+        with pytest.raises(ValueError, match="18 finite joint angles"):
             world.step(world.stance[:17])
         assert world.time == 0.0
 

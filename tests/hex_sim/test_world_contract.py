@@ -50,8 +50,12 @@ def test_a_step_is_one_control_period_and_the_report_covers_it(world):
     states = _walk(world, 4)
     period = 1.0 / world.physics.control_rate
     assert [s.time for s in states] == pytest.approx([k * period for k in range(5)], abs=1e-12)
-    weight = sum(s.report.contacts.impulse.sum() for s in states[1:]) / (4 * period)
-    assert 0.5 * 9.81 * 2.0 < weight < 2 * 9.81 * 2.0  # the ground carries the robot's ~2 kg
+    # a report's impulses are its whole control period's: standing on flat ground, they carry the robot's weight
+    # (on the step field, feet pressed against the sides of steps add normal impulse that carries nothing)
+    world.reset(load_course("flat"), 0)
+    standing = [world.step(world.stance) for _ in range(4)]
+    weight = sum(s.report.contacts.impulse.sum() for s in standing) / (4 * period)
+    assert weight == pytest.approx(world.model.total_mass * world.physics.gravity, rel=0.02)
 
 
 def test_the_same_reset_and_goals_give_the_same_states_to_the_bit(world):

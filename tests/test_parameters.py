@@ -48,3 +48,39 @@ def test_non_finite_and_absurd_values_are_refused_and_change_nothing(rclpy_conte
 def test_a_start_up_value_out_of_range_exits_2_with_the_reason(start_node):
     p = start_node("hex_listener.listener_node", "--ros-args", "-p", "tick_timeout:=.nan")
     assert p.proc.wait(30) == 2 and "tick_timeout out of range" in p.log(), p.log()
+
+
+@pytest.mark.parametrize("module, prog", [
+    ("hex_controller.controller_node", "hex-controller"), ("hex_listener.listener_node", "hex-listener"),
+    ("hex_evolver.trials.worker", "hex-worker"), ("hex_phantomx_driver.driver_node", "hex-phantomx-driver"),
+])
+def test_arguments_outside_the_ros_args_are_refused_not_ignored(start_node, module, prog):
+    """`hex-controller -p frequency:=2.0` (no --ros-args) used to run with the default frequency."""
+    p = start_node(module, "-p", "frequency:=2.0")
+    assert p.proc.wait(30) == 2, p.log()
+    assert f"{prog}: unrecognized arguments '-p frequency:=2.0'" in p.log() and "--ros-args -p name:=value" in p.log()
+
+
+@pytest.mark.parametrize("module", ["hex_controller.controller_node", "hex_listener.listener_node"])
+def test_a_start_up_value_the_node_refuses_when_set_is_refused_at_start_up(start_node, module):
+    """A 7 Hz control rate (a period of no whole nanoseconds) failed at the first tick instead."""
+    p = start_node(module, "--ros-args", "-p", "control_rate:=7.0")
+    assert p.proc.wait(30) == 2, p.log()
+    assert "a start-up parameter is refused: control_rate 7.0 Hz gives a period of" in p.log()
+
+
+@pytest.mark.parametrize("name, bad, reason", [
+    ("seed", -1, "course seed must be a non-negative integer, got -1"), ("engine", "ode", "unknown physics engine 'ode'"), ("course", "moon", "unknown course 'moon'"),
+    ("course_yaml", "name: x\nlength: [", "course file paper is not valid YAML: line 2"), ("dynamics", "{oops", "parameter 'dynamics' must be the JSON"),
+    ("control_rate", 7.0, "must be a whole multiple of control_rate (7.0 Hz)"),
+])
+def test_the_sim_refuses_when_set_what_its_reset_would_refuse(rclpy_context, name, bad, reason):
+    node = _nodes()["sim"](context=rclpy_context)
+    try:
+        before = node.get_parameter(name).value
+        result = node.set_parameters([Parameter(name, value=bad)])[0]
+        assert not result.successful and reason in result.reason, result.reason
+        assert node.get_parameter(name).value == before
+        assert node.set_parameters([Parameter("seed", value=3)])[0].successful  # a good value still goes through
+    finally:
+        node.destroy_node()

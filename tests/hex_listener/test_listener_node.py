@@ -52,6 +52,25 @@ def test_an_armed_listener_ends_the_trial_at_its_duration_with_the_named_parts(l
     assert result.distance == pytest.approx(0.4) and result.fitness == pytest.approx(0.95 * 0.4 + 0.05)
 
 
+def test_a_trial_start_given_at_start_up_arms_the_listener(start_node, probe):
+    """`hex-listener --ros-args -p trial_start:=2.0` scores the trial, as a later parameter set would."""
+    start_node("hex_listener.listener_node", "--ros-args", "-p", "tick_reports:=false", "-p", "trial_start:=2.0",
+               "-p", "duration:=0.5")
+    results = []
+    probe.node.create_subscription(DiagnosticStatus, "listener/result", results.append, LATCHED)
+    odom = probe.node.create_publisher(Odometry, "odom", TICK_QOS)
+    assert probe.spin_until(lambda: odom.get_subscription_count() > 0, 10)
+    for k in range(21):
+        msg = Odometry()
+        ns = 2_000_000_000 + k * PERIOD_NS
+        msg.header.stamp.sec, msg.header.stamp.nanosec = ns // 10**9, ns % 10**9
+        msg.pose.pose.position.x, msg.pose.pose.orientation.w = 0.01 * k, 1.0
+        odom.publish(msg)
+    assert probe.spin_until(lambda: results, 10)
+    start, result, _ = result_from_status(results[-1])
+    assert start == 2.0 and result.end_reason == "time_limit" and result.distance == pytest.approx(0.2)
+
+
 def test_poses_before_the_trial_start_are_ignored_and_tipping_ends_it(listener):
     probe, results, set_params, pose = listener
     set_params(trial_start=2.0)

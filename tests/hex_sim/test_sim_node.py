@@ -217,7 +217,7 @@ def test_a_course_sent_as_text_needs_no_file_on_the_sims_machine_and_a_name_set_
     from hex_sim.course import course_text
 
     _, s = sim()
-    setter = s.probe.parameter_setter("hex_sim")
+    setter = s.probe.parameter_setter("hex_sim", atomic=True)  # as the trial client sends them: one request
     text = course_text("step_field").replace("name: step_field", "name: sent_as_text")
     assert all(r.successful for r in setter(course="/nowhere/on/this/machine.yaml", course_yaml=text))
     reset = s.probe.call(s.reset_client, Trigger.Request())
@@ -225,6 +225,8 @@ def test_a_course_sent_as_text_needs_no_file_on_the_sims_machine_and_a_name_set_
     assert all(r.successful for r in setter(course="paper"))  # a name alone: the name, not the old text
     reset = s.probe.call(s.reset_client, Trigger.Request())
     assert reset.success and json.loads(reset.message)["course"] == "paper"
+    (refused,) = setter(course="/nowhere/on/this/machine.yaml")  # a name alone must name a course here
+    assert not refused.successful and "/nowhere/on/this/machine.yaml" in refused.reason
 
 
 def test_status_also_goes_to_the_standard_diagnostics_and_a_command_flood_logs_a_few_lines(sim):
@@ -246,7 +248,7 @@ def test_status_also_goes_to_the_standard_diagnostics_and_a_command_flood_logs_a
     assert process.log().count("rejected joint command") <= 10  # throttled to 1 a second: not 200 lines
 
 
-def test_bad_dynamics_are_refused_at_the_reset_with_the_reason_and_the_sim_keeps_running(sim):
+def test_bad_dynamics_are_refused_when_set_with_the_reason_and_the_sim_keeps_running(sim):
     import json
 
     _, s = sim()
@@ -254,22 +256,28 @@ def test_bad_dynamics_are_refused_at_the_reset_with_the_reason_and_the_sim_keeps
     for text, reason in [('{"thorax_mass": -1}', "dynamics 'thorax_mass' must be a number in [0.5, 2.0]"),
                          ("not json", "parameter 'dynamics' must be the JSON"),
                          ('{"gravity": 3}', "unknown key(s) ['gravity']")]:
-        assert all(r.successful for r in setter(dynamics=text))
-        reset = s.probe.call(s.reset_client, Trigger.Request())
-        assert not reset.success and reason in reset.message, reset.message
+        (result,) = setter(dynamics=text)
+        assert not result.successful and reason in result.reason, result.reason
+        reset = s.probe.call(s.reset_client, Trigger.Request())  # with the dynamics it had
+        assert reset.success and s.probe.spin_until(lambda: s.status_values().get("dynamics") == "nominal", 5)
     assert all(r.successful for r in setter(dynamics='{"profile": "lab", "latency": 0.01}'))
     reset = s.probe.call(s.reset_client, Trigger.Request())
     assert reset.success and json.loads(reset.message)["seed"] == 0
     assert s.probe.spin_until(lambda: s.status_values().get("dynamics") == "lab", 5)
 
 
-def test_a_course_the_sim_could_not_build_is_refused_at_the_reset_and_the_sim_keeps_running(sim):
+def test_a_course_the_sim_could_not_build_is_refused_at_the_reset_and_the_sim_keeps_running(sim, tmp_path):
     from hex_sim.course import course_text
 
     _, s = sim()
     setter = s.probe.parameter_setter("hex_sim")
     tiny = course_text("step_field").replace("cell_size: 0.2", "cell_size: 0.000001")
-    assert all(r.successful for r in setter(course_yaml=tiny))
+    (result,) = setter(course_yaml=tiny)  # refused when set...
+    assert not result.successful and "'cell_size' 1e-06 m is below 0.05 m" in result.reason, result.reason
+    path = tmp_path / "edited.yaml"
+    path.write_text(course_text("step_field"))
+    assert all(r.successful for r in setter(course=str(path)))
+    path.write_text(tiny)  # ...and at the reset, when the file changed after it was set
     reset = s.probe.call(s.reset_client, Trigger.Request())  # answered: it used to die of a MemoryError
     assert not reset.success and "'cell_size' 1e-06 m is below 0.05 m" in reset.message, reset.message
     assert all(r.successful for r in setter(course="flat"))

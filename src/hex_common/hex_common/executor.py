@@ -26,6 +26,7 @@ from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # private rclpy API
 from rclpy.signals import SignalHandlerGuardCondition  # private rclpy API
+from rclpy.utilities import remove_ros_args
 
 from hex_common.network import local_only
 
@@ -88,17 +89,26 @@ def take_all(sub) -> None:
         sub.callback(taken[0])
 
 
-def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (ValueError,)) -> int:
+def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (ValueError,),
+              own_options: bool = False) -> int:
     """A node executable's whole life: init, make the nodes, spin, always destroy and shut down.
 
-    Errors in `user_errors` (a bad parameter, an unknown course) print `prog: reason` and
-    exit with 2; Ctrl-C and an external shutdown exit with 0.
+    `args`: the whole command line (sys.argv by default). Anything outside its --ros-args is refused
+    unless the executable parses options of its own (`own_options`). Errors in `user_errors` (a bad
+    parameter, an unknown course) print `prog: reason` and exit with 2; Ctrl-C and an external
+    shutdown exit with 0.
     """
     local_only()  # DDS on this machine only, unless the user opted in to the network
     try:
         rclpy.init(args=args)
     except RCLError as err:  # a malformed --ros-args section: a parameter that does not parse, a missing params file
         print(f"{prog}: the --ros-args cannot be read: {err}".rstrip(), file=sys.stderr)
+        return 2
+    extra = [] if own_options else remove_ros_args(sys.argv if args is None else args)[1:]
+    if extra:  # `hex-controller -p frequency:=2.0` would otherwise run with the default frequency
+        rclpy.shutdown()
+        print(f"{prog}: unrecognized arguments {' '.join(extra)!r}: {prog} takes only ROS arguments; put parameters "
+              f"after --ros-args, as in {prog} --ros-args -p name:=value", file=sys.stderr)
         return 2
     nodes = []
     try:

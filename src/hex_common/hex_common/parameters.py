@@ -19,3 +19,13 @@ def describe(description: str, low: float | None = None, high: float | None = No
         else:
             d.floating_point_range = [FloatingPointRange(from_value=float(low), to_value=float(high), step=0.0)]
     return d
+
+
+def check_start_up(node, validate) -> None:
+    """Give a node's set-time check (`validate`, its on-set-parameters callback) its start-up values:
+    what `ros2 param set` would refuse is refused at start-up too, as a ValueError naming the node
+    (executor.run_nodes exits 2 with it), instead of a node that starts and fails at its first tick."""
+    names = [n for n in node.list_parameters([], 0).names if n != "use_sim_time"]
+    result = validate(node.get_parameters(names))
+    if not result.successful:
+        raise ValueError(f"{node.get_name()}: a start-up parameter is refused: {result.reason}")

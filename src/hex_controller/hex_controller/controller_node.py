@@ -20,7 +20,7 @@ from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
 
 from hex_common import contract as c
-from hex_common.parameters import describe
+from hex_common.parameters import check_start_up, describe
 from hex_common.executor import run_nodes
 from hex_common.messages import command_msg, trajectory_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns, stamp_to_ns, trial_time
@@ -54,6 +54,7 @@ class ControllerNode(Node):
         self.genome, self.config = genome, config
         self.start_ns: int | None = None  # None = disarmed
         self._covered_ns = -1  # [ns sim time] the first tick the commands sent so far do not cover
+        check_start_up(self, self._validate)
         self._load_gait_parameters()
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)

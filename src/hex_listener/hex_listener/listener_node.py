@@ -23,7 +23,7 @@ from std_srvs.srv import Trigger
 from hex_common import contract as c
 from hex_common.diagnostics import Diagnostics
 from hex_common.executor import run_nodes
-from hex_common.parameters import describe
+from hex_common.parameters import check_start_up, describe
 from hex_common.messages import tick_report_from_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns, stamp_to_ns
 
@@ -81,14 +81,13 @@ class ListenerNode(Node):
                                                            c.TICK_QOS)]
         self.create_subscription(DiagnosticStatus, c.SIM_STATUS, self._on_sim_status, c.LATCHED_QOS)
         self.create_service(Trigger, c.LISTENER_RESET, self._on_reset)
+        check_start_up(self, self._validate)
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._apply)
-        self.trial_start = c.DISARMED
-        self.gate = TrialGate(self._limits())
         self.last_odom: Odometry | None = None
         self.last_report: DiagnosticArray | None = None
-        self._last_progress = time.monotonic()
         self._last_status = 0.0
+        self._arm(float(self.get_parameter(c.TRIAL_START).value))  # -p trial_start:=T arms it, as a later set does
         self.create_timer(0.1, self._watchdog)
 
     @property

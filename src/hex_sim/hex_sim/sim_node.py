@@ -17,6 +17,7 @@ import time
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
@@ -37,7 +38,7 @@ from hex_common.timebase import NS_PER_S, control_period_ns, stamp_to_ns
 from .course import CourseError, build_terrain, load_course, parse_course_text
 from .dynamics import Dynamics
 from .lockstep import Lockstep
-from .world import ENGINES, PhysicsBlowUp, PhysicsConfig, World, make_world
+from .world import ENGINES, PhysicsBlowUp, PhysicsConfig, World, check_engine, make_world
 
 _RETRANSMIT_PERIOD = 0.1  # [s wall] re-publish the awaited tick for late joiners
 
@@ -77,6 +78,7 @@ class SimNode(Node):
         self.create_service(Trigger, c.SIM_RESET, self._on_reset)
         self.world: World | None = None
         self._course_from_yaml = True  # False once `course` is set without `course_yaml`: the name wins
+        self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(self._on_parameters)
         self.lockstep = Lockstep(0, lockstep=self.mode == "lockstep")
         self._reset_world()
@@ -96,20 +98,33 @@ class SimNode(Node):
     def sim_time(self) -> float:
         return self.sim_time_ns / NS_PER_S
 
-    def _physics(self) -> PhysicsConfig:
-        get = lambda name: self.get_parameter(name).value  # noqa: E731
-        return PhysicsConfig(engine=str(get("engine")), physics_rate=float(get("physics_rate")),
-                             control_rate=float(get("control_rate")),
-                             solver_iterations=int(get("solver_iterations")))
+    def _setup(self, changes: dict | None = None, from_yaml: bool | None = None):
+        """(physics, control period [ns], course, seed, dynamics) of the parameters with `changes`
+        applied; CourseError or ValueError naming what is wrong, before anything is replaced."""
+        get = lambda name: (changes or {}).get(name, self.get_parameter(name).value)  # noqa: E731
+        physics = PhysicsConfig(engine=str(get("engine")), physics_rate=float(get("physics_rate")),
+                                control_rate=float(get("control_rate")), solver_iterations=int(get("solver_iterations")))
+        check_engine(physics.engine)
+        period_ns = control_period_ns(physics.control_rate)
+        text, name = get("course_yaml"), get("course")
+        from_yaml = self._course_from_yaml if from_yaml is None else from_yaml
+        course = parse_course_text(text, source=name) if text and from_yaml else load_course(name)
+        seed = int(get("seed"))
+        build_terrain(course, seed)
+        return physics, period_ns, course, seed, _dynamics(get("dynamics"))
+
+    def _validate(self, params) -> SetParametersResult:
+        """What sim/reset would refuse is refused when set (`ros2 param set /hex_sim seed -1`)."""
+        changes = {p.name: p.value for p in params}
+        from_yaml = "course_yaml" in changes if {"course", "course_yaml"} & set(changes) else None
+        try:
+            self._setup(changes, from_yaml)
+        except (CourseError, ValueError, TypeError) as err:
+            return SetParametersResult(successful=False, reason=str(err))
+        return SetParametersResult(successful=True)
 
     def _reset_world(self) -> None:
-        physics = self._physics()
-        period_ns = control_period_ns(physics.control_rate)  # refuse before anything is replaced
-        text, name = self.get_parameter("course_yaml").value, self.get_parameter("course").value
-        course = parse_course_text(text, source=name) if text and self._course_from_yaml else load_course(name)
-        seed = int(self.get_parameter("seed").value)
-        build_terrain(course, seed)
-        dynamics = _dynamics(self.get_parameter("dynamics").value)
+        physics, period_ns, course, seed, dynamics = self._setup()  # refused before anything is replaced
         if self.world is not None and self.world.physics != physics:
             self.world.close()
             self.world = None
@@ -266,7 +281,7 @@ def main(args: list[str] | None = None) -> int:
         return 0
     if opts.render_course:
         return _render(opts)
-    return run_nodes(lambda: [SimNode()], argv, "hex-sim", (CourseError, ValueError))
+    return run_nodes(lambda: [SimNode()], argv, "hex-sim", (CourseError, ValueError), own_options=True)
 
 
 def _render(opts: argparse.Namespace) -> int:

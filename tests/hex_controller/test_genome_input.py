@@ -68,6 +68,17 @@ def test_bad_genome_files_are_named(tmp_path, content, message):
         load_gait(str(path))
 
 
+def test_genes_written_in_exponent_form_are_numbers(tmp_path):
+    """`5e-1` is 0.5 (YAML 1.2); PyYAML's YAML 1.1 made it the string '5e-1' and the file was refused."""
+    genome, gait = load_gait("all_terrain")
+    path = tmp_path / "g.yaml"
+    path.write_text(f"gait: {{frequency: 1e0, coxa_amplitude: {gait.coxa_amplitude}}}\n"
+                    f"genome: [{', '.join(f'{g:e}' for g in genome)}]\n")
+    values, config = load_gait(str(path))
+    np.testing.assert_allclose(values, genome, rtol=1e-6)
+    assert config.frequency == 1.0 and isinstance(config.frequency, float)
+
+
 def test_strings_and_booleans_are_not_genes_however_float_reads_them():
     genome, _ = load_gait("all_terrain")
     for bad in (["1.0"] * 24, [True] * 24, "1" * 24):

@@ -100,6 +100,16 @@ def test_missing_and_unknown_course_files(tmp_path):
         parse_course(missing)
 
 
+def test_numbers_in_exponent_form_read_as_numbers_as_yaml_1_2_reads_them():
+    """PyYAML (YAML 1.1) reads `5e-2` as a string: a course written so was refused as not a number."""
+    from hex_sim.course import course_text
+
+    text = course_text("step_field")
+    assert "cell_size: 0.2" in text
+    course = parse_course_text(text.replace("cell_size: 0.2", "cell_size: 2e-1"), source="exponent")
+    assert course.cell_size == 0.2 and course == parse_course_text(text, source="exponent")
+
+
 def test_course_seed_must_be_a_non_negative_integer():
     with pytest.raises(CourseError, match="non-negative integer"):
         build_terrain(load_course("paper"), -1)

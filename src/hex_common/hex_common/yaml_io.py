@@ -1,5 +1,30 @@
-"""A YAML parse error as one line: where and what (PyYAML's own text spans several lines with carets)."""
+"""YAML as every file of this project is read: numbers as YAML 1.2 reads them, parse errors in one line.
+
+PyYAML follows YAML 1.1, where a float needs a dot: `5e-2` and `1e3` are read as the strings
+'5e-2' and '1e3', and a course, genome or profile written that way was refused as "not a number".
+`safe_load` reads them as the floats YAML 1.2 (and every other YAML library) reads.
+"""
 from __future__ import annotations
+
+import re
+
+import yaml
+
+
+class _Loader(yaml.SafeLoader):
+    pass
+
+
+_FLOAT_1_2 = re.compile(r"""^(?:[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)(?:[eE][-+]?[0-9]+)?
+                            |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""", re.X)
+_Loader.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:float"]
+                                   for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+_Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_1_2, list("-+0123456789."))
+
+
+def safe_load(text):
+    """yaml.safe_load, with YAML 1.2 floats (`5e-2` is 0.05); an integer stays an int."""
+    return yaml.load(text, Loader=_Loader)
 
 
 def describe(err: Exception) -> str:

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hex_common.yaml_errors import describe as describe_yaml
+from hex_common.yaml_io import describe as describe_yaml, safe_load as load_yaml
 
 from .gait import GENE_NAMES, GaitConfig, GenomeError, validate_genome
 
@@ -57,7 +57,7 @@ def load_gait(name_or_path: str | Path) -> tuple[np.ndarray, GaitConfig]:
     if not path.suffix:
         path = GAITS_DIR / f"{name_or_path}.yaml"
     try:
-        data = yaml.safe_load(path.read_text())
+        data = load_yaml(path.read_text())
     except OSError as err:
         shipped = ", ".join(sorted(p.stem for p in GAITS_DIR.glob("*.yaml")))
         raise GenomeError(f"cannot read genome file {path}: {err.strerror} (shipped gaits: {shipped})") from err

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from hex_common.yaml_errors import describe as describe_yaml
+from hex_common.yaml_io import describe as describe_yaml, safe_load as load_yaml
 
 from .materials import SURFACES
 
@@ -200,7 +200,7 @@ def course_text(name_or_path: str | Path) -> str:
 def parse_course_text(text: str, source: str = "<text>") -> Course:
     """A course from its YAML text (`source` names it in errors)."""
     try:
-        data = yaml.safe_load(text)
+        data = load_yaml(text)
     except yaml.YAMLError as err:
         raise CourseError(f"course file {source} is not valid YAML: {describe_yaml(err)}") from None
     return parse_course(data, source=source)

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from hex_common.robot_model import PhantomXModel
-from hex_common.yaml_errors import describe as describe_yaml
+from hex_common.yaml_io import describe as describe_yaml, safe_load as load_yaml
 
 from .materials import MATERIALS, pair
 
@@ -141,7 +141,7 @@ def load_profile(source) -> Profile:
         import yaml
 
         try:
-            data = yaml.safe_load(path.read_text())
+            data = load_yaml(path.read_text())
         except (yaml.YAMLError, UnicodeDecodeError) as err:
             raise ProfileError(f"randomisation profile {text}: not YAML ({describe_yaml(err)})") from None
         if not isinstance(data, dict):

@@ -118,5 +118,5 @@ def test_call_order_and_inputs_are_guarded():
     ea.tell([1, 2, 3, 4])
     with pytest.raises(RuntimeError, match="complete after 1 generations"):
         ea.ask()
-    with pytest.raises(ValueError, match="population must be a whole number of at least 2"):
+    with pytest.raises(ValueError, match="population must be a whole number from 2"):
         EAConfig(population=1)

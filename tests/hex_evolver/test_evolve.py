@@ -216,6 +216,10 @@ def one_generation_run(tmp_path_factory):
     ("config.json", lambda c: c["ea"].update(genes="extended"), "genes: 'paper' in the checkpoint, 'extended'"),
     ("checkpoint.json", lambda c: c.update(generation=99), "is at generation 99, outside the run's 0..2"),
     ("config.json", lambda c: c.update(course_seed=7), "was trained on seeds [0, 1], config.json says [7, 8]"),
+    ("config.json", lambda c: c.update(duration=-5), "config.json: duration must be a positive number of seconds"),
+    ("config.json", lambda c: c.update(course="moon"), "config.json: unknown course 'moon'"),
+    ("checkpoint.json", lambda c: c.pop("config"), "checkpoint.json is damaged (no 'config' in it)"),
+    ("checkpoint.json", lambda c: c.update(population="x"), "checkpoint.json is damaged (could not convert"),
 ])
 def test_resuming_a_run_whose_files_no_longer_agree_is_refused_naming_what(one_generation_run, tmp_path, capsys,
                                                                            file, change, message):
@@ -253,9 +257,14 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--population", "1"], "population must be a whole number of at least 2"),
-    (["--population", "0"], "population must be a whole number of at least 2"),
+    (["--population", "1"], "population must be a whole number from 2 (two halves) to 100000"),
+    (["--population", "0"], "population must be a whole number from 2 (two halves) to 100000"),
+    (["--population", "1000000000"], "population must be a whole number from 2 (two halves) to 100000"),
     (["--duration", "0"], "duration must be a positive number"),
+    (["--duration", "0.01"], "duration must be a positive number of seconds, from one control tick (0.025) to a day"),
+    (["--duration", "1e9"], "duration must be a positive number of seconds, from one control tick (0.025) to a day"),
+    (["--cluster", "tcp://127.0.0.1:1", "--duration", "nan"], "duration must be a positive number"),  # not the cluster
+    (["--cluster", "tcp://127.0.0.1:1", "--course", "moon"], "unknown course 'moon'"),
     (["--course-seed", "-1"], "course seed must be a non-negative integer"),
     (["--course", "moon"], "unknown course 'moon'"),
     (["--seed-gait", "nonexistent"], "cannot read genome file"),

@@ -235,6 +235,8 @@ def test_hex_trial_records_the_same_trial_in_process_and_through_the_graph(tmp_p
     for timeout in ("-1", "nan"):
         assert trial([*args, "--timeout", timeout]) == 2
         assert "--timeout must be a positive number of wall seconds" in capsys.readouterr().err
+    assert trial([*args, "--seed", "-1"]) == 2  # refused before the graph's nodes start
+    assert "course seed must be a non-negative integer, got -1" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("horizon", ["0", "3601"])

@@ -17,6 +17,8 @@ CONTROL_RATE = 40.0
 """[Hz] the control tick of sim, controller and listener (fits one AX-12 bus cycle)."""
 TRIAL_DURATION = 90.0
 """[s] a trial's default time limit: the paper's 90 s."""
+MAX_TRIAL_DURATION = 86400.0
+"""[s] the longest trial time limit taken: a day (a servo heat test runs for an hour or two)."""
 CLOCK_START_NS = NS_PER_S
 """Sim time of a trial's first tick, 1 s: use_sim_time treats 0 as "no clock yet"."""
 DISARMED = -1.0

@@ -10,12 +10,21 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from hex_common.contract import TRIAL_DURATION
+from hex_common.contract import CONTROL_RATE, MAX_TRIAL_DURATION, TRIAL_DURATION
 from hex_controller.gait import GaitConfig, validate_genome
 from hex_listener.fitness import TrialLimits
-from hex_sim.course import load_course
+from hex_sim.course import check_seed, load_course
 from hex_sim.dynamics import Dynamics
 from hex_sim.world import PhysicsConfig
+
+
+def check_duration(seconds, what: str = "trial duration") -> float:
+    """`seconds` as a float if it is a trial time limit from one control tick to a day; ValueError otherwise."""
+    ok = isinstance(seconds, (int, float)) and not isinstance(seconds, bool) and math.isfinite(seconds)
+    if not (ok and 1 / CONTROL_RATE <= seconds <= MAX_TRIAL_DURATION):
+        raise ValueError(f"{what} must be a positive number of seconds, from one control tick ({1 / CONTROL_RATE:g}) "
+                         f"to a day ({MAX_TRIAL_DURATION:g}), got {seconds}")
+    return float(seconds)
 
 
 class TrialFailed(RuntimeError):
@@ -35,10 +44,9 @@ class TrialSpec:
 
     def __post_init__(self):
         object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
-        object.__setattr__(self, "duration", float(self.duration))
+        object.__setattr__(self, "duration", check_duration(self.duration))
         object.__setattr__(self, "max_body_contact", float(self.max_body_contact))
-        if not (math.isfinite(self.duration) and self.duration > 0):
-            raise ValueError(f"trial duration must be a positive number of seconds, got {self.duration}")
+        check_seed(self.seed)
         if self.dynamics is not None and not isinstance(self.dynamics, Dynamics):
             raise ValueError(f"dynamics must be a hex_sim.dynamics.Dynamics or None, got {self.dynamics!r}")
         if not self.max_body_contact > 0:

@@ -268,10 +268,16 @@ def _incline(course: Course, seg: Segment, rng: np.random.Generator):
     return prism, [landing] + cells
 
 
-def build_terrain(course: Course, seed: int) -> Terrain:
-    """Draw the course's random parts from `seed` into solid boxes and prisms."""
+def check_seed(seed) -> int:
+    """`seed` if it is a course seed (a non-negative integer); CourseError otherwise."""
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise CourseError(f"course seed must be a non-negative integer, got {seed!r}")
+    return int(seed)
+
+
+def build_terrain(course: Course, seed: int) -> Terrain:
+    """Draw the course's random parts from `seed` into solid boxes and prisms."""
+    check_seed(seed)
     terrain = Terrain(course, int(seed))
     rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(int(seed)).spawn(len(course.segments))]
     for seg, rng in zip(course.segments, rngs):

@@ -230,13 +230,17 @@ def main(argv: list[str] | None = None) -> int:
             raise ValueError("--cluster runs every trial on the cluster: leave out --worker and --robot")
         if opts.shared_storage and not opts.cluster:
             raise ValueError("--shared-storage is for --cluster")
-        config = None if opts.resume is not None else _config(opts)  # bad options refused before a cluster is contacted
-        if opts.live is not None and (config.record if config else Run.open(Path(opts.resume)).config.record) is False:
+        # every option and file checked before a cluster is contacted (or local:N starts its processes)
+        resumed = Run.open(Path(opts.resume)) if opts.resume is not None else None
+        if resumed:
+            resumed.check_resumable()
+        else:
+            (config := _config(opts)).validate()
+        if opts.live is not None and (resumed.config if resumed else config).record is False:
             raise ValueError("--live plays the best trial's recording: leave out --no-record")
         showcase = _showcase(opts.live)
         cluster = _connect(opts.cluster) if opts.cluster else None
-        run = Run.open(Path(opts.resume)) if opts.resume is not None else Run.create(Path(opts.out), config, opts.name)
-        run.check_resumable()
+        run = resumed or Run.create(Path(opts.out), config, opts.name)
     except (ValueError, GenomeError, CourseError, OSError) as err:
         if cluster is not None:
             cluster.close()

@@ -3,7 +3,8 @@
 - Generation 0: `population` Gaussian mutations of the seed gait; the seed itself is not in it
   (with several seed genomes, `--seed-from`: mutations of each in turn).
 - Each generation: parent 1 = the fittest of the first half of the population (in the
-  order it was created), parent 2 = the fittest of the second half.
+  order it was created), parent 2 = the fittest of the second half (an odd population's
+  second half has the one more).
 - Each child: with probability `mutation_prob` a Gaussian mutation of the fitter parent
   (each gene with probability `gene_mutation_prob`), otherwise a two-point crossover of
   the fitter with the other parent (DEAP's cxTwoPoint; the child is its first offspring).
@@ -33,6 +34,10 @@ from .budget import Budget
 from .genes import GENE_SPACES, GeneSpace, gene_space
 
 
+MAX_POPULATION = 100_000
+"""Individuals per generation at most: 500 times the paper's 200, and a checkpoint of tens of MB."""
+
+
 @dataclass(frozen=True)
 class EAConfig:
     population: int = 200  # [-] individuals per generation
@@ -46,8 +51,10 @@ class EAConfig:
 
     def __post_init__(self):
         gene_space(self.genes)
-        if isinstance(self.population, bool) or not isinstance(self.population, int) or self.population < 2:
-            raise ValueError(f"population must be a whole number of at least 2 (two halves), got {self.population!r}")
+        if (isinstance(self.population, bool) or not isinstance(self.population, int)
+                or not 2 <= self.population <= MAX_POPULATION):
+            raise ValueError(f"population must be a whole number from 2 (two halves) to {MAX_POPULATION} (every genome "
+                             f"of a generation is held in memory and in the checkpoint), got {self.population!r}")
         if not isinstance(self.generations, int) or self.generations < 1:
             raise ValueError(f"generations must be a whole number of at least 1, got {self.generations!r}")
         for name in ("mutation_prob", "gene_mutation_prob"):

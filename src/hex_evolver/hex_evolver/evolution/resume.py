@@ -16,7 +16,7 @@ import json
 
 from hex_common.robot_model import MODEL_VERSION
 
-from hex_evolver.evolution.paper_ea import EAConfig
+from hex_evolver.evolution.optimizer import OPTIMIZERS, restore_optimizer
 
 
 def check_resumable(run) -> None:
@@ -29,11 +29,19 @@ def check_resumable(run) -> None:
         state = json.loads((folder / "checkpoint.json").read_text())
         if not isinstance(state, dict):
             raise TypeError("not a mapping")
-        checkpointed = EAConfig(**state["config"]) if "config" in state else config.ea
-        generation = int(state.get("generation", 0))
     except (OSError, json.JSONDecodeError, TypeError, ValueError) as err:
         raise ValueError(f"{folder}/checkpoint.json cannot be read ({err}); the run cannot continue from it") from None
     started = state.get("optimizer", "paper")
+    try:  # the whole optimizer state, as execute() will restore it
+        restored = restore_optimizer(state) if started in OPTIMIZERS else None
+    except KeyError as err:
+        raise ValueError(f"{folder}/checkpoint.json is damaged (no {err} in it); the run cannot continue from "
+                         f"it: start a new run") from None
+    except (TypeError, ValueError, IndexError, AttributeError) as err:
+        raise ValueError(f"{folder}/checkpoint.json is damaged ({err}); the run cannot continue from it: "
+                         f"start a new run") from None
+    checkpointed = restored.config if restored else config.ea
+    generation = restored.generation if restored else 0
     if started != config.optimizer:
         raise ValueError(f"{folder} was started with optimizer {started!r} but its config.json names "
                          f"{config.optimizer!r}: a run continues with the optimizer it started with; "

@@ -13,9 +13,8 @@
 
 Trials are appended to individuals.jsonl (flushed and fsynced) as they finish, and the
 checkpoint is replaced atomically after each generation, so an interrupted run (Ctrl-C or
-kill -9) loses at most the trials in flight (and those of individuals not yet scored on all
-their training seeds): `resume` re-reads both and evaluates only
-what is missing, and ends with the same result as an uninterrupted run.
+kill -9) loses at most the trials in flight (and those of individuals not yet scored on all their
+training seeds): `resume` re-reads both, evaluates only what is missing, and ends as an uninterrupted run.
 """
 from __future__ import annotations
 
@@ -46,7 +45,7 @@ from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_r
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
-from hex_evolver.spec import TrialSpec
+from hex_evolver.spec import TrialSpec, check_duration
 
 PRESETS = {
     "small": {"population": 10, "generations": 3, "duration": 20.0, "course": "paper", "test_seeds": 3,
@@ -81,25 +80,27 @@ class RunConfig:
 
     def validate(self) -> tuple[np.ndarray, GaitConfig]:
         """The seed gait, after checking everything that can be checked before a run starts."""
+        self.check()
+        return load_gait(self.seed_gait)
+
+    def check(self) -> None:
+        """Everything but the seed gait's file (a resumed run has its gait recorded and needs no file)."""
         from hex_sim.course import build_terrain
 
         course = load_course(self.course)
         for seed in [s for seeds in self.seed_sets().values() for s in seeds]:
             build_terrain(course, seed)  # refuses a bad seed now, not per trial
         check_aggregate(self.aggregate)
-        genome, gait = load_gait(self.seed_gait)
         for g in self.seed_genomes or ():
             validate_genome(g)
         check_optimizer(self.optimizer)
         check_engine(self.engine)
         if self.randomize is not None:
             load_profile(self.randomize)
-        if not (math.isfinite(self.duration) and self.duration > 0):
-            raise ValueError(f"duration must be a positive number of seconds, got {self.duration}")
+        check_duration(self.duration, "duration")
         if self.max_body_contact is not None and not (math.isfinite(self.max_body_contact) and self.max_body_contact > 0):
             raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
         self.decimation()
-        return genome, gait
 
     def seed_sets(self) -> dict[str, list[int]]:
         """{"train", "test", "validation"}: disjoint lists of course seeds ("train": generation 0's)."""
@@ -162,9 +163,13 @@ class Run:
         data.pop("versions", None)
         gait = data.pop("gait", None)  # runs started before the gait was recorded: read the seed gait again
         try:
-            return cls(folder, RunConfig.from_dict(data), GaitConfig(**gait) if gait else None)
+            config, gait = RunConfig.from_dict(data), GaitConfig(**gait) if gait else None
         except (TypeError, KeyError, AttributeError) as err:
             raise ValueError(f"{folder}/config.json does not describe a run this hex-evolver knows ({err})") from None
+        try:  # checked as a new run's is (with no gait recorded, Run() checks it by loading the seed gait)
+            return cls(folder, config.check() or config, gait) if gait else cls(folder, config)
+        except ValueError as err:
+            raise ValueError(f"{folder}/config.json: {err}: the run folder is damaged (or was edited)") from None
 
     def spec(self, vector, seed: int | None = None) -> TrialSpec:
         """The trial of an optimizer's `vector` (a genome, with --genes extended and its gait genes) on

@@ -125,6 +125,14 @@ def test_course_seed_must_be_a_non_negative_integer():
       "segments": [{"kind": "step_field", "start": 0.0, "end": 40.0, "max_height": 0.05}]},
      "1.6e+05 step cells are more than 20,000: raise 'cell_size'"),
     ({"segments": [{"kind": ["step_field"], "start": 0.0, "end": 3.0}]}, "unknown kind ['step_field']"),
+    ({"width": 0.3}, "'width' 0.3 m is less than 0.7 m"),  # the robot's legs would stand in the walls
+    ({"segments": [{"kind": "step_field", "start": -0.5, "end": 3.0, "max_height": 100}]},
+     "a height of 100 m (step_field) is more than 1 m"),
+    ({"segments": [{"kind": "flat", "start": -0.5, "end": 1.0}, {"kind": "beam", "at": 2.0, "depth": 0.1,
+                                                                  "height": 1000}, {"kind": "flat", "start": 2.1, "end": 3.0}]},
+     "a height of 1000 m (beam) is more than 1 m"),
+    ({"wall_height": 5.0}, "a height of 5 m (wall_height) is more than 1 m"),
+    ({"name": [1]}, "'name' and 'description' must be text, got [1]"),
 ])
 def test_a_course_the_sim_could_not_build_is_refused_naming_the_field(change, message):
     import yaml

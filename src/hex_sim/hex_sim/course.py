@@ -1,14 +1,12 @@
 """Obstacle courses: validated YAML data -> terrain boxes (and incline slabs) for the engines.
 
-A course is a sequence of segments along +x (the course axis), between two
-walls. The random parts are drawn from the course seed: the same seed gives
-the same terrain, another seed a new instance of the same course. Each
-segment draws from its own child seed (by position), so changing one
-segment's fields does not reshuffle the others.
+A course is a sequence of segments along +x (the course axis), between two walls. The random parts
+are drawn from the course seed: the same seed gives the same terrain, another seed a new instance of
+the same course. Each segment draws from its own child seed (by position), so changing one segment's
+fields does not reshuffle the others.
 
-Each World builds the terrain on a ground plane at z = 0 from the same boxes
-and slabs: PyBullet as static compounds of boxes, MuJoCo as box geoms (robot
-model 1's single concave triangle mesh caught feet on its internal edges).
+Each World builds the terrain on a ground plane at z = 0 from the same boxes and slabs: PyBullet as
+static compounds of boxes, MuJoCo as box geoms (model 1's concave mesh caught feet on its inner edges).
 """
 from __future__ import annotations
 
@@ -91,9 +89,8 @@ def _segment(where: str, raw: Any) -> Segment:
     if missing := required - keys:
         raise CourseError(f"{where}: missing field(s) {sorted(missing)}")
     v = {k: _number(where, k, raw[k]) for k in keys}
-    for k in ("max_height", "height", "depth", "top_length"):
-        if v.get(k, 0.0) < 0:
-            raise CourseError(f"{where}: '{k}' must not be negative, got {v[k]}")
+    if negative := [k for k in ("max_height", "height", "depth", "top_length") if v.get(k, 0.0) < 0]:
+        raise CourseError(f"{where}: '{negative[0]}' must not be negative, got {v[negative[0]]}")
     if kind == "beam":
         if v["depth"] <= 0 or v["height"] <= 0:
             raise CourseError(f"{where}: 'depth' and 'height' must be positive")
@@ -106,18 +103,22 @@ def _segment(where: str, raw: Any) -> Segment:
                    angle_deg=v.get("angle_deg", 0.0), top_length=v.get("top_length", 0.5))
 
 
-MIN_CELL, MAX_EXTENT, MAX_WIDTH, MAX_CELLS = 0.05, 50.0, 10.0, 20_000
+MIN_CELL, MAX_EXTENT, MIN_WIDTH, MAX_WIDTH, MAX_HEIGHT, MAX_CELLS = 0.05, 50.0, 0.7, 10.0, 1.0, 20_000
 """[m] a step cell at least 5 cm (2.5 feet across), courses at most 50 m long (a PhantomX walks under
-0.3 m/s) and 10 m wide, at most 20,000 step cells: beyond, building the terrain takes gigabytes."""
+0.3 m/s), 0.7 to 10 m wide (the simulated robot spans 0.61 m across its legs in stance), obstacles and
+walls at most 1 m high (ten times its standing height), at most 20,000 step cells (gigabytes beyond)."""
 
 
 def _check_size(where: str, course: Course) -> None:
     extent = max(s.end for s in course.segments) - min(s.start for s in course.segments)
     cells = sum((s.end - s.start) / math.cos(math.radians(s.angle_deg)) * course.width / course.cell_size ** 2
                 for s in course.segments if s.kind in ("step_field", "incline") and s.max_height > 0)
+    high, what = max([(course.wall_height, "wall_height")] + [(max(s.max_height, s.height), s.kind) for s in course.segments])
     for bad, text in ((course.cell_size < MIN_CELL, f"'cell_size' {course.cell_size} m is below {MIN_CELL} m"),
                       (extent > MAX_EXTENT, f"the segments span {extent:g} m, more than {MAX_EXTENT:g} m"),
                       (course.width > MAX_WIDTH, f"'width' {course.width} m is more than {MAX_WIDTH:g} m"),
+                      (course.width < MIN_WIDTH, f"'width' {course.width} m is less than {MIN_WIDTH:g} m"),
+                      (high > MAX_HEIGHT, f"a height of {high:g} m ({what}) is more than {MAX_HEIGHT:g} m"),
                       (cells > MAX_CELLS, f"{cells:.3g} step cells are more than {MAX_CELLS:,}: raise 'cell_size'")):
         if bad:
             raise CourseError(f"{where}: {text}; a course must fit what a trial can walk and the sim can build")
@@ -165,6 +166,9 @@ def parse_course(data: Any, source: str = "<data>") -> Course:
     if not isinstance(values["segments"], list) or not values["segments"]:
         raise CourseError(f"{where}: 'segments' must be a non-empty list")
     segments = tuple(_segment(f"{where}: segments[{i}]", s) for i, s in enumerate(values["segments"]))
+    if not all(isinstance(values[k], (str, int, float)) for k in ("name", "description")):
+        raise CourseError(f"{where}: 'name' and 'description' must be text, got {values['name']!r:.40}, "
+                          f"{values['description']!r:.40}")
     course = Course(name=str(values["name"]), description=str(values["description"]),
                     length=values["length"], width=values["width"], wall_height=values["wall_height"],
                     start_x=values["start_x"], cell_size=values["cell_size"],

@@ -272,7 +272,6 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     (["--workers", "0"], "--workers must be at least 1 (or 0 with --worker NAMESPACE)"),
     (["--workers", "0", "--worker", "bad ns!"], "--worker 'bad ns!' is not a ROS namespace"),
     (["--robot", "/9lives"], "--robot '/9lives' is not a ROS namespace"),
-    (["--resume", ""], "--resume needs the run folder to continue"),
 ])
 def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, args, message):
     assert evolve([*args, "--out", str(tmp_path), "--name", "bad"]) == 2
@@ -281,6 +280,8 @@ def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, a
 
 
 def test_resume_of_a_folder_that_is_not_a_run_says_so(tmp_path, capsys):
+    assert evolve(["--resume", ""]) == 2
+    assert "--resume needs the run folder to continue" in capsys.readouterr().err
     assert evolve(["--resume", str(tmp_path)]) == 2
     assert "is not a run folder" in capsys.readouterr().err
     (tmp_path / "config.json").write_text("{}")

@@ -1,7 +1,7 @@
 """hex-evolve's progress: a tqdm bar on a terminal, one plain line per trial in a log."""
 import io
 
-from hex_evolver.cli.evolve import Progress
+from hex_evolver.cli.progress import Progress
 
 
 class Terminal(io.StringIO):

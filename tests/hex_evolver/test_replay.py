@@ -241,10 +241,11 @@ def test_render_refuses_what_it_cannot_write(small_run, tmp_path, monkeypatch, c
     (tmp_path / "taken.gif").mkdir()
     assert replay([path, "--render", "--out", str(tmp_path / "taken.gif")]) == 2
     assert "taken.gif is a folder" in capsys.readouterr().err
-    for option, value, message in (("--tolerance", "-1", "--tolerance must be a finite number of 0 or more"),
-                                   ("--tolerance", "nan", "--tolerance must be a finite number of 0 or more"),
-                                   ("--namespace", "bad ns!", "--namespace 'bad ns!' is not a ROS namespace")):
-        assert replay([path, "--resimulate", option, value]) == 2
+    for mode, option, value, message in (
+            (["--resimulate"], "--tolerance", "-1", "--tolerance must be a finite number of 0 or more"),
+            (["--resimulate"], "--tolerance", "nan", "--tolerance must be a finite number of 0 or more"),
+            ([], "--namespace", "bad ns!", "--namespace 'bad ns!' is not a ROS namespace")):
+        assert replay([path, *mode, option, value]) == 2
         assert message in capsys.readouterr().err
     (tmp_path / "taken.gif").rmdir()
     assert not list(tmp_path.iterdir())

@@ -1,1 +1,16 @@
 """Command-line entry points: parse, refuse bad input with exit 2, call the rooms."""
+from __future__ import annotations
+
+import argparse
+
+
+def check_applies(parser: argparse.ArgumentParser, opts, dests: tuple[str, ...], when: bool, why: str) -> None:
+    """ValueError if `when` and any option of `dests` was set to other than its default: an option
+    that would be silently ignored is refused, naming it (`why` says when it applies)."""
+    if not when:
+        return
+    given = [a.option_strings[0] for a in parser._actions  # argparse keeps no public list of its actions
+             if a.dest in dests and getattr(opts, a.dest) != a.default]
+    if given:
+        raise ValueError(f"{', '.join(given)} {'does' if len(given) == 1 else 'do'} nothing here: {why}; leave "
+                         f"{'it' if len(given) == 1 else 'them'} out")

@@ -17,6 +17,8 @@ from hex_sim.course import CourseError
 from hex_sim.dynamics import load_profile
 from hex_sim.world import ENGINES
 
+from hex_evolver.cli import check_applies
+from hex_evolver.cli.progress import Progress, duration_text
 from hex_evolver.evolution.genes import GENE_SPACES
 from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.evolution.paper_ea import EAConfig
@@ -25,7 +27,27 @@ from hex_evolver.evolution.run import PRESETS, Run, RunConfig
 from hex_evolver.evolution.runfiles import measured_time
 
 
+_RUN_OPTIONS = ("preset", "population", "generations", "duration", "course", "course_seed", "train_seeds",
+                "resample_seeds", "aggregate", "test_seeds", "validation_seeds", "randomize", "engine", "seed",
+                "seed_gait", "optimizer", "genes", "seed_from", "mutation_sigma", "max_body_contact", "no_record",
+                "record_rate", "out", "name")  # what config.json holds: a resumed run keeps its own
+_GRAPH_OPTIONS = ("worker", "robot", "horizon", "process_per_node")
+
+
 def _parse(argv):
+    p = _parser()
+    opts = p.parse_args(argv)
+    try:  # an option that would be silently ignored is refused
+        check_applies(p, opts, _RUN_OPTIONS, opts.resume is not None,
+                      "--resume continues the run with the settings in its config.json")
+        check_applies(p, opts, _GRAPH_OPTIONS, opts.inproc, "it is for worker graphs, and --inproc runs trials "
+                                                            "in process")
+    except ValueError as err:
+        p.error(str(err))
+    return opts
+
+
+def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hex-evolve", description=__doc__)
     p.add_argument("--preset", choices=PRESETS, default="small",
                    help="small (default: 10 x 3 generations of 20 s trials, minutes) or paper (200 x 23 of 90 s)")
@@ -95,8 +117,9 @@ def _parse(argv):
     p.add_argument("--name", help="run folder name (default evolve-<time>)")
     p.add_argument("--no-report", action="store_true",
                    help="do not write the report (hex-report: figures, report.md) when the run completes")
-    p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run (other options are ignored)")
-    return p.parse_args(argv)
+    p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run with the settings it was started "
+                   "with (only how and where trials run may be given: --workers, --inproc, --cluster, --live, ...)")
+    return p
 
 
 def _config(opts) -> RunConfig:
@@ -116,36 +139,6 @@ def _config(opts) -> RunConfig:
                      validation_seeds=pick(opts.validation_seeds, "validation_seeds"),
                      randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None,
                      seed_from=opts.seed_from, seed_genomes=seeds, engine=opts.engine)
-
-
-class Progress:
-    """A tqdm bar on a terminal (rate and ETA from this session's trials), one plain line per trial
-    otherwise (logs; what scripts wait for, e.g. "trials 3/12")."""
-
-    def __init__(self, stream=sys.stdout):
-        self.stream, self.tty, self.bar = stream, stream.isatty(), None
-
-    def __call__(self, generation, done, total, have, elapsed, done_now):
-        fit = np.array([r["result"]["fitness"] for r in have.values()])
-        dist = np.array([r["result"]["distance"] for r in have.values()])
-        figures = (f"best fitness {fit.max():.3f} mean {fit.mean():.3f}  "
-                   f"best distance {dist.max():.2f} m mean {dist.mean():.2f} m")
-        if self.tty:
-            from tqdm import tqdm
-
-            if self.bar is None:
-                self.bar = tqdm(total=total, initial=done - done_now, unit="trial", file=self.stream,
-                                dynamic_ncols=True)
-            self.bar.set_description(f"gen {generation}", refresh=False)
-            self.bar.set_postfix_str(figures, refresh=False)
-            self.bar.update(done - self.bar.n)
-            if done == total:
-                self.bar.close()
-                self.bar = None
-            return
-        eta = elapsed / done_now * (total - done) if done_now else float("nan")
-        self.stream.write(f"gen {generation}  trials {done}/{total}  ETA {_duration(eta)}  {figures}\n")
-        self.stream.flush()
 
 
 def _showcase(address: str | None):
@@ -174,13 +167,6 @@ def _watched(progress, showcase, folder: Path):
             showcase.offer(folder / trial_file, {"generation": top["generation"], "individual": top["individual"],
                                                  "fitness": top["result"]["fitness"]})
     return report
-
-
-def _duration(seconds: float) -> str:
-    if not np.isfinite(seconds):
-        return "?"
-    m, s = divmod(int(seconds), 60)
-    return f"{m // 60}h{m % 60:02d}m" if m >= 60 else f"{m}m{s:02d}s"
 
 
 def _evaluator(opts, decimation: int, cluster=None, record: bool = True):
@@ -275,9 +261,9 @@ def main(argv: list[str] | None = None) -> int:
     r, whole = best["result"], ""
     if opts.resume:  # this invocation's time is not the run's
         measured, resumed = measured_time(run.folder)
-        whole = f" (the whole run: {_duration(measured)}, timing.csv" + (
+        whole = f" (the whole run: {duration_text(measured)}, timing.csv" + (
             f"; {resumed} stage(s) counted from their resume)" if resumed else ")")
-    print(f"done in {_duration(time.monotonic() - t0)}{whole}. Best: generation {best['generation']} individual "
+    print(f"done in {duration_text(time.monotonic() - t0)}{whole}. Best: generation {best['generation']} individual "
           f"{best['individual']}, fitness {r['fitness']:.3f}, distance {r['distance']:.2f} m ({r['end_reason']})")
     if (run.folder / "heldout.json").exists():
         held = json.loads((run.folder / "heldout.json").read_text())

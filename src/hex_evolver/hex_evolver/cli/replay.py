@@ -17,10 +17,11 @@ from hex_common.network import local_only
 from hex_sim.world import ENGINES, engine_version
 
 from hex_evolver.recording.replay import load_recording, recorded_poses
+from hex_evolver.cli import check_applies
 from hex_evolver.trials.rerun import resimulate
 
 
-def _parse(argv):
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="hex-replay", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("recording", help="a trial's MCAP file (RUN_DIR/trials/gGGG_iIII.mcap)")
@@ -51,7 +52,21 @@ def _parse(argv):
     parser.add_argument("--size", default="480x270", help="--render: WIDTHxHEIGHT in pixels (default 480x270)")
     parser.add_argument("--start", type=float, default=0.0, help="--render: from this trial time [s]")
     parser.add_argument("--end", type=float, default=None, help="--render: to this trial time [s] (default: the end)")
-    return parser.parse_args(argv)
+    return parser
+
+
+def _parse(argv):
+    parser = _parser()
+    opts = parser.parse_args(argv)
+    try:  # an option of another mode would be silently ignored: refused instead
+        check_applies(parser, opts, ("out", "speed", "fps", "size", "start", "end"), not opts.render,
+                      "it is for --render")
+        check_applies(parser, opts, ("tolerance", "engine"), not opts.resimulate, "it is for --resimulate")
+        check_applies(parser, opts, ("namespace", "exclude"), opts.render or opts.resimulate or opts.live is not None,
+                      "it is for publishing the recording over ROS (no --render, --resimulate or --live)")
+    except ValueError as err:
+        parser.error(str(err))
+    return opts
 
 
 def main(argv: list[str] | None = None) -> int:

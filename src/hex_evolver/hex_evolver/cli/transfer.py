@@ -22,6 +22,7 @@ from hex_controller.gait import GenomeError
 from hex_sim.course import CourseError, load_course
 from hex_sim.world import ENGINES, check_engine
 
+from hex_evolver.cli import check_applies
 from hex_evolver.report.transfer import (check_seeds, gait_subject, generation_genomes, rank_agreement, run_subject,
                                          score, table, transfer_ratios)
 
@@ -41,7 +42,12 @@ def _parse(argv):
     p.add_argument("--genomes", type=int, default=50, metavar="K", help="with --generation: its first K genomes")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="trial processes (default: one per core)")
     p.add_argument("--json", metavar="FILE", help="write every figure to FILE")
-    return p.parse_args(argv)
+    opts = p.parse_args(argv)
+    try:  # an option that would be silently ignored is refused
+        check_applies(p, opts, ("genomes",), opts.generation is None, "it is for --generation")
+    except ValueError as err:
+        p.error(str(err))
+    return opts
 
 
 def _seeds(text: str) -> list[int]:

@@ -19,6 +19,7 @@ from hex_sim.course import CourseError, load_course
 from hex_sim.dynamics import draw_for
 from hex_sim.world import ENGINES, PhysicsConfig
 
+from hex_evolver.cli import check_applies
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import run_inproc
@@ -53,7 +54,14 @@ def _parse(argv):
                         "as it runs (ws://127.0.0.1:PORT; 8765 is the app's default), paced by --live-rate")
     parser.add_argument("--live-rate", type=float, default=1.0,
                         help="--live: the trial's pace, a multiple of real time (default 1; 0: as fast as it runs)")
-    return parser.parse_args(argv)
+    opts = parser.parse_args(argv)
+    try:  # an option that would be silently ignored is refused
+        check_applies(parser, opts, ("live_rate",), opts.live is None, "it is for --live")
+        check_applies(parser, opts, ("single_process", "timeout", "horizon"), opts.inproc,
+                      "it is for a trial through the node graph, and --inproc runs it in process")
+    except ValueError as err:
+        parser.error(str(err))
+    return opts
 
 
 RECORD_DECIMATION = 4  # 10 Hz of the 40 Hz control rate, as hex-evolve records

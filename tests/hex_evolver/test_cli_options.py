@@ -1,0 +1,39 @@
+"""An option the command would silently ignore is refused (exit 2) naming it and where it applies."""
+import pytest
+
+from hex_evolver.cli.evolve import main as evolve
+from hex_evolver.cli.replay import main as replay
+from hex_evolver.cli.transfer import main as transfer
+from hex_evolver.cli.trial import main as trial
+
+
+@pytest.mark.parametrize("command, args, message", [
+    (evolve, ["--resume", "runs/r", "--population", "50", "--engine", "mujoco"],
+     "--population, --engine do nothing here: --resume continues the run with the settings in its config.json"),
+    (evolve, ["--resume", "runs/r", "--out", "elsewhere"], "--out does nothing here: --resume continues the run"),
+    (evolve, ["--inproc", "--horizon", "5"], "--horizon does nothing here: it is for worker graphs"),
+    (evolve, ["--inproc", "--workers", "0", "--worker", "ns1"], "--worker does nothing here: it is for worker graphs"),
+    (replay, ["x.mcap", "--out", "x.gif"], "--out does nothing here: it is for --render"),
+    (replay, ["x.mcap", "--engine", "mujoco", "--tolerance", "0.1"], "--tolerance, --engine do nothing here: it is "
+                                                                      "for --resimulate"),
+    (replay, ["x.mcap", "--render", "--out", "x.gif", "--namespace", "a"], "--namespace does nothing here"),
+    (trial, ["--genome", "all_terrain", "--live-rate", "2"], "--live-rate does nothing here: it is for --live"),
+    (trial, ["--genome", "all_terrain", "--inproc", "--timeout", "5", "--horizon", "3"],
+     "--timeout, --horizon do nothing here: it is for a trial through the node graph"),
+    (transfer, ["runs/r", "--genomes", "5"], "--genomes does nothing here: it is for --generation"),
+])
+def test_an_option_that_would_be_ignored_is_refused_naming_it(capsys, command, args, message):
+    with pytest.raises(SystemExit) as exit_:
+        command(args)
+    err = capsys.readouterr().err
+    assert exit_.value.code == 2 and message in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("command, args", [
+    (evolve, ["--resume", "runs/nowhere", "--inproc", "--workers", "1", "--no-report", "--live", "8765"]),
+    (trial, ["--genome", "all_terrain", "--timeout", "5", "--horizon", "3", "--seed", "-1"]),
+    (replay, ["nowhere.mcap", "--render", "--out", "x.gif", "--fps", "5"]),
+])
+def test_the_options_of_the_mode_asked_for_pass_on_to_the_real_checks(capsys, command, args):
+    assert command(args) == 2  # past the option check: refused later, for what is really wrong
+    assert "does nothing here" not in capsys.readouterr().err

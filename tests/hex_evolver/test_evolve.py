@@ -257,18 +257,18 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--population", "1"], "population must be a whole number from 2 (two halves) to 100000"),
+    (["--population", "1"], "--population: population must be a whole number from 2 (two halves) to 100000"),
     (["--population", "0"], "population must be a whole number from 2 (two halves) to 100000"),
     (["--population", "1000000000"], "population must be a whole number from 2 (two halves) to 100000"),
     (["--duration", "0"], "duration must be a positive number"),
-    (["--duration", "0.01"], "duration must be a positive number of seconds, from one control tick (0.025) to a day"),
+    (["--duration", "0.01"], "--duration: duration must be a positive number of seconds, from one control tick (0.025) to a day"),
     (["--duration", "1e9"], "duration must be a positive number of seconds, from one control tick (0.025) to a day"),
     (["--cluster", "tcp://127.0.0.1:1", "--duration", "nan"], "duration must be a positive number"),  # not the cluster
     (["--cluster", "tcp://127.0.0.1:1", "--course", "moon"], "unknown course 'moon'"),
-    (["--course-seed", "-1"], "course seed must be a non-negative integer"),
+    (["--course-seed", "-1"], "--course-seed: course seed must be a non-negative integer"),
     (["--course", "moon"], "unknown course 'moon'"),
     (["--seed-gait", "nonexistent"], "cannot read genome file"),
-    (["--record-rate", "7"], "record_rate must divide the 40 Hz control rate"),
+    (["--record-rate", "7"], "--record-rate: record_rate must divide the 40 Hz control rate"),
     (["--workers", "0"], "--workers must be at least 1 (or 0 with --worker NAMESPACE)"),
     (["--workers", "0", "--worker", "bad ns!"], "--worker 'bad ns!' is not a ROS namespace"),
     (["--robot", "/9lives"], "--robot '/9lives' is not a ROS namespace"),

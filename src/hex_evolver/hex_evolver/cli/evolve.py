@@ -47,6 +47,19 @@ def _parse(argv):
     return opts
 
 
+_FLAGS = {"population": "--population", "generations": "--generations", "duration": "--duration",
+          "mutation_sigma": "--mutation-sigma", "initial_sigma": "--mutation-sigma", "record_rate": "--record-rate",
+          "max_body_contact": "--max-body-contact", "course seed": "--course-seed"}
+
+
+def _flagged(text: str) -> str:
+    """`text`, led by the option its first words name (a RunConfig field), if they name one."""
+    for field, flag in _FLAGS.items():
+        if text.startswith(field + " "):
+            return f"{flag}: {text}"
+    return text
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hex-evolve", description=__doc__)
     p.add_argument("--preset", choices=PRESETS, default="small",
@@ -221,7 +234,10 @@ def main(argv: list[str] | None = None) -> int:
         if resumed:
             resumed.check_resumable()
         else:
-            (config := _config(opts)).validate()
+            try:
+                (config := _config(opts)).validate()
+            except ValueError as err:  # the settings' checks name fields: say which option set it
+                raise ValueError(_flagged(str(err))) from None
         if opts.live is not None and (resumed.config if resumed else config).record is False:
             raise ValueError("--live plays the best trial's recording: leave out --no-record")
         showcase = _showcase(opts.live)

@@ -13,6 +13,14 @@ from hex_common.network import local_only  # noqa: E402
 
 local_only()  # the tests' own participants as every entry point's: DDS on this machine only
 
+from hypothesis import settings  # noqa: E402
+
+# Property tests draw the same examples on every run (the suite is seeded like everything else);
+# HYPOTHESIS_PROFILE=explore draws new ones each run and keeps failures in .hypothesis/.
+settings.register_profile("seeded", derandomize=True, database=None, print_blob=True)
+settings.register_profile("explore", derandomize=False)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "seeded"))
+
 
 @pytest.fixture
 def ros_domain():

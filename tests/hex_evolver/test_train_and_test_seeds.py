@@ -28,9 +28,10 @@ def test_the_seed_sets_are_disjoint_and_n_1_keeps_the_reports_unseen_seeds():
 
 
 @pytest.mark.parametrize("args, message", [
-    ((0, 0, 10, 5), "--train-seeds must be a whole number of at least 1"),
-    ((0, 2, -1, 5), "--test-seeds must be a whole number of at least 0"),
+    ((0, 0, 10, 5), "--train-seeds must be a whole number from 1 to 1000"),
+    ((0, 2, -1, 5), "--test-seeds must be a whole number from 0 to 1000"),
     ((0, 2, 3, 1.5), "--validation-seeds must be a whole number"),
+    ((0, 2, 100001, 5), "--test-seeds must be a whole number from 0 to 1000"),  # took minutes to check, then to run
 ])
 def test_bad_seed_counts_are_refused_naming_the_option(args, message):
     with pytest.raises(ValueError, match=message):
@@ -108,9 +109,9 @@ def test_a_multi_seed_run_interrupted_mid_generation_resumes_to_the_same_run(mul
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--train-seeds", "0"], "--train-seeds must be a whole number of at least 1"),
+    (["--train-seeds", "0"], "--train-seeds must be a whole number from 1 to 1000"),
     (["--aggregate", "median"], "--aggregate 'median': use mean, min or quantile:Q"),
-    (["--test-seeds", "-2"], "--test-seeds must be a whole number of at least 0"),
+    (["--test-seeds", "-2"], "--test-seeds must be a whole number from 0 to 1000"),
 ])
 def test_bad_seed_options_are_refused_before_anything_starts(tmp_path, capsys, args, message):
     assert evolve([*args, "--inproc", "--out", str(tmp_path), "--name", "bad"]) == 2

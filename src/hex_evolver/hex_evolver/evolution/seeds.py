@@ -43,10 +43,15 @@ def aggregate(values, how: str) -> float:
     return float(np.quantile(values, float(how.partition(":")[2])))
 
 
+MAX_SEEDS = 1000
+"""Course seeds per set at most: every genome walks each training seed, and every seed's terrain is
+built once when a run is checked (2 ms each on the paper course)."""
+
+
 def seed_sets(course_seed: int, train: int, test: int, validation: int) -> dict[str, list[int]]:
     for name, n, least in (("train-seeds", train, 1), ("test-seeds", test, 0), ("validation-seeds", validation, 0)):
-        if isinstance(n, bool) or not isinstance(n, int) or n < least:
-            raise ValueError(f"--{name} must be a whole number of at least {least}, got {n!r}")
+        if isinstance(n, bool) or not isinstance(n, int) or not least <= n <= MAX_SEEDS:
+            raise ValueError(f"--{name} must be a whole number from {least} to {MAX_SEEDS}, got {n!r}")
     first_test, first_validation = course_seed + train, course_seed + train + test
     sets = {"train": list(range(course_seed, first_test)), "test": list(range(first_test, first_validation)),
             "validation": list(range(first_validation, first_validation + validation))}

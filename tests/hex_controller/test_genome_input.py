@@ -64,8 +64,9 @@ def test_bad_genome_files_are_named(tmp_path, content, message):
         text = yaml.safe_load(dump_gait(genome, gait))
         text.update(yaml.safe_load(content))
         path.write_text(yaml.safe_dump(text))
-    with pytest.raises(GenomeError, match=message):
+    with pytest.raises(GenomeError, match=message) as err:
         load_gait(str(path))
+    assert str(path) in str(err.value)  # which file, as well as what is wrong with it
 
 
 def test_genes_written_in_exponent_form_are_numbers(tmp_path):

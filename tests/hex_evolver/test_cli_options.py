@@ -21,6 +21,7 @@ from hex_evolver.cli.trial import main as trial
     (trial, ["--genome", "all_terrain", "--inproc", "--timeout", "5", "--horizon", "3"],
      "--timeout, --horizon do nothing here: it is for a trial through the node graph"),
     (transfer, ["runs/r", "--genomes", "5"], "--genomes does nothing here: it is for --generation"),
+    (replay, ["x.mcap", "--resimulate", "--rate", "2"], "--rate does nothing here: it is for playing the recording"),
 ])
 def test_an_option_that_would_be_ignored_is_refused_naming_it(capsys, command, args, message):
     with pytest.raises(SystemExit) as exit_:
@@ -37,3 +38,11 @@ def test_an_option_that_would_be_ignored_is_refused_naming_it(capsys, command, a
 def test_the_options_of_the_mode_asked_for_pass_on_to_the_real_checks(capsys, command, args):
     assert command(args) == 2  # past the option check: refused later, for what is really wrong
     assert "does nothing here" not in capsys.readouterr().err
+
+
+def test_values_are_refused_naming_the_option_and_the_file_where_it_is_wrong(tmp_path, capsys):
+    assert replay(["nowhere.mcap", "--rate", "0"]) == 2  # checked before the recording is looked for
+    assert "--rate must be a positive multiple of real time, got 0.0" in capsys.readouterr().err
+    (tmp_path / "afile").write_text("")
+    assert trial(["--genome", "all_terrain", "--inproc", "--record", str(tmp_path / "afile" / "t.mcap")]) == 2
+    assert f"{tmp_path / 'afile'} is a file, not a folder" in capsys.readouterr().err

@@ -68,13 +68,19 @@ def test_a_profile_outside_physical_sense_is_refused_naming_the_key(change, mess
 
 def test_a_profile_is_read_from_yaml_and_a_missing_range_is_named(tmp_path):
     path = tmp_path / "lab.yaml"
-    path.write_text("thorax_mass: [1, 1]\nleg_mass: [1, 1]\nsupply_voltage: [11.1, 11.1]\ntorque_scale: [1, 1]\n"
-                    "latency: [0.002, 0.002]\nfriction: [[rubber, 0.8, 0.8]]\n")
+    text_of_lab = ("thorax_mass: [1, 1]\nleg_mass: [1, 1]\nsupply_voltage: [11.1, 11.1]\ntorque_scale: [1, 1]\n"
+                   "latency: [0.002, 0.002]\nfriction: [[rubber, 0.8, 0.8]]\n")
+    path.write_text(text_of_lab)
     profile = load_profile(str(path))
     assert profile.name == "lab" and draw(profile, 5, ["rubber"]).friction == (("rubber", 0.8),)
     path.write_text("thorax_mass: [1, 1]\n")
-    with pytest.raises(ProfileError, match="missing range\\(s\\) \\['latency', 'leg_mass'"):
+    with pytest.raises(ProfileError, match="missing range\\(s\\) \\['latency', 'leg_mass'") as err:
         load_profile(str(path))
+    assert f"randomisation profile {path}: " in str(err.value)  # the file named, as well as what it lacks
+    path.write_text(text_of_lab.replace("thorax_mass: [1, 1]", "thorax_mass: [-1, 1]"))
+    with pytest.raises(ProfileError, match="thorax_mass") as err:
+        load_profile(str(path))
+    assert str(path) in str(err.value)
     for text in ("[1, 2]", ": : :"):
         path.write_text(text)
         with pytest.raises(ProfileError, match="lab.yaml"):

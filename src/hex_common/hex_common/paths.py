@@ -17,6 +17,8 @@ def check_output_file(path: str | Path, option: str, suffixes: tuple[str, ...] =
         raise ValueError(f"{option} {path}: give a {' or '.join(suffixes)} file")
     if path.is_dir():
         raise ValueError(f"{option} {path} is a folder: give a file name, e.g. {path / ('out' + (suffixes or ('',))[0])}")
+    if path.parent.exists() and not path.parent.is_dir():
+        raise ValueError(f"{option} {path}: {path.parent} is a file, not a folder; choose a folder to write into")
     if not path.parent.is_dir():
         raise ValueError(f"{option} {path}: the folder {path.parent} does not exist; create it or choose another")
     if not os.access(path.parent, os.W_OK):

@@ -18,7 +18,10 @@ def genome_from_mapping(data, source: str = "<data>") -> np.ndarray:
     if not isinstance(data, dict) or not ({"genes", "genome"} & set(data)):
         raise GenomeError(f"genome {source}: expected a mapping with 'genes' (named) or 'genome' (a list)")
     named = _named_genes(data["genes"], source) if "genes" in data else None
-    listed = validate_genome(data["genome"]) if "genome" in data else None
+    try:
+        listed = validate_genome(data["genome"]) if "genome" in data else None
+    except GenomeError as err:
+        raise GenomeError(f"genome {source}: {err}") from None
     if named is not None and listed is not None and not np.array_equal(named, listed):
         differ = [n for n, a, b in zip(GENE_NAMES, named, listed) if a != b]
         raise GenomeError(f"genome {source}: 'genes' and 'genome' disagree on {differ}; keep one or make them equal")
@@ -65,7 +68,11 @@ def load_gait(name_or_path: str | Path) -> tuple[np.ndarray, GaitConfig]:
         raise GenomeError(f"genome file {path} is not text (a genome is a YAML file)") from None
     except yaml.YAMLError as err:
         raise GenomeError(f"genome file {path} is not valid YAML: {describe_yaml(err)}") from None
-    return genome_from_mapping(data, str(path)), gait_config_from_mapping(data)
+    genome = genome_from_mapping(data, str(path))
+    try:
+        return genome, gait_config_from_mapping(data)
+    except GenomeError as err:
+        raise GenomeError(f"genome {path}: {err}") from None
 
 
 def dump_gait(genome: np.ndarray, config: GaitConfig, extra: dict | None = None) -> str:

@@ -128,6 +128,7 @@ def load_profile(source) -> Profile:
     """A shipped profile's name, a YAML file of one, or a profile as a dict (as config.json stores it)."""
     if isinstance(source, Profile):
         return source
+    where = "randomisation profile"
     if isinstance(source, dict):
         data = dict(source)
     else:
@@ -147,19 +148,23 @@ def load_profile(source) -> Profile:
         if not isinstance(data, dict):
             raise ProfileError(f"randomisation profile {text}: must be a mapping of ranges, got {type(data).__name__}")
         data.setdefault("name", path.stem)
+        where = f"randomisation profile {path}"
     keys = {f.name for f in fields(Profile)}
     if unknown := sorted(set(map(str, data)) - keys):
-        raise ProfileError(f"randomisation profile: unknown key(s) {unknown}; a profile has {sorted(keys)}")
+        raise ProfileError(f"{where}: unknown key(s) {unknown}; a profile has {sorted(keys)}")
     if missing := sorted(k for k in _RANGES if k not in data):
-        raise ProfileError(f"randomisation profile: missing range(s) {missing}; copy a shipped profile "
+        raise ProfileError(f"{where}: missing range(s) {missing}; copy a shipped profile "
                            f"(docs/randomization.md) and change what you need")
     friction = data.get("friction")
     if friction is not None and not isinstance(friction, (list, tuple)):
-        raise ProfileError(f"randomisation profile: 'friction' must be a list of [material, low, high], got {friction!r}")
+        raise ProfileError(f"{where}: 'friction' must be a list of [material, low, high], got {friction!r}")
     name = data.get("name", "custom")
     if not isinstance(name, str):
-        raise ProfileError(f"randomisation profile: 'name' must be text, got {name!r}")
-    return Profile(**{**data, "name": name, "friction": None if friction is None else tuple(map(tuple, friction))})
+        raise ProfileError(f"{where}: 'name' must be text, got {name!r}")
+    try:
+        return Profile(**{**data, "name": name, "friction": None if friction is None else tuple(map(tuple, friction))})
+    except ProfileError as err:
+        raise ProfileError(f"{where}: {err}" if where not in str(err) else str(err)) from None
 
 
 @dataclass(frozen=True)

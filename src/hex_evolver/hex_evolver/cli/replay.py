@@ -64,6 +64,8 @@ def _parse(argv):
         check_applies(parser, opts, ("tolerance", "engine"), not opts.resimulate, "it is for --resimulate")
         check_applies(parser, opts, ("namespace", "exclude"), opts.render or opts.resimulate or opts.live is not None,
                       "it is for publishing the recording over ROS (no --render, --resimulate or --live)")
+        check_applies(parser, opts, ("rate", "wait_for_subscribers", "linger"), opts.render or opts.resimulate,
+                      "it is for playing the recording (over ROS or with --live)")
     except ValueError as err:
         parser.error(str(err))
     return opts
@@ -96,14 +98,14 @@ def _check(opts) -> None:
                           ("--linger", opts.linger)):
         if not (math.isfinite(value) and value >= 0):
             raise ValueError(f"{option} must be a finite number of 0 or more, got {value}")
+    if not (math.isfinite(opts.rate) and opts.rate > 0):
+        raise ValueError(f"--rate must be a positive multiple of real time, got {opts.rate}")
 
 
 def _live(recording, opts) -> int:
     from hex_evolver.recording.live import LiveView, parse_address
 
     poses = recorded_poses(recording)
-    if not opts.rate > 0:
-        raise ValueError(f"--rate must be a positive multiple of real time, got {opts.rate}")
     live = LiveView(*parse_address(opts.live), rate=opts.rate)
     try:
         wait = opts.wait_for_subscribers if opts.wait_for_subscribers > 0 else None

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 
 
 def count(text: str) -> int:
@@ -16,12 +15,11 @@ def count(text: str) -> int:
     return value
 
 
-def positive(text: str) -> float:
-    """A finite number above 0 (seconds, rates)."""
+def trial_duration(text: str) -> float:
+    """A trial time limit [s]: one control tick to a day (hex_evolver.spec.check_duration)."""
+    from hex_evolver.spec import check_duration
+
     try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
-    if not (math.isfinite(value) and value > 0):
-        raise argparse.ArgumentTypeError(f"{text} must be a finite number above 0")
-    return value
+        return check_duration(float(text), "a trial duration")
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None

@@ -22,7 +22,7 @@ from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.dask_cluster import DaskEvaluator, connect
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
-from _cli import count, positive  # bench/_cli.py
+from _cli import count, trial_duration  # bench/_cli.py
 
 
 def jobs(n: int, duration: float, folder: Path) -> list[Job]:
@@ -44,7 +44,7 @@ def timed(evaluator, batch) -> tuple[float, dict]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--trials", type=count, default=12)
-    ap.add_argument("--duration", type=positive, default=20.0)
+    ap.add_argument("--duration", type=trial_duration, default=20.0)
     ap.add_argument("--workers", type=count, default=2)
     ap.add_argument("--repeats", type=count, default=2)
     opts = ap.parse_args()

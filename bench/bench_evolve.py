@@ -27,7 +27,7 @@ from hex_evolver.trials.graph import GraphEvaluator
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
 from hex_evolver.spec import TrialSpec
-from _cli import count, positive  # bench/_cli.py
+from _cli import count, trial_duration  # bench/_cli.py
 
 PAPER_TRIALS = 200 * 23
 
@@ -62,7 +62,7 @@ def measure(make, n: int, duration: float, record: bool) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--trials", type=count, default=8)
-    parser.add_argument("--duration", type=positive, default=90.0)
+    parser.add_argument("--duration", type=trial_duration, default=90.0)
     parser.add_argument("--repeats", type=count, default=1, help="rounds over every evaluator, interleaved; best kept")
     opts = parser.parse_args()
     decimation = RunConfig().decimation()

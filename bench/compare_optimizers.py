@@ -49,7 +49,7 @@ from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
 from hex_sim.world import ENGINES, PhysicsConfig
-from _cli import count, positive  # bench/_cli.py
+from _cli import count, trial_duration  # bench/_cli.py
 
 COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
 CONFIGS = ("paper", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
@@ -220,7 +220,7 @@ def main(argv=None) -> int:
     p.add_argument("--budget", type=count, default=4600, help="trials per run (default 4,600, the paper's)")
     p.add_argument("--population", type=count, default=200)
     p.add_argument("--runs", type=count, default=3, help="optimizer seeds per configuration")
-    p.add_argument("--duration", type=positive, default=90.0)
+    p.add_argument("--duration", type=trial_duration, default=90.0)
     p.add_argument("--workers", type=count, default=os.cpu_count() or 1)
     p.add_argument("--configs", default="paper:1,paper-train5,cmaes,map-elites-bred",
                    help=f"NAME[:SEEDS],... of {', '.join(CONFIGS)} (default: the paper EA with one seed, the rest --runs)")

@@ -72,7 +72,7 @@ def test_a_start_up_value_the_node_refuses_when_set_is_refused_at_start_up(start
 @pytest.mark.parametrize("name, bad, reason", [
     ("seed", -1, "course seed must be a non-negative integer, got -1"), ("engine", "ode", "unknown physics engine 'ode'"), ("course", "moon", "unknown course 'moon'"),
     ("course_yaml", "name: x\nlength: [", "course file paper is not valid YAML: line 2"), ("dynamics", "{oops", "parameter 'dynamics' must be the JSON"),
-    ("control_rate", 7.0, "must be a whole multiple of control_rate (7.0 Hz)"),
+    ("control_rate", 7.0, "control_rate 7.0 Hz gives a period of"),
 ])
 def test_the_sim_refuses_when_set_what_its_reset_would_refuse(rclpy_context, name, bad, reason):
     node = _nodes()["sim"](context=rclpy_context)
@@ -82,5 +82,21 @@ def test_the_sim_refuses_when_set_what_its_reset_would_refuse(rclpy_context, nam
         assert not result.successful and reason in result.reason, result.reason
         assert node.get_parameter(name).value == before
         assert node.set_parameters([Parameter("seed", value=3)])[0].successful  # a good value still goes through
+    finally:
+        node.destroy_node()
+
+
+def test_the_sims_rates_set_one_at_a_time_as_ros2_param_set_sends_them(rclpy_context):
+    """physics_rate must be a multiple of control_rate: from 240/40 Hz, 250/50 Hz is reached one set at a
+    time (either order), the pair checked together when sent together and at the reset."""
+    node = _nodes()["sim"](context=rclpy_context)
+    try:
+        assert node.set_parameters([Parameter("physics_rate", value=250.0)])[0].successful
+        assert node.set_parameters([Parameter("control_rate", value=50.0)])[0].successful
+        (together,) = [node.set_parameters_atomically([Parameter("physics_rate", value=260.0),
+                                                        Parameter("control_rate", value=50.0)])]
+        assert not together.successful and "whole multiple of control_rate (50.0 Hz)" in together.reason
+        node._reset_world()  # 250 / 50 Hz: the reset builds it
+        assert node.world.physics.physics_rate == 250.0 and node.world.physics.control_rate == 50.0
     finally:
         node.destroy_node()

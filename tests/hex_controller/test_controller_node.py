@@ -141,7 +141,9 @@ def test_a_node_given_ros_args_that_do_not_parse_exits_2_with_the_reason(ros_arg
 @pytest.mark.parametrize("source", ["sim", "wall"])
 def test_a_trial_start_given_at_start_up_arms_the_node(start_node, probe, source):
     """`hex-controller --ros-args -p trial_start:=0.0` walks at once, as a later parameter set would."""
-    start_node("hex_controller.controller_node", "--ros-args", "-p", f"clock_source:={source}", "-p", "trial_start:=1.0")
+    rate = ["-p", "control_rate:=30.0"] if source == "wall" else []  # a timer needs no whole-nanosecond period
+    start_node("hex_controller.controller_node", "--ros-args", "-p", f"clock_source:={source}", "-p", "trial_start:=1.0",
+               *rate)
     commands = []
     probe.node.create_subscription(JointTrajectory, "joint_commands", commands.append, 100)
     clock = probe.node.create_publisher(Clock, "/clock", QoSProfile(depth=10))

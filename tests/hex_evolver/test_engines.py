@@ -98,7 +98,7 @@ def test_hex_transfer_ranks_one_generation_in_both_engines(mujoco_run, capsys):
     (["--seeds", "0-3"], "--seeds [0] were training seeds of mj chosen"),
     (["--engines", "pybullet"], "--engines needs two different engines or more"),
     (["--engines", "mujoco,mujoco"], "--engines needs two different engines or more"),
-    (["--duration", "inf"], "--duration a positive number of seconds"),
+    (["--duration", "inf"], "--duration must be a positive number of seconds"),
     (["--course", "moon"], "unknown course 'moon'"),
     (["--json", "/nonexistent/out.json"], "--json /nonexistent/out.json: the folder /nonexistent does not exist"),
     (["--generation", "1", "--genomes", "2"], "--genomes 2: a rank agreement needs at least 3 genomes"),

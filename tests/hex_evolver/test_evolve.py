@@ -218,8 +218,10 @@ def one_generation_run(tmp_path_factory):
     ("config.json", lambda c: c.update(course_seed=7), "was trained on seeds [0, 1], config.json says [7, 8]"),
     ("config.json", lambda c: c.update(duration=-5), "config.json: duration must be a positive number of seconds"),
     ("config.json", lambda c: c.update(course="moon"), "config.json: unknown course 'moon'"),
+    ("config.json", lambda c: c.update(record_rate="10"), "config.json: "),  # a TypeError was a traceback
+    ("config.json", lambda c: c.update(aggregate=5), "config.json: "),
     ("checkpoint.json", lambda c: c.pop("config"), "checkpoint.json is damaged (no 'config' in it)"),
-    ("checkpoint.json", lambda c: c.update(population="x"), "checkpoint.json is damaged (could not convert"),
+    ("checkpoint.json", lambda c: c.update(population="x"), "checkpoint.json is damaged (ValueError: could not convert"),
 ])
 def test_resuming_a_run_whose_files_no_longer_agree_is_refused_naming_what(one_generation_run, tmp_path, capsys,
                                                                            file, change, message):
@@ -277,6 +279,25 @@ def test_bad_configuration_is_refused_before_anything_starts(tmp_path, capsys, a
     assert evolve([*args, "--out", str(tmp_path), "--name", "bad"]) == 2
     assert message in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()
+
+
+@pytest.mark.parametrize("optimizer, key", [("cmaes", "strategy"), ("map-elites", "scheduler")])
+def test_resuming_from_a_checkpoint_whose_pickled_strategy_is_cut_short_is_refused(tmp_path, capsys, optimizer, key):
+    run = Run.create(tmp_path, _config(optimizer=optimizer), "r")
+    _edit(run.folder / "checkpoint.json", lambda c: c.update({key: c[key][:len(c[key]) // 2]}))
+    assert evolve(["--resume", str(run.folder), "--inproc", "--workers", "1"]) == 2  # was a traceback
+    assert "checkpoint.json is damaged (" in capsys.readouterr().err
+
+
+def test_the_run_folder_is_checked_before_a_cluster_is_contacted(tmp_path, capsys):
+    (tmp_path / "taken").mkdir()
+    (tmp_path / "taken" / "config.json").write_text("{}")
+    for args, message in ((["--out", "/dev/null/runs"], "--out /dev/null/runs: cannot write the run folder"),
+                          (["--out", str(tmp_path), "--name", "../up"], "--name '../up': a run's name is one folder"),
+                          (["--out", str(tmp_path), "--name", "taken"], "already holds a run; resume it")):
+        assert evolve(["--cluster", "tcp://127.0.0.1:1", *args]) == 2  # no scheduler there: it was never asked
+        err = capsys.readouterr().err
+        assert message in err and "no Dask scheduler" not in err
 
 
 def test_resume_of_a_folder_that_is_not_a_run_says_so(tmp_path, capsys):

@@ -44,7 +44,10 @@ def test_render_course_refuses_an_unknown_course_and_a_missing_out(tmp_path):
     result = hex_sim("--render-course", "moon", "--out", str(tmp_path / "x.png"))
     assert result.returncode == 2 and "unknown course 'moon'" in result.stderr
     result = hex_sim("--render-course", "paper")
-    assert result.returncode == 2 and "needs --out" in result.stderr
+    assert result.returncode == 2 and "--render-course COURSE and --out FILE.png go together" in result.stderr
+    for alone in (["--seed", "3"], ["--out", str(tmp_path / "x.png")]):  # used to start the node, seed 0
+        result = hex_sim(*alone)
+        assert result.returncode == 2 and "node parameters go after --ros-args -p, e.g. -p seed:=3" in result.stderr
 
 
 def test_what_hex_sim_cannot_write_or_build_is_refused_before_any_work(tmp_path):

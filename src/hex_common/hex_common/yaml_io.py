@@ -2,7 +2,8 @@
 
 PyYAML follows YAML 1.1, where a float needs a dot: `5e-2` and `1e3` are read as the strings
 '5e-2' and '1e3', and a course, genome or profile written that way was refused as "not a number".
-`safe_load` reads them as the floats YAML 1.2 (and every other YAML library) reads.
+`safe_load` reads them as the floats YAML 1.2 (and every other YAML library) reads, and `safe_dump`
+quotes text that would read so ('1e5'), so what is written reads back as it was.
 """
 from __future__ import annotations
 
@@ -22,9 +23,21 @@ _Loader.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag != "tag
 _Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_1_2, list("-+0123456789."))
 
 
+class _Dumper(yaml.SafeDumper):
+    pass
+
+
+_Dumper.yaml_implicit_resolvers = _Loader.yaml_implicit_resolvers  # so the text '1e5' is written quoted
+
+
 def safe_load(text):
     """yaml.safe_load, with YAML 1.2 floats (`5e-2` is 0.05); an integer stays an int."""
     return yaml.load(text, Loader=_Loader)
+
+
+def safe_dump(data, **kwargs) -> str:
+    """yaml.safe_dump that safe_load reads back as it was: text that YAML 1.2 reads as a number is quoted."""
+    return yaml.dump(data, Dumper=_Dumper, **kwargs)
 
 
 def describe(err: Exception) -> str:

@@ -82,7 +82,7 @@ class ControllerNode(Node):
                 values[p.name] = p.value
             if p.name == c.TRIAL_START and not (isinstance(p.value, float) and math.isfinite(p.value)):
                 return SetParametersResult(successful=False, reason="trial_start must be a finite number [s]")
-            if p.name == "control_rate":
+            if p.name == "control_rate" and self.get_parameter("clock_source").value == "sim":  # ticks in ns
                 try:
                     control_period_ns(p.value)
                 except ValueError as err:

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hex_common.yaml_io import describe as describe_yaml, safe_load as load_yaml
+from hex_common.yaml_io import describe as describe_yaml, safe_dump as dump_yaml, safe_load as load_yaml
 
 from .gait import GENE_NAMES, GaitConfig, GenomeError, validate_genome
 
@@ -81,4 +81,4 @@ def dump_gait(genome: np.ndarray, config: GaitConfig, extra: dict | None = None)
             "gait": {"frequency": config.frequency, "coxa_amplitude": config.coxa_amplitude},
             "genes": {n: float(v) for n, v in zip(GENE_NAMES, genome)},
             "genome": [float(v) for v in genome]}
-    return yaml.safe_dump(data, sort_keys=False)
+    return dump_yaml(data, sort_keys=False)

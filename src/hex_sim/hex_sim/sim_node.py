@@ -35,7 +35,7 @@ from hex_common.messages import joint_state_msg, odometry_msg, tick_report_msg, 
 from hex_common.urdf import urdf
 from hex_common.timebase import NS_PER_S, control_period_ns, stamp_to_ns
 
-from .course import CourseError, build_terrain, load_course, parse_course_text
+from .course import CourseError, build_terrain, check_seed, load_course, parse_course_text
 from .dynamics import Dynamics
 from .lockstep import Lockstep
 from .world import ENGINES, PhysicsBlowUp, PhysicsConfig, World, check_engine, make_world
@@ -98,27 +98,39 @@ class SimNode(Node):
     def sim_time(self) -> float:
         return self.sim_time_ns / NS_PER_S
 
-    def _setup(self, changes: dict | None = None, from_yaml: bool | None = None):
-        """(physics, control period [ns], course, seed, dynamics) of the parameters with `changes`
-        applied; CourseError or ValueError naming what is wrong, before anything is replaced."""
-        get = lambda name: (changes or {}).get(name, self.get_parameter(name).value)  # noqa: E731
+    def _setup(self):
+        """(physics, control period [ns], course, seed, dynamics) of the parameters; CourseError or
+        ValueError naming what is wrong, before anything is replaced."""
+        get = lambda name: self.get_parameter(name).value  # noqa: E731
         physics = PhysicsConfig(engine=str(get("engine")), physics_rate=float(get("physics_rate")),
                                 control_rate=float(get("control_rate")), solver_iterations=int(get("solver_iterations")))
         check_engine(physics.engine)
         period_ns = control_period_ns(physics.control_rate)
         text, name = get("course_yaml"), get("course")
-        from_yaml = self._course_from_yaml if from_yaml is None else from_yaml
-        course = parse_course_text(text, source=name) if text and from_yaml else load_course(name)
+        course = parse_course_text(text, source=name) if text and self._course_from_yaml else load_course(name)
         seed = int(get("seed"))
         build_terrain(course, seed)
         return physics, period_ns, course, seed, _dynamics(get("dynamics"))
 
     def _validate(self, params) -> SetParametersResult:
-        """What sim/reset would refuse is refused when set (`ros2 param set /hex_sim seed -1`)."""
-        changes = {p.name: p.value for p in params}
-        from_yaml = "course_yaml" in changes if {"course", "course_yaml"} & set(changes) else None
+        """What sim/reset would refuse of this request's values is refused when set (`ros2 param set /hex_sim
+        seed -1`); checks across parameters not sent together (physics_rate / control_rate) are the reset's."""
+        v = {p.name: p.value for p in params}
         try:
-            self._setup(changes, from_yaml)
+            if "seed" in v:
+                check_seed(v["seed"])
+            if "engine" in v:
+                check_engine(v["engine"])
+            if "dynamics" in v:
+                _dynamics(v["dynamics"])
+            if "control_rate" in v:
+                control_period_ns(float(v["control_rate"]))
+            if {"physics_rate", "control_rate"} <= set(v):
+                PhysicsConfig(physics_rate=float(v["physics_rate"]), control_rate=float(v["control_rate"]))
+            if v.get("course_yaml"):  # its text, named by the request's course or the current one
+                parse_course_text(v["course_yaml"], source=v.get("course", self.get_parameter("course").value))
+            elif "course" in v:  # a name alone must name a course on this machine
+                load_course(v["course"])
         except (CourseError, ValueError, TypeError) as err:
             return SetParametersResult(successful=False, reason=str(err))
         return SetParametersResult(successful=True)
@@ -279,7 +291,7 @@ def main(args: list[str] | None = None) -> int:
             return 2
         print(f"wrote {opts.export_urdf}")
         return 0
-    if opts.render_course:
+    if opts.render_course or opts.out or opts.seed:  # --out and --seed alone: refused there, not ignored
         return _render(opts)
     return run_nodes(lambda: [SimNode()], argv, "hex-sim", (CourseError, ValueError), own_options=True)
 
@@ -288,8 +300,9 @@ def _render(opts: argparse.Namespace) -> int:
     from .render import render_course
 
     try:
-        if not opts.out:
-            raise ValueError("--render-course needs --out FILE.png")
+        if not (opts.out and opts.render_course):
+            raise ValueError("--render-course COURSE and --out FILE.png go together (node parameters go after "
+                             "--ros-args -p, e.g. -p seed:=3)")
         out = check_output_file(opts.out, "--out", (".png",))
         course = load_course(opts.render_course)
         build_terrain(course, opts.seed)  # a bad seed is refused before the render

@@ -24,7 +24,7 @@ from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.repertoire import load_repertoire
 from hex_evolver.evolution.run import PRESETS, Run, RunConfig
-from hex_evolver.evolution.runfiles import measured_time
+from hex_evolver.evolution.runfiles import measured_time, new_run_folder
 
 
 _RUN_OPTIONS = ("preset", "population", "generations", "duration", "course", "course_seed", "train_seeds",
@@ -238,6 +238,7 @@ def main(argv: list[str] | None = None) -> int:
                 (config := _config(opts)).validate()
             except ValueError as err:  # the settings' checks name fields: say which option set it
                 raise ValueError(_flagged(str(err))) from None
+            new_run_folder(Path(opts.out), opts.name)
         if opts.live is not None and (resumed.config if resumed else config).record is False:
             raise ValueError("--live plays the best trial's recording: leave out --no-record")
         showcase = _showcase(opts.live)

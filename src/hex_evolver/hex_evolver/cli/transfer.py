@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import sys
 from pathlib import Path
@@ -23,6 +22,7 @@ from hex_sim.course import CourseError, load_course
 from hex_sim.world import ENGINES, check_engine
 
 from hex_evolver.cli import check_applies
+from hex_evolver.spec import check_duration
 from hex_evolver.report.transfer import (check_seeds, gait_subject, generation_genomes, rank_agreement, run_subject,
                                          score, table, transfer_ratios)
 
@@ -69,8 +69,9 @@ def main(argv: list[str] | None = None) -> int:
         engines = [check_engine(e.strip()) for e in opts.engines.split(",") if e.strip()]
         if len(set(engines)) < len(engines) or len(engines) < 2:
             raise ValueError(f"--engines needs two different engines or more, got {opts.engines!r}")
-        if opts.workers < 1 or not (math.isfinite(opts.duration) and opts.duration > 0):
-            raise ValueError("--workers must be at least 1 and --duration a positive number of seconds")
+        if opts.workers < 1:
+            raise ValueError(f"--workers must be at least 1, got {opts.workers}")
+        check_duration(opts.duration, "--duration")
         seeds = _seeds(opts.seeds)
         load_course(opts.course)  # an unknown course is refused before any trial
         if opts.json:

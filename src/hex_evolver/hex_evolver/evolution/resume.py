@@ -37,9 +37,12 @@ def check_resumable(run) -> None:
     except KeyError as err:
         raise ValueError(f"{folder}/checkpoint.json is damaged (no {err} in it); the run cannot continue from "
                          f"it: start a new run") from None
-    except (TypeError, ValueError, IndexError, AttributeError) as err:
-        raise ValueError(f"{folder}/checkpoint.json is damaged ({err}); the run cannot continue from it: "
-                         f"start a new run") from None
+    except ImportError as err:  # cma or ribs not installed where the run is resumed
+        raise ValueError(f"{folder}/checkpoint.json needs {err.name!r}, which is not installed: pip install -r "
+                         f"requirements.txt, then resume") from None
+    except Exception as err:  # noqa: BLE001 - a pickled strategy cut short raises what unpickling it raises
+        raise ValueError(f"{folder}/checkpoint.json is damaged ({type(err).__name__}: {err}); the run cannot "
+                         f"continue from it: start a new run") from None
     checkpointed = restored.config if restored else config.ea
     generation = restored.generation if restored else 0
     if started != config.optimizer:

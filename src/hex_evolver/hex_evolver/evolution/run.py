@@ -24,7 +24,6 @@ import math
 import os
 import time
 from dataclasses import asdict, dataclass, field
-from datetime import datetime
 from pathlib import Path
 
 import numpy as np
@@ -40,8 +39,8 @@ from hex_common.robot_model import MODEL_VERSION
 from hex_evolver.evolution.genes import gene_space
 from hex_evolver.evolution.optimizer import check_optimizer, make_optimizer, restore_optimizer
 from hex_evolver.evolution.paper_ea import EAConfig
-from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_runs, log_time, read_config, read_csv, read_records,
-                                            versions, write_atomic)
+from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_runs, log_time, new_run_folder, read_config,
+                                            read_csv, read_records, versions, write_atomic)
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
@@ -138,12 +137,7 @@ class Run:
 
     @classmethod
     def create(cls, parent: Path, config: RunConfig, name: str | None = None) -> "Run":
-        if name is not None and (not name or Path(name).name != name or name in (".", "..")):
-            raise ValueError(f"--name {name!r}: a run's name is one folder name inside --out (no '/', no '..'); "
-                             f"put the parent folder in --out")
-        folder = Path(parent) / (name or datetime.now().strftime("evolve-%Y%m%d-%H%M%S"))
-        if (folder / "config.json").exists():
-            raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")
+        folder = new_run_folder(parent, name)
         run = cls(folder, config)
         try:
             folder.mkdir(parents=True, exist_ok=True)
@@ -168,7 +162,7 @@ class Run:
             raise ValueError(f"{folder}/config.json does not describe a run this hex-evolver knows ({err})") from None
         try:  # checked as a new run's is (with no gait recorded, Run() checks it by loading the seed gait)
             return cls(folder, config.check() or config, gait) if gait else cls(folder, config)
-        except ValueError as err:
+        except (ValueError, TypeError, AttributeError, KeyError) as err:  # a value of the wrong type, too
             raise ValueError(f"{folder}/config.json: {err}: the run folder is damaged (or was edited)") from None
 
     def spec(self, vector, seed: int | None = None) -> TrialSpec:

@@ -8,6 +8,7 @@ import json
 import math
 import os
 import sys
+from datetime import datetime
 from pathlib import Path
 
 from hex_controller.gait import GENES
@@ -153,3 +154,20 @@ def _record_problem(r) -> str:
         return (f"generation {r['generation']} individual {r['individual']} has no result with a finite fitness "
                 f"and distance")
     return ""
+
+
+def new_run_folder(parent: Path, name: str | None = None) -> Path:
+    """The folder a new run named `name` (default evolve-<time>) gets in `parent`; ValueError naming
+    --name or --out if it cannot be one (checked before a cluster is contacted, then again on creation)."""
+    if name is not None and (not name or Path(name).name != name or name in (".", "..")):
+        raise ValueError(f"--name {name!r}: a run's name is one folder name inside --out (no '/', no '..'); "
+                         f"put the parent folder in --out")
+    folder = Path(parent) / (name or datetime.now().strftime("evolve-%Y%m%d-%H%M%S"))
+    if (folder / "config.json").exists():
+        raise FileExistsError(f"{folder} already holds a run; resume it with --resume {folder}")
+    existing = next(p for p in [folder, *folder.parents] if p.exists())  # what mkdir would start from
+    if not existing.is_dir() or not os.access(existing, os.W_OK):
+        raise ValueError(f"--out {parent}: cannot write the run folder {folder} ({existing} is "
+                         f"{'not a folder' if not existing.is_dir() else 'not writable'}); choose a folder you can "
+                         f"write to")
+    return folder

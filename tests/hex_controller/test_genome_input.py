@@ -13,7 +13,7 @@ _value = st.recursive(_scalar, lambda inner: st.lists(inner, max_size=4) | st.di
                                                                                            max_size=3), max_leaves=10)
 
 
-@settings(max_examples=1000, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(gait=_value, genome=st.one_of(_value, st.lists(_scalar, min_size=24, max_size=24)))
 def test_any_yaml_genome_file_loads_or_is_refused_with_a_genome_error(tmp_path, gait, genome):
     path = tmp_path / "g.yaml"

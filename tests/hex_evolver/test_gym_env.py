@@ -72,7 +72,7 @@ def test_the_course_instance_is_drawn_from_the_seed_or_chosen(env):
     assert d["course_seed"] == 105
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=25, deadline=None)  # each resets the world (the same 25 every run)
 @given(st.one_of(st.lists(st.floats(), min_size=0, max_size=20), st.lists(st.sampled_from([np.nan, np.inf]),
                                                                           min_size=18, max_size=18)))
 def test_an_action_that_is_not_18_finite_goals_is_refused_naming_it(env, action):

@@ -152,7 +152,7 @@ def test_a_cluster_that_does_not_answer_is_refused_with_exit_2_and_nothing_writt
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--cluster", "local:0"], "local:N needs a number of worker processes N >= 1"),
+    (["--cluster", "local:0"], "local:N needs a number of worker processes N from 1 to 256"),
     (["--cluster", "local:2", "--worker", "/robot1"], "--cluster runs every trial on the cluster"),
     (["--shared-storage"], "--shared-storage is for --cluster")])
 def test_bad_cluster_options_are_refused_with_exit_2(tmp_path, capsys, args, message):

@@ -25,6 +25,7 @@ from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.repertoire import load_repertoire
 from hex_evolver.evolution.run import PRESETS, Run, RunConfig
 from hex_evolver.evolution.runfiles import measured_time, new_run_folder
+from hex_evolver.trials.evaluator import MAX_LOCAL_WORKERS
 
 
 _RUN_OPTIONS = ("preset", "population", "generations", "duration", "course", "course_seed", "train_seeds",
@@ -219,6 +220,9 @@ def main(argv: list[str] | None = None) -> int:
         if not opts.cluster and (opts.workers < 0 or (opts.workers == 0 and not (opts.worker or opts.robot))
                                  or (opts.inproc and opts.workers < 1)):
             raise ValueError(f"--workers must be at least 1 (or 0 with --worker NAMESPACE), got {opts.workers}")
+        if opts.workers > MAX_LOCAL_WORKERS:
+            raise ValueError(f"--workers {opts.workers}: at most {MAX_LOCAL_WORKERS} on one machine; for more, "
+                             f"--cluster spreads them over machines")
         check_horizon(opts.horizon)
         for option, names in (("--worker", opts.worker), ("--robot", opts.robot)):
             for name in names:

@@ -23,6 +23,7 @@ from hex_sim.world import ENGINES, check_engine
 
 from hex_evolver.cli import check_applies
 from hex_evolver.spec import check_duration
+from hex_evolver.trials.evaluator import MAX_LOCAL_WORKERS
 from hex_evolver.report.transfer import (check_seeds, gait_subject, generation_genomes, rank_agreement, run_subject,
                                          score, table, transfer_ratios)
 
@@ -69,8 +70,8 @@ def main(argv: list[str] | None = None) -> int:
         engines = [check_engine(e.strip()) for e in opts.engines.split(",") if e.strip()]
         if len(set(engines)) < len(engines) or len(engines) < 2:
             raise ValueError(f"--engines needs two different engines or more, got {opts.engines!r}")
-        if opts.workers < 1:
-            raise ValueError(f"--workers must be at least 1, got {opts.workers}")
+        if not 1 <= opts.workers <= MAX_LOCAL_WORKERS:
+            raise ValueError(f"--workers must be from 1 to {MAX_LOCAL_WORKERS}, got {opts.workers}")
         check_duration(opts.duration, "--duration")
         seeds = _seeds(opts.seeds)
         load_course(opts.course)  # an unknown course is refused before any trial

@@ -31,7 +31,7 @@ from pathlib import Path
 
 from hex_evolver.spec import TrialFailed
 
-from .evaluator import Job, Outcome
+from .evaluator import MAX_LOCAL_WORKERS, Job, Outcome
 from .inproc import _inproc_job
 
 ALLOWED_FAILURES = 3  # lost workers tolerated per trial before its outcome is an error (Dask's own default)
@@ -122,8 +122,9 @@ def connect(address: str, timeout: float | None = None):
             n = int(address.split(":", 1)[1])
         except ValueError:
             n = 0
-        if n < 1:
-            raise ClusterError(f"--cluster {address}: local:N needs a number of worker processes N >= 1")
+        if not 1 <= n <= MAX_LOCAL_WORKERS:
+            raise ClusterError(f"--cluster {address}: local:N needs a number of worker processes N from 1 to "
+                               f"{MAX_LOCAL_WORKERS}")
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
         return Client(cluster)
     try:

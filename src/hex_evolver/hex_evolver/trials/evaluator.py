@@ -17,6 +17,9 @@ from hex_listener.fitness import TrialResult
 
 from hex_evolver.spec import TrialSpec
 
+MAX_LOCAL_WORKERS = 256
+"""Worker processes (or graphs) one machine starts at most: each holds a physics world (~100 MB)."""
+
 
 @dataclass
 class Job:

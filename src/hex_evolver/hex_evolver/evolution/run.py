@@ -160,8 +160,10 @@ class Run:
             config, gait = RunConfig.from_dict(data), GaitConfig(**gait) if gait else None
         except (TypeError, KeyError, AttributeError) as err:
             raise ValueError(f"{folder}/config.json does not describe a run this hex-evolver knows ({err})") from None
-        try:  # checked as a new run's is (with no gait recorded, Run() checks it by loading the seed gait)
-            return cls(folder, config.check() or config, gait) if gait else cls(folder, config)
+        try:  # checked as a new run's is (with no gait recorded, Run() checks it and loads the seed gait)
+            if gait:
+                config.check()
+            return cls(folder, config, gait)
         except (ValueError, TypeError, AttributeError, KeyError) as err:  # a value of the wrong type, too
             raise ValueError(f"{folder}/config.json: {err}: the run folder is damaged (or was edited)") from None
 

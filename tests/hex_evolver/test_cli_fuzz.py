@@ -1,11 +1,14 @@
-"""Any command line of hex-evolve or hex-trial is run or refused with exit 2 and a one-line reason,
-never a traceback. Every example is kept from starting work: its output goes where nothing can be
-written (/dev/null/...), which is checked only after every other option, so what is refused first
-is whatever else is wrong."""
+"""Any command line of hex-evolve, hex-trial, hex-replay, hex-report or hex-transfer is run or refused
+with exit 2 and a one-line reason, never a traceback. Every example is kept from starting work: its
+output goes where nothing can be written (/dev/null/...), or its input does not exist, which is
+checked only after the options, so what is refused first is whatever else is wrong."""
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
 from hex_evolver.cli.evolve import main as evolve
+from hex_evolver.cli.replay import main as replay
+from hex_evolver.cli.report import main as report
+from hex_evolver.cli.transfer import main as transfer
 from hex_evolver.cli.trial import main as trial
 
 NUMBERS = ["0", "1", "-1", "3", "2.5", "1e3", "1e9", "100001", "0.01", "nan", "inf", "-inf", "x", ""]
@@ -24,6 +27,25 @@ TRIAL = {
     "--course": ["paper", "moon"], "--seed": NUMBERS, "--duration": NUMBERS, "--genome-convention": ["here", "gazebo"],
     "--max-body-contact": NUMBERS, "--randomize": ["phantomx-1", "moon"], "--engine": ["pybullet", "ode"],
     "--timeout": NUMBERS, "--horizon": NUMBERS, "--live-rate": NUMBERS, "--inproc": None, "--single-process": None,
+}
+
+REPLAY = {
+    "--resimulate": None, "--render": None, "--live": ["8765", "99999", "x"], "--rate": NUMBERS,
+    "--namespace": ["", "robot1", "bad ns!"], "--exclude": ["/joint_commands"], "--wait-for-subscribers": NUMBERS,
+    "--linger": NUMBERS, "--tolerance": NUMBERS, "--engine": ["mujoco", "ode"], "--out": ["x.gif", "x.avi", ""],
+    "--speed": NUMBERS, "--fps": NUMBERS, "--size": ["480x270", "big", "0x0"], "--start": NUMBERS, "--end": NUMBERS,
+}
+REPLAY_MODES = {  # a mode's own options mostly, so most examples get past argparse to the real checks
+    "publish": ([], ("--rate", "--namespace", "--exclude", "--wait-for-subscribers", "--linger")),
+    "resimulate": (["--resimulate"], ("--tolerance", "--engine")),
+    "render": (["--render"], ("--out", "--speed", "--fps", "--size", "--start", "--end")),
+    "live": (["--live", "8765"], ("--rate", "--wait-for-subscribers", "--linger")),
+}
+REPORT = {"--generations": ["0-2", "2-0", "x", "-1", ""], "--unseen": NUMBERS, "--workers": NUMBERS}
+TRANSFER = {
+    "--gait": ["all_terrain", "nonexistent"], "--engines": ["pybullet,mujoco", "mujoco", "ode,mujoco", ""],
+    "--seeds": ["100-109", "9-1", "x", "-1"], "--course": ["paper", "moon"], "--duration": NUMBERS,
+    "--generation": NUMBERS, "--genomes": NUMBERS, "--workers": NUMBERS, "--json": ["/dev/null/t.json", "t.txt"],
 }
 
 
@@ -56,6 +78,23 @@ def test_any_hex_evolve_command_line_is_refused_with_a_reason_or_stops_at_the_un
 def test_any_hex_trial_command_line_is_refused_with_a_reason_or_stops_at_the_unwritable_record(capsys, argv, genome):
     last = _refused(trial, ["--genome", genome, *argv, "--record", "/dev/null/t.mcap"], capsys)
     assert last.startswith("hex-trial: "), last
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(argv=st.sampled_from(sorted(REPLAY_MODES)).flatmap(
+    lambda m: _argv({k: REPLAY[k] for k in REPLAY_MODES[m][1]}).map(lambda a: REPLAY_MODES[m][0] + a))
+    | _argv(REPLAY))
+def test_any_hex_replay_command_line_is_refused_with_a_reason_or_stops_at_the_missing_recording(capsys, argv):
+    last = _refused(replay, ["/nonexistent/trial.mcap", *argv], capsys)
+    assert last.startswith("hex-replay: "), last
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(report_argv=_argv(REPORT), transfer_argv=_argv(TRANSFER))
+def test_any_hex_report_or_hex_transfer_command_line_is_refused_or_stops_at_the_missing_run(capsys, report_argv,
+                                                                                            transfer_argv):
+    assert _refused(report, ["/nonexistent/run", *report_argv], capsys).startswith("hex-report: ")
+    assert _refused(transfer, ["/nonexistent/run", *transfer_argv], capsys).startswith("hex-transfer: ")
 
 
 @pytest.mark.parametrize("argv, message", [

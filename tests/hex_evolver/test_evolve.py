@@ -273,6 +273,7 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     (["--record-rate", "7"], "--record-rate: record_rate must divide the 40 Hz control rate"),
     (["--workers", "0"], "--workers must be at least 1 (or 0 with --worker NAMESPACE)"),
     (["--workers", "100000"], "--workers 100000: at most 256 on one machine"),
+    (["--mutation-sigma", "1e6"], "--mutation-sigma: mutation_sigma must be a fraction of each gene's range in [0, 1]"),
     (["--cluster", "local:100000"], "local:N needs a number of worker processes N from 1 to 256"),
     (["--workers", "0", "--worker", "bad ns!"], "--worker 'bad ns!' is not a ROS namespace"),
     (["--robot", "/9lives"], "--robot '/9lives' is not a ROS namespace"),

@@ -60,9 +60,9 @@ class EAConfig:
         for name in ("mutation_prob", "gene_mutation_prob"):
             if not 0 <= getattr(self, name) <= 1:
                 raise ValueError(f"{name} must be a probability in [0, 1], got {getattr(self, name)}")
-        for name in ("mutation_sigma", "initial_sigma"):
-            if not (math.isfinite(getattr(self, name)) and getattr(self, name) >= 0):
-                raise ValueError(f"{name} must be a non-negative fraction of each gene's range, got {getattr(self, name)}")
+        for name in ("mutation_sigma", "initial_sigma"):  # above 1, nearly every mutated gene lands on a bound
+            if not (math.isfinite(getattr(self, name)) and 0 <= getattr(self, name) <= 1):
+                raise ValueError(f"{name} must be a fraction of each gene's range in [0, 1], got {getattr(self, name)}")
 
     def as_dict(self) -> dict:
         return asdict(self)

@@ -21,3 +21,12 @@ def test_what_is_written_reads_back_as_it_was(data):
 def test_numbers_in_exponent_form_are_numbers_and_other_text_stays_text():
     assert safe_load("[5e-2, 1e308, .5e3, -1.e3, 1e, e5, 1.2.3, 0.5, 7, .inf, -.inf]")[:10] == [
         0.05, 1e308, 500.0, -1000.0, "1e", "e5", "1.2.3", 0.5, 7, math.inf]
+
+
+def test_a_date_is_text_as_in_yaml_1_2_so_a_course_may_be_named_by_one():
+    from hex_sim.course import course_text, parse_course_text
+
+    assert safe_load("name: 2024-05-01") == {"name": "2024-05-01"}
+    text = course_text("flat")
+    assert "name: flat" in text
+    assert parse_course_text(text.replace("name: flat", "name: 2024-05-01"), source="dated").name == "2024-05-01"

@@ -1,7 +1,8 @@
 """YAML as every file of this project is read: numbers as YAML 1.2 reads them, parse errors in one line.
 
 PyYAML follows YAML 1.1, where a float needs a dot: `5e-2` and `1e3` are read as the strings
-'5e-2' and '1e3', and a course, genome or profile written that way was refused as "not a number".
+'5e-2' and '1e3', and a course, genome or profile written that way was refused as "not a number";
+and `2024-05-01` is a date, so a course of that name was refused as not text.
 `safe_load` reads them as the floats YAML 1.2 (and every other YAML library) reads, and `safe_dump`
 quotes text that would read so ('1e5'), so what is written reads back as it was.
 """
@@ -18,7 +19,8 @@ class _Loader(yaml.SafeLoader):
 
 _FLOAT_1_2 = re.compile(r"""^(?:[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)(?:[eE][-+]?[0-9]+)?
                             |[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$""", re.X)
-_Loader.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:float"]
+_1_1_ONLY = ("tag:yaml.org,2002:float", "tag:yaml.org,2002:timestamp")  # YAML 1.2 has no timestamps either
+_Loader.yaml_implicit_resolvers = {k: [(tag, rx) for tag, rx in v if tag not in _1_1_ONLY]
                                    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
 _Loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_1_2, list("-+0123456789."))
 

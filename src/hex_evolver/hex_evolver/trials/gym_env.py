@@ -36,6 +36,8 @@ from hex_listener.fitness import FitnessMonitor, TrialLimits
 from hex_sim.course import load_course
 from hex_sim.world import PhysicsBlowUp, PhysicsConfig, make_world
 
+from hex_evolver.spec import check_duration
+
 ENV_ID = "hex_evolver/HexCourse-v0"
 TRUNCATING = ("time_limit",)
 OBSERVATION_NAMES = (*(f"{j}.position" for j in JOINT_NAMES), *(f"{j}.velocity" for j in JOINT_NAMES),
@@ -58,8 +60,7 @@ class HexCourse(gym.Env):
         physics = physics or PhysicsConfig()
         if engine is not None:
             physics = replace(physics, engine=engine)
-        if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
-            raise ValueError(f"duration must be a positive number of seconds, got {duration!r}")
+        duration = check_duration(duration, "duration")  # the trial time limit's one rule (hex_evolver.spec)
         self.course = load_course(course)  # an unknown course: ValueError naming it, before a world is made
         self.world = make_world(physics=physics)
         limits = dict(duration=float(duration), finish_x=self.course.length,

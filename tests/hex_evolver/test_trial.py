@@ -1,5 +1,7 @@
 """Whole trials: through the node graph and in process, and the paper's baselines."""
+import contextlib
 import os
+import signal
 import time
 from pathlib import Path
 
@@ -152,37 +154,65 @@ def _alive(pid: int) -> bool:
     return Path(f"/proc/{pid}/stat").exists() and Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
 
 
-def test_nodes_shut_down_when_their_launcher_is_killed_outright(tmp_path):
+_WATCHER = """
+import sys, time, rclpy
+from hex_common.network import local_only
+local_only()
+context = rclpy.Context()
+rclpy.init(context=context, domain_id=int(sys.argv[1]))
+node = rclpy.create_node("watcher", context=context)
+deadline = time.monotonic() + 60
+while not {"hex_sim", "hex_controller", "hex_listener"} <= set(node.get_node_names()):
+    if time.monotonic() > deadline:
+        sys.exit("the graph's nodes never appeared")
+    time.sleep(0.05)
+print("up", flush=True)
+node.destroy_node()
+context.try_shutdown()
+"""
+
+
+def _line(proc, timeout: float) -> str:
+    """The next line `proc` prints, or "" if none comes within `timeout` seconds (never blocks longer)."""
+    import select
+
+    ready, _, _ = select.select([proc.stdout], [], [], timeout)
+    return proc.stdout.readline() if ready else ""
+
+
+def test_nodes_shut_down_when_their_launcher_is_killed_outright():
+    """No DDS participant in the test process: the nodes shut down while it would be leaving (Fast DDS may
+    deadlock on that), so a watcher process discovers them, and every wait here is bounded."""
     import subprocess
     import sys
-
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
 
     script = ("from hex_evolver.trials.launcher import Graph; import time, sys\n"
               "g = Graph(); g.start(); print(g.domain_id, *(p.pid for p in g.processes.values()), flush=True)\n"
               "time.sleep(120)\n")
     launcher = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
-    domain, *pids = (int(p) for p in launcher.stdout.readline().split())
-    context = rclpy.Context()
-    rclpy.init(context=context, domain_id=domain)
-    node = rclpy.create_node("watcher", context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    try:  # the fault comes on an event: all three nodes are discovered, so they are up and spinning
-        deadline = time.monotonic() + 60
-        while not {"hex_sim", "hex_controller", "hex_listener"} <= set(node.get_node_names()):
-            assert time.monotonic() < deadline, "the graph's nodes never appeared"
-            executor.spin_once(timeout_sec=0.05)
+    watcher = None
+    try:
+        domain, *pids = (int(p) for p in _line(launcher, 60).split())
+        watcher = subprocess.Popen([sys.executable, "-c", _WATCHER, str(domain)], stdout=subprocess.PIPE, text=True)
+        # the fault comes on an event: all three nodes are discovered, so they are up and spinning
+        assert _line(watcher, 90) == "up\n", "the graph's nodes never appeared"
+    finally:
         launcher.kill()
         launcher.wait()
-    finally:
-        node.destroy_node()
-        context.try_shutdown()
     deadline = time.monotonic() + 15
     while any(_alive(p) for p in pids) and time.monotonic() < deadline:
         time.sleep(0.2)
-    assert not any(_alive(p) for p in pids), "node processes outlived their killed launcher"
+    try:
+        assert not any(_alive(p) for p in pids), "node processes outlived their killed launcher"
+    finally:
+        for pid in pids:  # a failed test leaves no node running on
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(pid, signal.SIGKILL)
+        try:
+            watcher.wait(20)
+        except subprocess.TimeoutExpired:  # its own shutdown is not what this test is about
+            watcher.kill()
+            watcher.wait()
 
 
 def test_a_physics_blow_up_is_the_trials_outcome_not_a_crash(monkeypatch):

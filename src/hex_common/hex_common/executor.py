@@ -66,14 +66,14 @@ def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
             for sub in hot_subscriptions:
                 if sub.handle.pointer in ready:
                     take_all(sub)
-            if not ready:  # idle: block on every entity (a service request, a timer, or a hot message wakes it)
-                if _orphaned():
-                    raise KeyboardInterrupt
-                executor.spin_once(timeout_sec=_IDLE_TURN_S)
-                last_turn = time.monotonic()
-            elif time.monotonic() - last_turn > service_period:
-                executor.spin_once(timeout_sec=0)
-                last_turn = time.monotonic()
+            busy = bool(ready)
+            if busy and time.monotonic() - last_turn <= service_period:
+                continue
+            if _orphaned():  # checked at every turn, busy or idle: two orphans feeding each other never idle
+                raise KeyboardInterrupt
+            # idle: block on every entity (a service request, a timer, or a hot message wakes it)
+            executor.spin_once(timeout_sec=0 if busy else _IDLE_TURN_S)
+            last_turn = time.monotonic()
     finally:
         sigint.destroy()
         executor.shutdown()

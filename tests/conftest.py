@@ -24,10 +24,10 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "seeded"))
 
 @pytest.fixture
 def ros_domain():
-    """A ROS_DOMAIN_ID no other test or process on this machine holds."""
-    from domain_coordinator import domain_id
+    """A ROS_DOMAIN_ID no other test or process on this machine holds (not the one the last test left)."""
+    from hex_evolver.trials.launcher import reserve_domain
 
-    with domain_id() as d:
+    with reserve_domain() as d:
         yield d
 
 

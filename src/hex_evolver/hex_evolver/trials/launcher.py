@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import itertools
 import os
 import shutil
 import signal
@@ -28,6 +29,19 @@ NODES = {"sim": "hex_sim.sim_node", "controller": "hex_controller.controller_nod
          "listener": "hex_listener.listener_node"}
 _LIVE: list["Graph"] = []
 _STOPPING = False  # once set (a signal arrived), no graph is started again
+_DOMAINS = itertools.count(os.getpid())  # where the next search for a free ROS_DOMAIN_ID starts
+
+
+def reserve_domain():
+    """A context manager holding a ROS_DOMAIN_ID (1-100) no other process on this machine holds.
+
+    domain_coordinator's own search starts at 1 every time, so each graph would take the domain
+    its predecessor just left; after a node killed outright (a crash, SIGKILL) that domain still
+    has its Fast DDS shared-memory ports. This search goes on from where the last one stopped.
+    """
+    from domain_coordinator import domain_id
+
+    return domain_id(selector=lambda: next(_DOMAINS) % 100 + 1)
 
 
 def _stop_all(*_):
@@ -76,9 +90,7 @@ class Graph:
         if _STOPPING:
             raise RuntimeError("shutting down: no new worker graph is started")
         if self.domain_id is None:
-            from domain_coordinator import domain_id
-
-            self._domain_ctx = domain_id()
+            self._domain_ctx = reserve_domain()
             self.domain_id = self._domain_ctx.__enter__()
         for sig in (signal.SIGTERM, signal.SIGINT):
             if signal.getsignal(sig) in (signal.SIG_DFL, signal.default_int_handler):

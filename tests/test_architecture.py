@@ -56,14 +56,14 @@ def test_no_module_imports_a_command_line_module():
 def test_the_robot_stack_loads_no_physics_engine_and_no_simulator(module):
     code = (f"import sys, {module}\n"
             "print(sorted(m for m in sys.modules if m.split('.')[0] in ('pybullet', 'mujoco', 'hex_sim')))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120).stdout
     assert out.strip() == "[]", f"importing {module} loaded {out.strip()}"
 
 
 def test_the_engine_neutral_world_and_the_trial_client_load_no_engine():
     code = ("import sys, hex_sim.world, hex_evolver.trials.client, hex_evolver.spec\n"
             "print(sorted(m for m in sys.modules if m.split('.')[0] in ('pybullet', 'mujoco')))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120).stdout
     assert out.strip() == "[]"
 
 

@@ -28,7 +28,7 @@ def installed(tmp_path_factory):
         [sys.executable, "-m", "colcon", "--log-base", str(base / "log"), "build",
          "--base-paths", str(ROOT / "ros2_ws" / "src"), "--build-base", str(base / "build"),
          "--install-base", str(base / "install")],
-        cwd=base, capture_output=True, text=True)
+        cwd=base, capture_output=True, text=True, timeout=900)
     assert result.returncode == 0, result.stdout + result.stderr
     return base / "install"
 
@@ -66,7 +66,7 @@ def test_the_installed_sim_executable_runs(installed, tmp_path):
     env = {**os.environ, "PYTHONPATH": os.pathsep.join(site)}
     out = tmp_path / "robot.urdf"
     subprocess.run([str(installed / "hex_sim" / "lib" / "hex_sim" / "sim"), "--export-urdf", str(out)],
-                   env=env, check=True, capture_output=True)
+                   env=env, check=True, capture_output=True, timeout=120)
     assert "<robot name=\"phantomx\">" in out.read_text()
     courses = list(installed.glob("hex_sim/lib/python3*/site-packages/hex_sim/courses/paper.yaml"))
     assert courses, "the course files are not installed with the package"

@@ -3,7 +3,6 @@ processes, the same run as on this machine, a worker killed mid-trial, a schedul
 import json
 import os
 import signal
-import time
 from pathlib import Path
 
 import pytest
@@ -18,6 +17,8 @@ from hex_evolver.trials import dask_cluster
 from hex_evolver.trials.dask_cluster import DaskEvaluator, connect
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator, run_inproc
+
+import processes
 
 TINY = ["--population", "3", "--generations", "2", "--duration", "2", "--course", "step_field", "--test-seeds", "0",
         "--no-report"]
@@ -67,13 +68,6 @@ def test_a_worker_killed_mid_trial_costs_that_trial_only(tmp_path):
         assert o.result == run_inproc(specs[o.key[1]])  # the trial run again elsewhere: the same result
 
 
-def _alive(pid: int) -> bool:
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
-    except (FileNotFoundError, IndexError):
-        return False
-
-
 def test_a_cluster_worker_lost_with_its_graph_costs_one_trial_and_every_graph_stops_with_the_run():
     from distributed import Client, LocalCluster
 
@@ -81,7 +75,7 @@ def test_a_cluster_worker_lost_with_its_graph_costs_one_trial_and_every_graph_st
     cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
     evaluator = DaskEvaluator(Client(cluster.scheduler_address), graphs=dask_cluster.GraphOptions())  # not its own
     client = evaluator.client
-    killed, orphans = [], []
+    killed, orphans, running = [], [], {}
     try:
         outcomes = []
         for outcome in evaluator.run([Job(("t", i), s) for i, s in enumerate(specs)]):
@@ -103,11 +97,11 @@ def test_a_cluster_worker_lost_with_its_graph_costs_one_trial_and_every_graph_st
     finally:
         evaluator.close()
         cluster.close()
-    deadline = time.monotonic() + 15
     pids = orphans + [p for ps in running.values() for p in ps]
-    while any(_alive(p) for p in pids) and time.monotonic() < deadline:
-        time.sleep(0.1)
-    assert not [p for p in pids if _alive(p)], "a worker graph's node outlived its cluster worker or the run"
+    try:
+        assert not processes.wait_gone(pids, 15), "a worker graph's node outlived its cluster worker or the run"
+    finally:  # a failed test leaves none running
+        processes.kill_groups(pids)
 
 
 def test_a_scheduler_that_goes_away_fails_the_run_and_resume_finishes_it_as_if_nothing_happened(tmp_path):

@@ -23,6 +23,7 @@ from hex_evolver.trials.inproc import InprocEvaluator
 from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.trials.inproc import run_inproc
 from interrupting import StopAfter
+import processes
 from hex_evolver.spec import TrialSpec
 
 TINY = ["--population", "6", "--generations", "2", "--duration", "3", "--course", "step_field", "--test-seeds", "0"]
@@ -146,13 +147,11 @@ def test_kill_9_mid_run_then_resume_from_the_command_line(tmp_path, optimizer):
             "--optimizer", optimizer, "--test-seeds", "0", "--validation-seeds", "0"]
     proc = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
-    lines = []
-    for line in proc.stdout:
-        lines.append(line)
-        if "trials 3/12" in line:
-            os.killpg(proc.pid, signal.SIGKILL)
-            break
-    proc.wait()
+    try:  # the fault comes on an event: the third trial logged
+        processes.lines_until(proc.stdout, lambda line: "trials 3/12" in line, timeout=120)
+    finally:
+        processes.kill_groups([proc.pid])
+        proc.wait()
     done = records(tmp_path / "k")
     assert 3 <= len(done) < 12
     for record in done.values():  # every finished MCAP reads back whole: its genome, and the result the log has

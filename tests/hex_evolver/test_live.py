@@ -16,6 +16,8 @@ from hex_evolver.recording.live import TOPICS, LiveView
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.inproc import run_inproc
 
+import processes
+
 SPEC = TrialSpec(genome=tuple(load_gait("all_terrain")[0]), gait=load_gait("all_terrain")[1], course="step_field",
                  seed=1, duration=2.0)
 TICKS = 81  # 2 s at 40 Hz, the first tick included
@@ -159,17 +161,14 @@ def test_hex_replay_serves_a_recording_to_a_client_once_it_subscribes(recording)
     proc = subprocess.Popen([sys.executable, "-m", "hex_evolver.cli.replay", str(recording), "--live", "0",
                              "--rate", "20", "--linger", "0.5"], stderr=subprocess.PIPE, text=True)
     try:
-        line = proc.stderr.readline()
-        while "live: ws://" not in line:
-            assert line, "hex-replay ended before serving"
-            line = proc.stderr.readline()
+        line = processes.lines_until(proc.stderr, lambda line: "live: ws://" in line, timeout=60)[-1]
         client = Client(line.split("live: ", 1)[1].split(";")[0])
         poses = recorded_poses(load_recording(recording))
         assert client.wait_for(len(poses), 30), {t: len(m) for t, m in client.got.items()}
         assert proc.wait(30) == 0
         client.close()
     finally:
-        proc.kill()
+        processes.stop(proc)
     assert [json.loads(p)["position"] for _, p in client.got["/joint_states"]] == [list(p[3]) for p in poses]
 
 

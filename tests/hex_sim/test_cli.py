@@ -21,7 +21,8 @@ def _png_pixels(path):
 
 
 def hex_sim(*args):
-    return subprocess.run([sys.executable, "-m", "hex_sim.sim_node", *args], capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "hex_sim.sim_node", *args], capture_output=True, text=True,
+                          timeout=120)
 
 
 def test_export_urdf_writes_the_robot(tmp_path):

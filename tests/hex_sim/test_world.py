@@ -33,7 +33,7 @@ print(json.dumps({"digest": digest.hexdigest(), "x": float(s.base_position[0])})
 
 def _walk_in_subprocess(course: str, seed: int, ticks: int) -> dict:
     out = subprocess.run([sys.executable, "-c", _WALK, course, str(seed), str(ticks)],
-                         capture_output=True, text=True, check=True).stdout
+                         capture_output=True, text=True, check=True, timeout=300).stdout
     return json.loads(out.strip().splitlines()[-1])
 
 

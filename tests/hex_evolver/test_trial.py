@@ -1,8 +1,5 @@
 """Whole trials: through the node graph and in process, and the paper's baselines."""
 import contextlib
-import os
-import signal
-import time
 from pathlib import Path
 
 import pytest
@@ -13,6 +10,8 @@ from hex_evolver.trials.inproc import run_inproc
 from hex_evolver.trials.launcher import Graph
 from hex_evolver.spec import TrialFailed, TrialSpec
 from hex_sim.world import PhysicsConfig
+
+import processes
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 
@@ -84,74 +83,64 @@ def test_walking_backwards_ends_with_the_reverse_reason():
     assert result.end_reason == "backwards" and result.distance < -0.19
 
 
-def test_a_genome_the_controller_refuses_fails_the_trial_with_the_reason(rclpy_context):
+@contextlib.contextmanager
+def _client_of(graph, **options):
+    """A TrialClient on the graph's domain; its participant goes only once no node of the graph is dropping."""
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
 
     from hex_evolver.trials.client import TrialClient
 
-    with Graph(params={"course": "flat"}) as graph:
-        context = rclpy.Context()
-        rclpy.init(context=context, domain_id=graph.domain_id)
-        node = rclpy.create_node("t", context=context)
-        executor = SingleThreadedExecutor(context=context)
-        executor.add_node(node)
-        client = TrialClient(node, executor)
-        client.wait_for_graph()
-        with pytest.raises(TrialFailed, match="hex_controller refused genome.*front_femur_period is 3.0"):
-            client.set_parameters("hex_controller", genome=[3.0] + [0.5] * 23)
-        node.destroy_node()
-        context.try_shutdown()
-
-
-def test_a_killed_controller_ends_the_trial_with_a_timeout_and_leaves_no_process():
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-
-    from nav_msgs.msg import Odometry
-
-    from hex_common.contract import TICK_QOS
-    from hex_common.timebase import seconds_to_ns, stamp_to_ns
-    from hex_evolver.trials.client import TrialClient
-
-    graph = Graph(params={"course": "flat", "tick_timeout": 2.0})
-    graph.start()
-    pids = [p.pid for p in graph.processes.values()]
     context = rclpy.Context()
     rclpy.init(context=context, domain_id=graph.domain_id)
     node = rclpy.create_node("t", context=context)
     executor = SingleThreadedExecutor(context=context)
     executor.add_node(node)
+    client = TrialClient(node, executor, **options)
     try:
-        client = TrialClient(node, executor, service_timeout=2.0)
-        killed = []
-
-        def kill_once_the_trial_walks(odom):  # the fault comes on an event: 1 s of the trial's sim time
-            start = getattr(client, "trial_start", None)
-            if not killed and start is not None and stamp_to_ns(odom.header.stamp) >= seconds_to_ns(start + 1.0):
-                killed.append(stamp_to_ns(odom.header.stamp))
-                graph.kill("controller")
-
-        node.create_subscription(Odometry, "odom", kill_once_the_trial_walks, TICK_QOS)
-        client.wait_for_graph()
-        result = client.run(spec("all_terrain", "flat", duration=60.0), result_timeout=30.0)
-        assert killed
-        assert result.end_reason == "timeout" and "controller" in result.detail
-        assert 0 < result.elapsed < 60.0
-    finally:
+        yield client
+    finally:  # not while Fast DDS drops a killed node (TrialClient.wait_gone)
+        client.wait_gone(graph.dead_nodes(), timeout=40)
         node.destroy_node()
         context.try_shutdown()
+
+
+def test_a_genome_the_controller_refuses_fails_the_trial_with_the_reason():
+    with Graph(params={"course": "flat"}) as graph, _client_of(graph) as client:
+        client.wait_for_graph()
+        with pytest.raises(TrialFailed, match="hex_controller refused genome.*front_femur_period is 3.0"):
+            client.set_parameters("hex_controller", genome=[3.0] + [0.5] * 23)
+
+
+def test_a_killed_controller_ends_the_trial_with_a_timeout_and_leaves_no_process():
+    from nav_msgs.msg import Odometry
+
+    from hex_common.contract import TICK_QOS
+    from hex_common.timebase import seconds_to_ns, stamp_to_ns
+
+    graph = Graph(params={"course": "flat", "tick_timeout": 2.0})
+    graph.start()
+    pids = [p.pid for p in graph.processes.values()]
+    try:
+        with _client_of(graph, service_timeout=2.0) as client:
+            killed = []
+
+            def kill_once_the_trial_walks(odom):  # the fault comes on an event: 1 s of the trial's sim time
+                start = getattr(client, "trial_start", None)
+                if not killed and start is not None and stamp_to_ns(odom.header.stamp) >= seconds_to_ns(start + 1.0):
+                    killed.append(stamp_to_ns(odom.header.stamp))
+                    graph.kill("controller")
+
+            client.node.create_subscription(Odometry, "odom", kill_once_the_trial_walks, TICK_QOS)
+            client.wait_for_graph()
+            result = client.run(spec("all_terrain", "flat", duration=60.0), result_timeout=30.0)
+            assert killed
+            assert result.end_reason == "timeout" and "controller" in result.detail
+            assert 0 < result.elapsed < 60.0
+    finally:
         graph.stop()
     for pid in pids:
-        assert not _alive(pid), f"process {pid} outlived the graph"
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    return Path(f"/proc/{pid}/stat").exists() and Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
+        assert not processes.alive(pid), f"process {pid} outlived the graph"
 
 
 _WATCHER = """
@@ -172,14 +161,6 @@ context.try_shutdown()
 """
 
 
-def _line(proc, timeout: float) -> str:
-    """The next line `proc` prints, or "" if none comes within `timeout` seconds (never blocks longer)."""
-    import select
-
-    ready, _, _ = select.select([proc.stdout], [], [], timeout)
-    return proc.stdout.readline() if ready else ""
-
-
 def test_nodes_shut_down_when_their_launcher_is_killed_outright():
     """No DDS participant in the test process: the nodes shut down while it would be leaving (Fast DDS may
     deadlock on that), so a watcher process discovers them, and every wait here is bounded."""
@@ -190,29 +171,20 @@ def test_nodes_shut_down_when_their_launcher_is_killed_outright():
               "g = Graph(); g.start(); print(g.domain_id, *(p.pid for p in g.processes.values()), flush=True)\n"
               "time.sleep(120)\n")
     launcher = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
-    watcher = None
+    watcher, pids = None, []
     try:
-        domain, *pids = (int(p) for p in _line(launcher, 60).split())
+        domain, *pids = (int(p) for p in processes.next_line(launcher.stdout, 60).split())
         watcher = subprocess.Popen([sys.executable, "-c", _WATCHER, str(domain)], stdout=subprocess.PIPE, text=True)
         # the fault comes on an event: all three nodes are discovered, so they are up and spinning
-        assert _line(watcher, 90) == "up\n", "the graph's nodes never appeared"
-    finally:
+        assert processes.next_line(watcher.stdout, 90) == "up\n", "the graph's nodes never appeared"
+        processes.stop(watcher, 20)  # gone before the nodes leave, so its participant never sees them go
         launcher.kill()
         launcher.wait()
-    deadline = time.monotonic() + 15
-    while any(_alive(p) for p in pids) and time.monotonic() < deadline:
-        time.sleep(0.2)
-    try:
-        assert not any(_alive(p) for p in pids), "node processes outlived their killed launcher"
-    finally:
-        for pid in pids:  # a failed test leaves no node running on
-            with contextlib.suppress(ProcessLookupError):
-                os.killpg(pid, signal.SIGKILL)
-        try:
-            watcher.wait(20)
-        except subprocess.TimeoutExpired:  # its own shutdown is not what this test is about
-            watcher.kill()
-            watcher.wait()
+        assert not processes.wait_gone(pids, 15), "node processes outlived their killed launcher"
+    finally:  # a failed test leaves nothing running
+        for proc in (watcher, launcher):
+            processes.stop(proc)
+        processes.kill_groups(pids)
 
 
 def test_a_physics_blow_up_is_the_trials_outcome_not_a_crash(monkeypatch):

@@ -74,6 +74,19 @@ class TrialClient:
             self.executor.spin_once(timeout_sec=HEALTH_PERIOD)
         return True
 
+    def wait_gone(self, names, timeout: float = 25.0) -> bool:
+        """Spin until none of the nodes `names` is discovered (False if some still are after `timeout`).
+
+        A node that died stays discovered until its DDS lease (Fast DDS: 20 s) runs out, and Fast DDS can
+        deadlock when this process deletes an entity while it drops such a peer (eProsima/Fast-DDS#6502):
+        after a node died, wait for this before destroying the node or shutting the context down."""
+        deadline = time.monotonic() + timeout
+        while set(names) & set(self.node.get_node_names()):
+            if time.monotonic() > deadline:
+                return False
+            self.executor.spin_once(timeout_sec=HEALTH_PERIOD)
+        return True
+
     def wait_for_graph(self, timeout: float = 30.0) -> None:
         clients = [*self._params.values(), self._reset]
         if not self.spin_until(lambda: all(c.service_is_ready() for c in clients), timeout):

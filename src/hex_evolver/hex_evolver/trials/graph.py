@@ -42,9 +42,17 @@ class GraphWorker:
         self.params = params or {}
         self.restarts = 0
         self.graph = None
+        self._forget()
         self._start()
 
     def _start(self):
+        try:
+            self._start_graph()
+        except BaseException:  # nothing half-started is left behind (a graph, a participant)
+            self.stop()
+            raise
+
+    def _start_graph(self):
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
 
@@ -54,7 +62,6 @@ class GraphWorker:
         from .launcher import Graph
 
         local_only()  # before the first participant: DDS on this machine only unless opted in
-        self.graph = None
         if self.namespace is None:
             self.graph = Graph(params=self.params, single_process=self.single_process)
             self.graph.start()
@@ -69,7 +76,6 @@ class GraphWorker:
         ns = self.namespace or ""
         self.client = TrialClient(self.node, self.executor, namespace=ns, health=self._between_spins, robot=self.robot,
                                   horizon=self.horizon)
-        self.recording, self._recorder_node = None, None
         if self.record:  # on a node of its own that no executor spins (GraphRecording)
             self._recorder_node = rclpy.create_node(node_name + "_recorder", context=self.context,
                                                     start_parameter_services=False)
@@ -116,17 +122,23 @@ class GraphWorker:
 
     def stop(self):
         try:
-            if getattr(self, "context", None) is not None:
-                self.executor.shutdown()
-                self.node.destroy_node()
-                if self._recorder_node is not None:
-                    self._recorder_node.destroy_node()
+            if self.context is not None:
+                if self.client is not None and self.graph is not None and (dead := self.graph.dead_nodes()):
+                    self.client.wait_gone(dead)  # not while Fast DDS drops them (TrialClient.wait_gone)
+                if self.executor is not None:
+                    self.executor.shutdown()
+                for node in (self.node, self._recorder_node):
+                    if node is not None:
+                        node.destroy_node()
                 self.context.try_shutdown()
-                self.context = None
         finally:
+            self._forget()
             if self.graph is not None:
                 self.graph.stop()
                 self.graph = None
+
+    def _forget(self):
+        self.context = self.node = self.executor = self.client = self._recorder_node = self.recording = None
 
 
 class GraphEvaluator:
@@ -142,13 +154,18 @@ class GraphEvaluator:
                  horizon: int | None = None, record: bool = True):
         """`record`: False when no job will be recorded (GraphWorker's `record`)."""
         self.max_attempts, self.log = max_attempts, log
-        self.workers = [GraphWorker(f"worker{i}", single_process, decimation, horizon=horizon, record=record)
-                        for i in range(workers)]
-        self.workers += [GraphWorker("", single_process, decimation, namespace=ns, horizon=horizon, record=record)
-                         for ns in remote]
-        self.workers += [GraphWorker("", single_process, decimation, namespace=ns, robot=True) for ns in robots]
-        if not self.workers:
+        if not workers and not remote and not robots:
             raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")
+        kinds = ([{"name": f"worker{i}", "horizon": horizon, "record": record} for i in range(workers)]
+                 + [{"name": "", "namespace": ns, "horizon": horizon, "record": record} for ns in remote]
+                 + [{"name": "", "namespace": ns, "robot": True} for ns in robots])
+        self.workers = []
+        try:
+            for kind in kinds:
+                self.workers.append(GraphWorker(single_process=single_process, decimation=decimation, **kind))
+        except BaseException:  # one that cannot start stops those that did
+            self.close()
+            raise
 
     def run(self, jobs):
         todo: queue.Queue = queue.Queue()

@@ -22,11 +22,15 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from hex_common import contract
 from hex_common.executor import PARENT_ENV
 from hex_common.network import local_only
 
 NODES = {"sim": "hex_sim.sim_node", "controller": "hex_controller.controller_node",
          "listener": "hex_listener.listener_node"}
+HOSTS = {"sim": (contract.SIM_NODE,), "controller": (contract.CONTROLLER_NODE,), "listener": (contract.LISTENER_NODE,),
+         "worker": (contract.SIM_NODE, contract.CONTROLLER_NODE, contract.LISTENER_NODE)}
+"""The ROS nodes each process hosts (the single-process worker hosts all three)."""
 _LIVE: list["Graph"] = []
 _STOPPING = False  # once set (a signal arrived), no graph is started again
 _DOMAINS = itertools.count(os.getpid())  # where the next search for a free ROS_DOMAIN_ID starts
@@ -121,6 +125,10 @@ class Graph:
     def dead(self) -> dict[str, int]:
         """Processes that have exited, with their exit codes."""
         return {n: p.returncode for n, p in self.processes.items() if p.poll() is not None}
+
+    def dead_nodes(self) -> set[str]:
+        """The ROS nodes whose process has exited (they stay discovered until their DDS lease runs out)."""
+        return {node for name in self.dead() for node in HOSTS[name]}
 
     def kill(self, name: str) -> None:
         """Kill one node hard (for fault tests)."""

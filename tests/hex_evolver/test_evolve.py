@@ -257,6 +257,52 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
     assert strip(records(tmp_path / "disturbed")) == strip(records(tmp_path / "reference"))
 
 
+class KillsAProcess(InprocEvaluator):
+    """Kills one of its pool's processes (SIGKILL, as the out-of-memory killer does) after the first outcome
+    of each of its first `pools` pools, while the other trials of the batch run or wait."""
+
+    def __init__(self, pools: int, **kw):
+        super().__init__(2, **kw)
+        self.pools, self.killed = pools, []
+
+    def run(self, jobs):
+        for outcome in super().run(jobs):
+            yield outcome
+            if len(self.killed) < self.pools and self._pool not in [pool for pool, _ in self.killed]:
+                pid = next(iter(self._pool._processes))  # private API: the pool's process ids
+                os.kill(pid, signal.SIGKILL)
+                self.killed.append((self._pool, pid))
+
+
+def test_a_trial_process_killed_mid_run_does_not_change_the_results(tmp_path):
+    reference = Run.create(tmp_path, _config(), "reference")
+    reference.execute(InprocEvaluator(1))
+    run = Run.create(tmp_path, _config(), "disturbed")
+    evaluator = KillsAProcess(pools=1)
+    try:
+        run.execute(evaluator)
+    finally:
+        evaluator.close()
+    assert len(evaluator.killed) == 1
+    strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
+    assert strip(records(tmp_path / "disturbed")) == strip(records(tmp_path / "reference"))
+
+
+def test_trial_processes_that_keep_dying_stop_the_run_with_its_finished_trials_kept(tmp_path):
+    from hex_evolver.spec import TrialFailed
+
+    run = Run.create(tmp_path, _config(), "dying")
+    evaluator = KillsAProcess(pools=2, max_attempts=2)
+    try:
+        with pytest.raises(TrialFailed, match="a trial process died 2 times .*out of memory.* trials were not run"):
+            run.execute(evaluator)
+    finally:
+        evaluator.close()
+    assert len(evaluator.killed) == 2 and 2 <= len(records(tmp_path / "dying")) < 6  # what finished is kept
+    assert evolve(["--resume", str(tmp_path / "dying"), "--inproc", "--workers", "1", "--no-report"]) == 0
+    assert len(records(tmp_path / "dying")) == 18
+
+
 @pytest.mark.parametrize("args, message", [
     (["--population", "1"], "--population: population must be a whole number from 2 (two halves) to 100000"),
     (["--population", "0"], "population must be a whole number from 2 (two halves) to 100000"),

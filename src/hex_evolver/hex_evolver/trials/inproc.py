@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import multiprocessing
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
 
@@ -19,7 +21,7 @@ from hex_sim.course import load_course
 from hex_sim.world import PhysicsBlowUp, World, make_world
 
 from .evaluator import Outcome
-from hex_evolver.spec import TrialSpec
+from hex_evolver.spec import TrialFailed, TrialSpec
 
 
 def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> TrialResult:
@@ -80,21 +82,55 @@ def _inproc_job(args) -> Outcome:
 
 
 class InprocEvaluator:
-    """Trials in `workers` processes, the cores composed in each (no ROS)."""
+    """Trials in `workers` processes, the cores composed in each (no ROS).
 
-    def __init__(self, workers: int = 1, decimation: int = 4):
-        self.workers, self.decimation = workers, decimation
-        self._pool = multiprocessing.get_context("spawn").Pool(workers) if workers > 1 else None
+    A process that dies (killed, out of memory, a crash in an engine) costs only the trials that were
+    not finished: a new pool runs them again, up to `max_attempts` pools per batch; then the batch
+    fails with TrialFailed, and the run stops with what it finished kept, to be resumed.
+    """
+
+    def __init__(self, workers: int = 1, decimation: int = 4, max_attempts: int = 3):
+        self.workers, self.decimation, self.max_attempts = workers, decimation, max_attempts
+        self._pool = self._new_pool() if workers > 1 else None
+
+    def _new_pool(self) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
 
     def run(self, jobs):
-        args = [(job, self.decimation) for job in jobs]
+        todo = [(job, self.decimation) for job in jobs]
         if self._pool is None:
-            yield from map(_inproc_job, args)
-        else:
-            yield from self._pool.imap_unordered(_inproc_job, args)
+            yield from map(_inproc_job, todo)
+            return
+        for attempt in range(1, self.max_attempts + 1):
+            futures = {self._pool.submit(_inproc_job, args): args for args in todo}
+            todo = []
+            try:
+                for future in as_completed(futures):
+                    try:
+                        outcome = future.result()
+                    except BrokenProcessPool:  # a process died: this trial (running or queued) runs again
+                        todo.append(futures[future])
+                        continue
+                    yield outcome
+            finally:
+                for future in futures:  # on an early exit nothing more is started
+                    future.cancel()
+            if not todo:
+                return
+            self._terminate()
+            self._pool = self._new_pool()
+        raise TrialFailed(f"a trial process died {self.max_attempts} times (killed, out of memory, or a crash in "
+                          f"the physics engine); {len(todo)} trials were not run")
+
+    def _terminate(self) -> None:
+        """Stop the pool now: a trial in flight is not waited for."""
+        pool, self._pool = self._pool, None
+        processes = list((pool._processes or {}).values())  # private API: Python < 3.14 has no terminate_workers()
+        pool.shutdown(wait=False, cancel_futures=True)
+        for process in processes:
+            process.terminate()
+            process.join()
 
     def close(self):
         if self._pool is not None:
-            self._pool.terminate()
-            self._pool.join()
-            self._pool = None
+            self._terminate()

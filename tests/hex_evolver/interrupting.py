@@ -15,3 +15,16 @@ class StopAfter(InprocEvaluator):
             self.delivered += 1
             if self.left is not None and self.delivered >= self.left:
                 raise KeyboardInterrupt
+
+
+def dies_on_a_deadly_key(args):
+    """An InprocEvaluator.job_function whose process dies (SIGKILL, as an engine crash or the out-of-memory
+    killer would) whenever it runs a job keyed ("deadly", ...), and runs any other job as usual."""
+    import os
+    import signal
+
+    from hex_evolver.trials.inproc import _inproc_job
+
+    if args[0].key[0] == "deadly":
+        os.kill(os.getpid(), signal.SIGKILL)
+    return _inproc_job(args)

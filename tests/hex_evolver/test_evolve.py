@@ -258,27 +258,26 @@ def test_a_worker_killed_mid_run_does_not_change_the_results(tmp_path):
 
 
 class KillsAProcess(InprocEvaluator):
-    """Kills one of its pool's processes (SIGKILL, as the out-of-memory killer does) after the first outcome
-    of each of its first `pools` pools, while the other trials of the batch run or wait."""
+    """Kills one of its pool's processes (SIGKILL, as the out-of-memory killer does) after the first outcome,
+    while the other trials of the batch run or wait."""
 
-    def __init__(self, pools: int, **kw):
-        super().__init__(2, **kw)
-        self.pools, self.killed = pools, []
+    def __init__(self):
+        super().__init__(2)
+        self.killed = []
 
     def run(self, jobs):
         for outcome in super().run(jobs):
             yield outcome
-            if len(self.killed) < self.pools and self._pool not in [pool for pool, _ in self.killed]:
-                pid = next(iter(self._pool._processes))  # private API: the pool's process ids
-                os.kill(pid, signal.SIGKILL)
-                self.killed.append((self._pool, pid))
+            if not self.killed:
+                self.killed.append(next(iter(self._pool._processes)))  # private API: the pool's process ids
+                os.kill(self.killed[0], signal.SIGKILL)
 
 
 def test_a_trial_process_killed_mid_run_does_not_change_the_results(tmp_path):
     reference = Run.create(tmp_path, _config(), "reference")
     reference.execute(InprocEvaluator(1))
     run = Run.create(tmp_path, _config(), "disturbed")
-    evaluator = KillsAProcess(pools=1)
+    evaluator = KillsAProcess()
     try:
         run.execute(evaluator)
     finally:
@@ -288,19 +287,25 @@ def test_a_trial_process_killed_mid_run_does_not_change_the_results(tmp_path):
     assert strip(records(tmp_path / "disturbed")) == strip(records(tmp_path / "reference"))
 
 
-def test_trial_processes_that_keep_dying_stop_the_run_with_its_finished_trials_kept(tmp_path):
-    from hex_evolver.spec import TrialFailed
+def test_a_trial_that_kills_its_process_each_time_is_named_and_the_others_run_on():
+    from hex_evolver.trials.evaluator import Job
+    from interrupting import dies_on_a_deadly_key
 
-    run = Run.create(tmp_path, _config(), "dying")
-    evaluator = KillsAProcess(pools=2, max_attempts=2)
+    class Deadly(InprocEvaluator):
+        job_function = staticmethod(dies_on_a_deadly_key)
+
+    genome, gait = load_gait("all_terrain")
+    specs = [TrialSpec(genome=tuple(genome), gait=gait, course="step_field", seed=i, duration=1.0) for i in range(4)]
+    jobs = [Job(("deadly" if i == 1 else "fine", i), s) for i, s in enumerate(specs)]
+    evaluator = Deadly(2, max_attempts=2)
     try:
-        with pytest.raises(TrialFailed, match="a trial process died 2 times .*out of memory.* trials were not run"):
-            run.execute(evaluator)
+        outcomes = {o.key: o for o in evaluator.run(jobs)}
     finally:
         evaluator.close()
-    assert len(evaluator.killed) == 2 and 2 <= len(records(tmp_path / "dying")) < 6  # what finished is kept
-    assert evolve(["--resume", str(tmp_path / "dying"), "--inproc", "--workers", "1", "--no-report"]) == 0
-    assert len(records(tmp_path / "dying")) == 18
+    assert sorted(outcomes) == sorted(j.key for j in jobs)  # one outcome per job, as the evaluator contract says
+    assert outcomes["deadly", 1].result is None and "died each of 2 times it ran it alone" in outcomes["deadly", 1].error
+    for i in (0, 2, 3):
+        assert outcomes["fine", i].error == "" and outcomes["fine", i].result == run_inproc(specs[i])
 
 
 @pytest.mark.parametrize("args, message", [

@@ -21,7 +21,7 @@ from hex_sim.course import load_course
 from hex_sim.world import PhysicsBlowUp, World, make_world
 
 from .evaluator import Outcome
-from hex_evolver.spec import TrialFailed, TrialSpec
+from hex_evolver.spec import TrialSpec
 
 
 def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> TrialResult:
@@ -84,10 +84,13 @@ def _inproc_job(args) -> Outcome:
 class InprocEvaluator:
     """Trials in `workers` processes, the cores composed in each (no ROS).
 
-    A process that dies (killed, out of memory, a crash in an engine) costs only the trials that were
-    not finished: a new pool runs them again, up to `max_attempts` pools per batch; then the batch
-    fails with TrialFailed, and the run stops with what it finished kept, to be resumed.
+    A process that dies (killed, out of memory, a crash in an engine) costs only the trials not yet
+    finished: they run again in a new pool, one at a time, so that a trial that kills its process each
+    time is known; after `max_attempts` deaths it yields an Outcome with the error (the evaluator
+    contract), and the others run on.
     """
+
+    job_function = staticmethod(_inproc_job)  # what each process runs (a test puts one that dies in its place)
 
     def __init__(self, workers: int = 1, decimation: int = 4, max_attempts: int = 3):
         self.workers, self.decimation, self.max_attempts = workers, decimation, max_attempts
@@ -97,30 +100,46 @@ class InprocEvaluator:
         return ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
 
     def run(self, jobs):
-        todo = [(job, self.decimation) for job in jobs]
         if self._pool is None:
-            yield from map(_inproc_job, todo)
+            yield from (self.job_function((job, self.decimation)) for job in jobs)
             return
-        for attempt in range(1, self.max_attempts + 1):
-            futures = {self._pool.submit(_inproc_job, args): args for args in todo}
-            todo = []
+        unfinished = yield from self._together(list(jobs))
+        for job in unfinished:  # a process died: the rest one by one, so a death names its trial
+            yield self._alone(job)
+
+    def _together(self, jobs):
+        """Run `jobs` on the whole pool, yielding their outcomes; returns those a process death cut short."""
+        futures = {self._pool.submit(self.job_function, (job, self.decimation)): job for job in jobs}
+        unfinished = []
+        try:
+            for future in as_completed(futures):
+                try:
+                    outcome = future.result()
+                except BrokenProcessPool:  # running or queued when a process died
+                    unfinished.append(futures[future])
+                    continue
+                yield outcome
+        finally:
+            for future in futures:  # on an early exit nothing more is started
+                future.cancel()
+        if unfinished:
+            self._renew()
+        return sorted(unfinished, key=lambda job: job.key)
+
+    def _alone(self, job) -> Outcome:
+        while True:
             try:
-                for future in as_completed(futures):
-                    try:
-                        outcome = future.result()
-                    except BrokenProcessPool:  # a process died: this trial (running or queued) runs again
-                        todo.append(futures[future])
-                        continue
-                    yield outcome
-            finally:
-                for future in futures:  # on an early exit nothing more is started
-                    future.cancel()
-            if not todo:
-                return
-            self._terminate()
-            self._pool = self._new_pool()
-        raise TrialFailed(f"a trial process died {self.max_attempts} times (killed, out of memory, or a crash in "
-                          f"the physics engine); {len(todo)} trials were not run")
+                return self._pool.submit(self.job_function, (job, self.decimation)).result()
+            except BrokenProcessPool:
+                self._renew()
+                job.attempts += 1
+                if job.attempts >= self.max_attempts:
+                    return Outcome(job.key, None, f"its trial process died each of {job.attempts} times it ran it "
+                                   "alone (killed, out of memory, or a crash in the physics engine)", "inproc")
+
+    def _renew(self) -> None:
+        self._terminate()
+        self._pool = self._new_pool()
 
     def _terminate(self) -> None:
         """Stop the pool now: a trial in flight is not waited for."""

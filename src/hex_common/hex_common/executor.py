@@ -71,7 +71,7 @@ def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
                 continue
             if _orphaned():  # checked at every turn, busy or idle: two orphans feeding each other never idle
                 raise KeyboardInterrupt
-            # idle: block on every entity (a service request, a timer, or a hot message wakes it)
+            # the executor's turn; when idle it blocks on every entity (a request, a timer or a hot message wakes it)
             executor.spin_once(timeout_sec=0 if busy else _IDLE_TURN_S)
             last_turn = time.monotonic()
     finally:

@@ -1,6 +1,7 @@
-"""Shared fixtures: isolated ROS 2 domains and node processes that are always stopped."""
+"""Shared fixtures: isolated ROS 2 domains and node processes that are always stopped; a hang limit."""
 from __future__ import annotations
 
+import faulthandler
 import os
 import signal
 import subprocess
@@ -20,6 +21,26 @@ from hypothesis import settings  # noqa: E402
 settings.register_profile("seeded", derandomize=True, database=None, print_blob=True)
 settings.register_profile("explore", derandomize=False)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "seeded"))
+
+HANG_LIMIT = float(os.environ.get("HEX_TEST_HANG_LIMIT", "600"))
+"""[s] a test (its setup and teardown included) that runs longer hangs: the suite ends, printing every
+thread's stack. The longest test takes ~35 s on a loaded 2-core machine."""
+_REAL_STDERR: list[int] = []
+
+
+def pytest_configure(config):
+    _REAL_STDERR.append(os.dup(2))  # not captured here: what the watchdog writes is seen
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """The hang limit. faulthandler's watchdog is a C thread: it fires even while a thread holds the GIL
+    inside C (a Fast DDS deadlock under rclpy's destroy path), where a Python timer never would."""
+    faulthandler.dump_traceback_later(HANG_LIMIT, exit=True, file=_REAL_STDERR[-1])
+    try:
+        yield
+    finally:
+        faulthandler.cancel_dump_traceback_later()
 
 
 @pytest.fixture

@@ -28,7 +28,7 @@ def installed(tmp_path_factory):
         [sys.executable, "-m", "colcon", "--log-base", str(base / "log"), "build",
          "--base-paths", str(ROOT / "ros2_ws" / "src"), "--build-base", str(base / "build"),
          "--install-base", str(base / "install")],
-        cwd=base, capture_output=True, text=True, timeout=900)
+        cwd=base, capture_output=True, text=True, timeout=500)
     assert result.returncode == 0, result.stdout + result.stderr
     return base / "install"
 

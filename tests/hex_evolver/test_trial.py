@@ -100,7 +100,7 @@ def _client_of(graph, **options):
     try:
         yield client
     finally:  # not while Fast DDS drops a killed node (TrialClient.wait_gone)
-        client.wait_gone(graph.dead_nodes(), timeout=40)
+        client.wait_gone(graph.killed_nodes(), timeout=40)
         node.destroy_node()
         context.try_shutdown()
 

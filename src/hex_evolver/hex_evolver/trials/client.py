@@ -41,6 +41,7 @@ def _sim_physics(physics: PhysicsConfig) -> dict:
 
 
 PARAMETER_RESEND = 3.0  # [s] an unanswered parameter set is sent again after this long (it is idempotent)
+GONE_SETTLE = 0.5  # [s] spun on after a dead node's name has left discovery (TrialClient.wait_gone)
 HEALTH_PERIOD = 0.05  # [s] the longest a wait blocks before `health()` runs again (a result or a service
 #   response wakes it at once); at 0.01 s the polling alone took ~0.2 s of the evolver's CPU per trial
 
@@ -84,6 +85,9 @@ class TrialClient:
         while set(names) & set(self.node.get_node_names()):
             if time.monotonic() > deadline:
                 return False
+            self.executor.spin_once(timeout_sec=HEALTH_PERIOD)
+        settle = time.monotonic() + GONE_SETTLE  # the names go first; Fast DDS's clean-up of the peer follows
+        while time.monotonic() < settle:
             self.executor.spin_once(timeout_sec=HEALTH_PERIOD)
         return True
 

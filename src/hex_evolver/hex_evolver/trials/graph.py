@@ -123,14 +123,16 @@ class GraphWorker:
     def stop(self):
         try:
             if self.context is not None:
-                if self.client is not None and self.graph is not None and (dead := self.graph.dead_nodes()):
-                    self.client.wait_gone(dead)  # not while Fast DDS drops them (TrialClient.wait_gone)
-                if self.executor is not None:
-                    self.executor.shutdown()
-                for node in (self.node, self._recorder_node):
-                    if node is not None:
-                        node.destroy_node()
-                self.context.try_shutdown()
+                try:
+                    if self.client is not None and self.graph is not None and (dead := self.graph.killed_nodes()):
+                        self.client.wait_gone(dead)  # not while Fast DDS drops them (TrialClient.wait_gone)
+                finally:
+                    if self.executor is not None:
+                        self.executor.shutdown()
+                    for node in (self.node, self._recorder_node):
+                        if node is not None:
+                            node.destroy_node()
+                    self.context.try_shutdown()
         finally:
             self._forget()
             if self.graph is not None:
@@ -154,11 +156,11 @@ class GraphEvaluator:
                  horizon: int | None = None, record: bool = True):
         """`record`: False when no job will be recorded (GraphWorker's `record`)."""
         self.max_attempts, self.log = max_attempts, log
-        if not workers and not remote and not robots:
-            raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")
         kinds = ([{"name": f"worker{i}", "horizon": horizon, "record": record} for i in range(workers)]
                  + [{"name": "", "namespace": ns, "horizon": horizon, "record": record} for ns in remote]
                  + [{"name": "", "namespace": ns, "robot": True} for ns in robots])
+        if not kinds:
+            raise ValueError("no workers: give --workers N (N >= 1) or --worker NAMESPACE")
         self.workers = []
         try:
             for kind in kinds:
@@ -216,5 +218,11 @@ class GraphEvaluator:
                     return
 
     def close(self):
-        for w in self.workers:
-            w.stop()
+        errors = []
+        for w in self.workers:  # each one stopped, whatever another's stop raised
+            try:
+                w.stop()
+            except Exception as err:
+                errors.append(err)
+        if errors:
+            raise errors[0]

@@ -126,9 +126,10 @@ class Graph:
         """Processes that have exited, with their exit codes."""
         return {n: p.returncode for n, p in self.processes.items() if p.poll() is not None}
 
-    def dead_nodes(self) -> set[str]:
-        """The ROS nodes whose process has exited (they stay discovered until their DDS lease runs out)."""
-        return {node for name in self.dead() for node in HOSTS[name]}
+    def killed_nodes(self) -> set[str]:
+        """The ROS nodes whose process was killed by a signal (SIGKILL, a crash): with no goodbye to DDS,
+        they stay discovered until their lease runs out. A node that exited said goodbye as it shut down."""
+        return {node for name, code in self.dead().items() if code < 0 for node in HOSTS.get(name, ())}
 
     def kill(self, name: str) -> None:
         """Kill one node hard (for fault tests)."""

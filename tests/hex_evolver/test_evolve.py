@@ -1,4 +1,5 @@
 """Evolution runs end to end: files, MCAP contents, resume, a killed worker, 1 vs 2 workers."""
+import contextlib
 import csv
 import json
 import os
@@ -288,15 +289,13 @@ def test_a_trial_process_killed_mid_run_does_not_change_the_results(tmp_path):
 
 
 def test_a_trial_that_kills_its_process_each_time_is_named_and_the_others_run_on():
-    from hex_evolver.trials.evaluator import Job
     from interrupting import dies_on_a_deadly_key
 
     class Deadly(InprocEvaluator):
         job_function = staticmethod(dies_on_a_deadly_key)
 
-    genome, gait = load_gait("all_terrain")
-    specs = [TrialSpec(genome=tuple(genome), gait=gait, course="step_field", seed=i, duration=1.0) for i in range(4)]
-    jobs = [Job(("deadly" if i == 1 else "fine", i), s) for i, s in enumerate(specs)]
+    specs, jobs = _short_jobs(4)
+    jobs[1].key = ("deadly", 1)
     evaluator = Deadly(2, max_attempts=2)
     try:
         outcomes = {o.key: o for o in evaluator.run(jobs)}
@@ -306,6 +305,58 @@ def test_a_trial_that_kills_its_process_each_time_is_named_and_the_others_run_on
     assert outcomes["deadly", 1].result is None and "died each of 2 times it ran it alone" in outcomes["deadly", 1].error
     for i in (0, 2, 3):
         assert outcomes["fine", i].error == "" and outcomes["fine", i].result == run_inproc(specs[i])
+
+
+def _short_jobs(n: int):
+    from hex_evolver.trials.evaluator import Job
+
+    genome, gait = load_gait("all_terrain")
+    specs = [TrialSpec(genome=tuple(genome), gait=gait, course="step_field", seed=i, duration=1.0) for i in range(n)]
+    return specs, [Job(("fine", i), s) for i, s in enumerate(specs)]
+
+
+def test_a_pool_process_killed_between_batches_costs_the_next_batch_nothing():
+    specs, jobs = _short_jobs(4)
+    evaluator = InprocEvaluator(2)
+    try:
+        assert len(list(evaluator.run(jobs[:2]))) == 2
+        victim = next(iter(evaluator._pool._processes))  # private API: the pool's process ids
+        os.kill(victim, signal.SIGKILL)  # idle, as the out-of-memory killer may pick it
+        assert not processes.wait_gone([victim], 15)
+        outcomes = {o.key: o for o in evaluator.run(jobs[2:])}
+    finally:
+        evaluator.close()
+    assert [outcomes["fine", i].result for i in (2, 3)] == [run_inproc(specs[i]) for i in (2, 3)]
+
+
+_KILLED_EVOLVER = """
+import time
+from hex_controller.genome_io import load_gait
+from hex_evolver.spec import TrialSpec
+from hex_evolver.trials.evaluator import Job
+from hex_evolver.trials.inproc import InprocEvaluator
+genome, gait = load_gait("all_terrain")
+evaluator = InprocEvaluator(2)
+list(evaluator.run([Job((i,), TrialSpec(genome=tuple(genome), gait=gait, course="flat", duration=0.5)) for i in range(2)]))
+print(*evaluator._pool._processes, flush=True)
+time.sleep(120)
+"""
+
+
+def test_pool_processes_end_with_an_evolver_killed_outright():
+    proc = subprocess.Popen([sys.executable, "-c", _KILLED_EVOLVER], stdout=subprocess.PIPE, text=True)
+    pids = []
+    try:
+        pids = [int(p) for p in processes.next_line(proc.stdout, 120).split()]
+        assert len(pids) == 2
+        proc.kill()  # SIGKILL: no close(), no atexit
+        proc.wait()
+        assert not processes.wait_gone(pids, 15), "pool processes outlived the evolver"
+    finally:
+        processes.stop(proc)
+        for pid in pids:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
 
 
 @pytest.mark.parametrize("args, message", [

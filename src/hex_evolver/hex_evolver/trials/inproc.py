@@ -81,36 +81,66 @@ def _inproc_job(args) -> Outcome:
                    wall_time=time.perf_counter() - t0, record_path=job.record_path)
 
 
-class InprocEvaluator:
-    """Trials in `workers` processes, the cores composed in each (no ROS).
+def _exit_with_parent() -> None:
+    """A pool process's initializer: it exits when the evolver does, even one killed outright (a spawn
+    worker would otherwise wait on its call queue for ever)."""
+    import os
+    import threading
+    from multiprocessing.connection import wait
 
-    A process that dies (killed, out of memory, a crash in an engine) costs only the trials not yet
-    finished: they run again in a new pool, one at a time, so that a trial that kills its process each
-    time is known; after `max_attempts` deaths it yields an Outcome with the error (the evaluator
-    contract), and the others run on.
+    parent = multiprocessing.parent_process()
+
+    def exit_when_it_ends():
+        wait([parent.sentinel])
+        os._exit(0)
+
+    if parent is not None:
+        threading.Thread(target=exit_when_it_ends, daemon=True).start()
+
+
+class InprocEvaluator:
+    """Trials in `workers` processes, the cores composed in each (no ROS; `workers` 1: in this process).
+
+    A pool process that dies (killed, out of memory, a crash in an engine) costs the batch's unfinished
+    trials a re-run in a new pool; if that pool dies too, they run one at a time, so that a trial that
+    kills its process is known: after `max_attempts` deaths alone it yields an Outcome with the error
+    (the evaluator contract), and the others run on.
     """
 
     job_function = staticmethod(_inproc_job)  # what each process runs (a test puts one that dies in its place)
 
     def __init__(self, workers: int = 1, decimation: int = 4, max_attempts: int = 3):
         self.workers, self.decimation, self.max_attempts = workers, decimation, max_attempts
-        self._pool = self._new_pool() if workers > 1 else None
-
-    def _new_pool(self) -> ProcessPoolExecutor:
-        return ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
+        self._pool = None
 
     def run(self, jobs):
-        if self._pool is None:
+        if self.workers == 1:
             yield from (self.job_function((job, self.decimation)) for job in jobs)
             return
-        unfinished = yield from self._together(list(jobs))
-        for job in unfinished:  # a process died: the rest one by one, so a death names its trial
+        unfinished = list(jobs)
+        for _ in range(2):  # all together, then once more together what a death cut short
+            if unfinished:
+                unfinished = yield from self._together(unfinished)
+        for job in unfinished:  # a pool died twice: the rest one by one, so a death names its trial
             yield self._alone(job)
+
+    def _submit(self, job):
+        """The job's future on a live pool (one is made if there is none, or if a process died since)."""
+        if self._pool is not None and self._pool._broken:  # private API: set when a process died
+            self._terminate()
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"),
+                                             initializer=_exit_with_parent)
+        return self._pool.submit(self.job_function, (job, self.decimation))
 
     def _together(self, jobs):
         """Run `jobs` on the whole pool, yielding their outcomes; returns those a process death cut short."""
-        futures = {self._pool.submit(self.job_function, (job, self.decimation)): job for job in jobs}
-        unfinished = []
+        futures, unfinished = {}, []
+        for job in jobs:
+            try:
+                futures[self._submit(job)] = job
+            except BrokenProcessPool:  # a process died while the batch was being handed out
+                unfinished.append(job)
         try:
             for future in as_completed(futures):
                 try:
@@ -122,33 +152,31 @@ class InprocEvaluator:
         finally:
             for future in futures:  # on an early exit nothing more is started
                 future.cancel()
-        if unfinished:
-            self._renew()
         return sorted(unfinished, key=lambda job: job.key)
 
     def _alone(self, job) -> Outcome:
         while True:
             try:
-                return self._pool.submit(self.job_function, (job, self.decimation)).result()
+                return self._submit(job).result()
             except BrokenProcessPool:
-                self._renew()
                 job.attempts += 1
                 if job.attempts >= self.max_attempts:
                     return Outcome(job.key, None, f"its trial process died each of {job.attempts} times it ran it "
                                    "alone (killed, out of memory, or a crash in the physics engine)", "inproc")
 
-    def _renew(self) -> None:
-        self._terminate()
-        self._pool = self._new_pool()
-
     def _terminate(self) -> None:
         """Stop the pool now: a trial in flight is not waited for."""
-        pool, self._pool = self._pool, None
+        pool = self._pool
         processes = list((pool._processes or {}).values())  # private API: Python < 3.14 has no terminate_workers()
         pool.shutdown(wait=False, cancel_futures=True)
         for process in processes:
             process.terminate()
-            process.join()
+        for process in processes:
+            process.join(5)
+            if process.is_alive():
+                process.kill()
+                process.join()
+        self._pool = None
 
     def close(self):
         if self._pool is not None:

@@ -263,7 +263,8 @@ class KillsAProcess(InprocEvaluator):
     while the other trials of the batch run or wait."""
 
     def __init__(self):
-        super().__init__(2)
+        self.told = []
+        super().__init__(2, log=self.told.append)
         self.killed = []
 
     def run(self, jobs):
@@ -284,6 +285,7 @@ def test_a_trial_process_killed_mid_run_does_not_change_the_results(tmp_path):
     finally:
         evaluator.close()
     assert len(evaluator.killed) == 1
+    assert len(evaluator.told) == 1 and evaluator.told[0].startswith("a trial process died (killed by signal 9); its batch's")
     strip = lambda rs: {k: (r["genome"], r["result"]) for k, r in rs.items()}  # noqa: E731
     assert strip(records(tmp_path / "disturbed")) == strip(records(tmp_path / "reference"))
 
@@ -296,13 +298,16 @@ def test_a_trial_that_kills_its_process_each_time_is_named_and_the_others_run_on
 
     specs, jobs = _short_jobs(4)
     jobs[1].key = ("deadly", 1)
-    evaluator = Deadly(2, max_attempts=2)
+    told = []
+    evaluator = Deadly(2, max_attempts=2, log=told.append)
     try:
         outcomes = {o.key: o for o in evaluator.run(jobs)}
     finally:
         evaluator.close()
     assert sorted(outcomes) == sorted(j.key for j in jobs)  # one outcome per job, as the evaluator contract says
     assert outcomes["deadly", 1].result is None and "died each of 2 times it ran it alone" in outcomes["deadly", 1].error
+    assert told[-2:] == [f"trial ('deadly', 1): its process died running it alone (killed by signal 9), {n} of 2 times"
+                         for n in (1, 2)]
     for i in (0, 2, 3):
         assert outcomes["fine", i].error == "" and outcomes["fine", i].result == run_inproc(specs[i])
 

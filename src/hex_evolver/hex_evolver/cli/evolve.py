@@ -192,7 +192,7 @@ def _evaluator(opts, decimation: int, cluster=None, record: bool = True):
     if opts.inproc:
         from hex_evolver.trials.inproc import InprocEvaluator
 
-        return InprocEvaluator(opts.workers, decimation)
+        return InprocEvaluator(opts.workers, decimation, log=lambda m: print(m, file=sys.stderr))
     from hex_evolver.trials.graph import GraphEvaluator
 
     return GraphEvaluator(opts.workers, not opts.process_per_node, decimation, remote=tuple(opts.worker),

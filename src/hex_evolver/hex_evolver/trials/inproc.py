@@ -109,9 +109,10 @@ class InprocEvaluator:
 
     job_function = staticmethod(_inproc_job)  # what each process runs (a test puts one that dies in its place)
 
-    def __init__(self, workers: int = 1, decimation: int = 4, max_attempts: int = 3):
-        self.workers, self.decimation, self.max_attempts = workers, decimation, max_attempts
-        self._pool = None
+    def __init__(self, workers: int = 1, decimation: int = 4, max_attempts: int = 3, log=lambda message: None):
+        """`log(message)` is told of each process death and what it costs."""
+        self.workers, self.decimation, self.max_attempts, self.log = workers, decimation, max_attempts, log
+        self._pool, self._processes = None, {}  # the pool, and every process it started (pid -> Process)
 
     def run(self, jobs):
         if self.workers == 1:
@@ -131,7 +132,10 @@ class InprocEvaluator:
         if self._pool is None:
             self._pool = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"),
                                              initializer=_exit_with_parent)
-        return self._pool.submit(self.job_function, (job, self.decimation))
+            self._processes = {}
+        future = self._pool.submit(self.job_function, (job, self.decimation))
+        self._processes.update(self._pool._processes or {})  # private API; the pool forgets them when one dies
+        return future
 
     def _together(self, jobs):
         """Run `jobs` on the whole pool, yielding their outcomes; returns those a process death cut short."""
@@ -152,7 +156,19 @@ class InprocEvaluator:
         finally:
             for future in futures:  # on an early exit nothing more is started
                 future.cancel()
+        if unfinished:
+            self.log(f"a trial process died ({self._deaths()}); its batch's {len(unfinished)} unfinished trials run again")
         return sorted(unfinished, key=lambda job: job.key)
+
+    def _deaths(self) -> str:
+        """How the pool's processes died. The pool reaps them in its own thread (a code may come a moment
+        late) and ends the survivors with SIGTERM, which is not counted."""
+        deadline = time.monotonic() + 1.0
+        while not (codes := [p.exitcode for p in self._processes.values() if p.exitcode not in (None, 0, -15)]):
+            if time.monotonic() > deadline:
+                return "exit unknown"
+            time.sleep(0.01)
+        return ", ".join(f"killed by signal {-c}" if c < 0 else f"exit code {c}" for c in codes)
 
     def _alone(self, job) -> Outcome:
         while True:
@@ -160,14 +176,15 @@ class InprocEvaluator:
                 return self._submit(job).result()
             except BrokenProcessPool:
                 job.attempts += 1
+                self.log(f"trial {job.key}: its process died running it alone ({self._deaths()}), "
+                         f"{job.attempts} of {self.max_attempts} times")
                 if job.attempts >= self.max_attempts:
                     return Outcome(job.key, None, f"its trial process died each of {job.attempts} times it ran it "
                                    "alone (killed, out of memory, or a crash in the physics engine)", "inproc")
 
     def _terminate(self) -> None:
         """Stop the pool now: a trial in flight is not waited for."""
-        pool = self._pool
-        processes = list((pool._processes or {}).values())  # private API: Python < 3.14 has no terminate_workers()
+        pool, processes = self._pool, list(self._processes.values())  # Python < 3.14 has no terminate_workers()
         pool.shutdown(wait=False, cancel_futures=True)
         for process in processes:
             process.terminate()

@@ -23,13 +23,19 @@ settings.register_profile("explore", derandomize=False)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "seeded"))
 
 HANG_LIMIT = float(os.environ.get("HEX_TEST_HANG_LIMIT", "600"))
-"""[s] a test (its setup and teardown included) that runs longer hangs: the suite ends, printing every
-thread's stack. The longest test takes ~35 s on a loaded 2-core machine."""
+"""[s] a test (its setup and teardown included), or the exit after the last one, that runs longer hangs:
+the suite ends with exit 1, printing every thread's stack. The longest test takes ~35 s on a loaded
+2-core machine."""
 _REAL_STDERR: list[int] = []
 
 
 def pytest_configure(config):
     _REAL_STDERR.append(os.dup(2))  # not captured here: what the watchdog writes is seen
+
+
+def pytest_unconfigure(config):
+    """The limit for what runs after the last test (atexit handlers stop graphs, rclpy shuts down)."""
+    faulthandler.dump_traceback_later(HANG_LIMIT, exit=True, file=_REAL_STDERR[-1])
 
 
 @pytest.hookimpl(hookwrapper=True)

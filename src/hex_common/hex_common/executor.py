@@ -18,7 +18,9 @@ A new rclpy needs this module checked (tests/hex_*/test_*_node.py exercise it).
 from __future__ import annotations
 
 import os
+import signal
 import sys
+import threading
 import time
 
 import rclpy
@@ -39,6 +41,16 @@ PARENT_ENV = "HEX_PARENT_PID"
 """Set by the launcher: a node whose launcher is gone (even killed with SIGKILL) shuts down."""
 
 
+_INTERRUPTED = threading.Event()
+
+
+def _note_sigint(signum, frame) -> None:
+    """Ctrl-C noted, not raised: `spin` raises KeyboardInterrupt at its next turn, between calls. Raised
+    by Python's own handler it could land inside a call into rclpy, where pybind11 turned it into a
+    RuntimeError ("Unable to convert call argument '0'") and the node died with a traceback, exit 1."""
+    _INTERRUPTED.set()
+
+
 def _orphaned() -> bool:
     parent = os.environ.get(PARENT_ENV)
     return parent is not None and os.getppid() != int(parent)
@@ -55,6 +67,8 @@ def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
     try:
         last_turn = time.monotonic()
         while context.ok():
+            if _INTERRUPTED.is_set():  # a Ctrl-C (or SIGINT from the launcher), maybe before spinning began
+                raise KeyboardInterrupt
             wait_set.clear_entities()
             for sub in hot_subscriptions:
                 wait_set.add_subscription(sub.handle)
@@ -98,6 +112,19 @@ def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (Va
     parameter, an unknown course) print `prog: reason` and exit with 2; Ctrl-C and an external
     shutdown exit with 0.
     """
+    main_thread = threading.current_thread() is threading.main_thread()
+    if not main_thread:
+        return _run_nodes(make_nodes, args, prog, user_errors, own_options, main_thread)
+    previous = signal.signal(signal.SIGINT, _note_sigint)  # before rclpy.init, whose handler then chains to it
+    _INTERRUPTED.clear()
+    try:
+        return _run_nodes(make_nodes, args, prog, user_errors, own_options, main_thread)
+    finally:
+        if previous is not None:  # None: a handler not set from Python (rclpy's, in a process that has run it)
+            signal.signal(signal.SIGINT, previous)
+
+
+def _run_nodes(make_nodes, args, prog, user_errors, own_options, main_thread) -> int:
     local_only()  # DDS on this machine only, unless the user opted in to the network
     try:
         rclpy.init(args=args)
@@ -124,6 +151,8 @@ def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (Va
         print(f"{prog}: {err}", file=sys.stderr)
         return 2
     finally:
+        if main_thread:  # from here a further Ctrl-C raises, as the driver's parking expects
+            signal.signal(signal.SIGINT, signal.default_int_handler)
         for node in nodes:
             node.destroy_node()
         if rclpy.ok():

@@ -80,7 +80,8 @@ class NodeProcess:
                                      start_new_session=True)
 
     def log(self) -> str:
-        self._log.flush()
+        if not self._log.closed:  # after stop() too: a failed stop's message is the log
+            self._log.flush()
         return open(self.log_path).read()
 
     def stop(self, timeout: float = 5.0) -> int:

@@ -112,19 +112,22 @@ def run_nodes(make_nodes, args=None, prog: str = "hex", user_errors: tuple = (Va
     parameter, an unknown course) print `prog: reason` and exit with 2; Ctrl-C and an external
     shutdown exit with 0.
     """
-    main_thread = threading.current_thread() is threading.main_thread()
-    if not main_thread:
-        return _run_nodes(make_nodes, args, prog, user_errors, own_options, main_thread)
+    if not _in_main_thread():  # signal handlers are the main thread's
+        return _run_nodes(make_nodes, args, prog, user_errors, own_options)
     previous = signal.signal(signal.SIGINT, _note_sigint)  # before rclpy.init, whose handler then chains to it
     _INTERRUPTED.clear()
     try:
-        return _run_nodes(make_nodes, args, prog, user_errors, own_options, main_thread)
+        return _run_nodes(make_nodes, args, prog, user_errors, own_options)
     finally:
         if previous is not None:  # None: a handler not set from Python (rclpy's, in a process that has run it)
             signal.signal(signal.SIGINT, previous)
 
 
-def _run_nodes(make_nodes, args, prog, user_errors, own_options, main_thread) -> int:
+def _in_main_thread() -> bool:
+    return threading.current_thread() is threading.main_thread()
+
+
+def _run_nodes(make_nodes, args, prog, user_errors, own_options) -> int:
     local_only()  # DDS on this machine only, unless the user opted in to the network
     try:
         rclpy.init(args=args)
@@ -151,7 +154,7 @@ def _run_nodes(make_nodes, args, prog, user_errors, own_options, main_thread) ->
         print(f"{prog}: {err}", file=sys.stderr)
         return 2
     finally:
-        if main_thread:  # from here a further Ctrl-C raises, as the driver's parking expects
+        if _in_main_thread():  # from here a further Ctrl-C raises, as the driver's parking expects
             signal.signal(signal.SIGINT, signal.default_int_handler)
         for node in nodes:
             node.destroy_node()

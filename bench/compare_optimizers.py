@@ -25,6 +25,8 @@ stopwatch would not, but counts the time a trial's worker was paused or shared i
 tested in both engines (the PyBullet columns say whether what was selected transfers).
 Finished runs are kept and interrupted ones resumed (hex-evolve --resume), so the command can be
 run again until done; `--finished-only` starts nothing and tables the runs finished so far.
+A finished configuration's cost is kept in its last run folder (compare-cost.json), so its
+summary files alone (as in docs/runs/compare-paper/) table it again.
 A second table says how each chosen genome's test walks ended (turned, tipped, backed up, a servo
 shut down, the time limit) and at what distances. Writes OUT/comparison.json and OUT/comparison.md
 (the tables) and prints the tables.
@@ -85,7 +87,7 @@ def _walked(folder: Path) -> tuple[int, float, float]:
 
 def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
     """Evolve (or resume, or just read) one run of `name`; None if it is unfinished and `start` is False."""
-    trials, compute, simulated, archive = 0, 0.0, 0.0, None
+    trials, compute, simulated, archive, runs = 0, 0.0, 0.0, None, []
     for suffix, options, generations in _phases(name, opts.budget, opts.population):
         run = f"{name}-s{seed}{suffix}"
         options = [o.replace("{archive}", str(opts.out / archive)) if archive else o for o in options]
@@ -104,8 +106,16 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
                 raise SystemExit(f"{run}: hex-evolve --resume exited {code}")
         elif code := evolve(args):
             raise SystemExit(f"{run}: hex-evolve exited {code}")
-        n, seconds, walked = _walked(opts.out / run)
-        trials, compute, simulated, archive = trials + n, compute + seconds, simulated + walked, run
+        archive = run
+        runs.append(run)
+    cost = opts.out / archive / "compare-cost.json"  # the runs' cost, kept with their summary files
+    if cost.exists():
+        trials, compute, simulated = (json.loads(cost.read_text())[k] for k in ("trials", "compute", "simulated"))
+    else:
+        for run in runs:
+            n, seconds, walked = _walked(opts.out / run)
+            trials, compute, simulated = trials + n, compute + seconds, simulated + walked
+        cost.write_text(json.dumps({"trials": trials, "compute": compute, "simulated": simulated}))
     held = json.loads((opts.out / archive / "heldout.json").read_text())
     chosen = held["finalists"][held["chosen"]]
     return {"config": name, "seed": seed, "run": archive, "compute": compute, "simulated": simulated,

@@ -18,7 +18,8 @@ comparison has every configuration's first seed before any second):
 Every run's chosen genome (best of its finalists on its validation seeds) is then walked on
 the same test seeds (`--test-seeds`, disjoint from every run's training and validation seeds,
 nominal dynamics), so the columns compare like with like: training distance, test distance
-mean +- sd, how many test seeds reach the foot of the incline (x >= 5.9 m), and what the run
+mean +- sd, how many test walks end at the foot of the incline (x >= 5.9 m) and how many got there
+at any time (a walk that reaches the slope often ends a few cm back, tipping or backing up), and what the run
 cost: the simulated time its evolution trials walked (early ends make a run cheaper; the same on any
 machine) and the sum of its trials' wall times (it survives interruptions and resumes, which a
 stopwatch would not, but counts the time a trial's worker was paused or shared its core). With `--engine mujoco` the runs evolve in MuJoCo and the chosen genomes are
@@ -50,6 +51,7 @@ from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
+from hex_listener.fitness import reached_at
 from hex_sim.world import ENGINES, PhysicsConfig
 from _cli import count, trial_duration  # bench/_cli.py
 
@@ -156,7 +158,9 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
         for engine, results in row["tests"].items():
             d = np.array([t["distance"] for t in results])
             row[f"test_{engine}"] = {"mean": float(d.mean()), "sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                                     "at_incline": int((d >= INCLINE_FOOT).sum())}
+                                     "at_incline": int((d >= INCLINE_FOOT).sum()),
+                                     "reached_incline": sum(reached_at(t["progress"], INCLINE_FOOT) is not None
+                                                            for t in results)}
 
 
 def _by_config(rows: list[dict]) -> list[dict]:
@@ -168,19 +172,21 @@ def _by_config(rows: list[dict]) -> list[dict]:
 def table(rows: list[dict], seeds: list[int], engines: list[str]) -> str:
     rows = _by_config(rows)
     span = f"seeds {seeds[0]}-{seeds[-1]}"
-    heads = [h for e in engines for h in (f"test distance, {e}, {span}, mean +- sd [m]", f"{e}: test seeds at x >= {INCLINE_FOOT} m")]
+    heads = [h for e in engines for h in (f"test distance, {e}, {span}, mean +- sd [m]", f"{e}: test seeds at x >= {INCLINE_FOOT} m at the end (reached it)")]
     out = [f"| configuration | optimizer seed | trials walked | training distance [m] | {' | '.join(heads)} | simulated [h] | trial wall time [worker-h] |",
            "|" + "---|" * (6 + 2 * len(engines))]
     for r in rows:
         cells = [c for e in engines for c in (f"{r[f'test_{e}']['mean']:.2f} +- {r[f'test_{e}']['sd']:.2f}",
-                                               f"{r[f'test_{e}']['at_incline']} of {len(seeds)}")]
+                                               f"{r[f'test_{e}']['at_incline']} of {len(seeds)} "
+                                               f"({r[f'test_{e}']['reached_incline']})")]
         out.append(f"| {r['config']} | {r['seed']} | {r['trials']} | {r['training_distance']:.2f} | {' | '.join(cells)} | "
                    f"{r['simulated'] / 3600:.1f} | {r['compute'] / 3600:.1f} |")
     for name in dict.fromkeys(r["config"] for r in rows):
         mine = [r for r in rows if r["config"] == name]
         if len(mine) > 1:
             cells = [c for e in engines for c in (f"{np.mean([r[f'test_{e}']['mean'] for r in mine]):.2f}",
-                                                   f"{sum(r[f'test_{e}']['at_incline'] for r in mine)} of {len(seeds) * len(mine)}")]
+                                                   f"{sum(r[f'test_{e}']['at_incline'] for r in mine)} of {len(seeds) * len(mine)} "
+                                                   f"({sum(r[f'test_{e}']['reached_incline'] for r in mine)})")]
             out.append(f"| **{name}**, all {len(mine)} seeds | | | {np.mean([r['training_distance'] for r in mine]):.2f} | "
                        f"{' | '.join(cells)} | {sum(r['simulated'] for r in mine) / 3600:.1f} | "
                        f"{sum(r['compute'] for r in mine) / 3600:.1f} |")

@@ -71,6 +71,7 @@ def test_hex_transfer_scores_a_run_and_a_gait_in_both_engines_with_the_runs_tran
     rows = {(r["subject"], r["engine"]): r for r in data["rows"]}
     assert set(rows) == {(s, e) for s in ("mj chosen", "all_terrain") for e in ("pybullet", "mujoco")}
     assert all(len(r["distances"]) == 2 for r in rows.values())
+    assert "| at the incline | reached it |" in text and all(r["reached_incline"] >= r["at_incline"] for r in rows.values())
     (ratio,) = data["transfer"]  # only the evolved gait has a home engine
     assert ratio["from"] == "mujoco" and ratio["to"] == "pybullet"
     assert ratio["ratio"] == pytest.approx(rows[("mj chosen", "pybullet")]["distance_mean"]

@@ -2,8 +2,9 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, strategies as st
 
-from hex_listener.fitness import FitnessMonitor, TrialLimits, instability_of, roll_pitch_yaw
+from hex_listener.fitness import PROGRESS_STEP, FitnessMonitor, TrialLimits, instability_of, reached_at, roll_pitch_yaw
 
 
 def quat(roll=0.0, pitch=0.0, yaw=0.0):
@@ -84,3 +85,26 @@ def test_a_non_finite_pose_ends_the_trial_with_the_figures_of_the_last_good_one(
     result = monitor.update(0.05, (_math.nan, 0.0, 0.1), q)
     assert result.end_reason == "blow_up" and "non-finite pose at t=0.050 s" in result.detail
     assert _math.isfinite(result.fitness) and result.distance == 0.01 and result.elapsed == 0.025
+
+
+def test_a_walk_that_reached_a_line_and_fell_back_reached_it_though_its_distance_is_short_of_it():
+    out_and_back = [(min(0.01 * k, 6.0) - max(0.0, 0.01 * (k - 600)), quat()) for k in range(700)]
+    result, _ = run(out_and_back)  # 6.0 m forward at 0.4 m/s, then back until the backwards limit ends it
+    assert result.end_reason == "backwards" and result.distance == pytest.approx(5.79, abs=0.011)
+    assert reached_at(result.progress, 5.9) == pytest.approx(590 * 0.025)  # the tick it first got there
+    assert reached_at(result.progress, 6.0) == pytest.approx(600 * 0.025)
+    assert reached_at(result.progress, 6.05) is None  # a whole 10 cm step further: never
+    assert reached_at(result.progress, 0.0) == 0.0
+
+
+@given(st.lists(st.floats(0.0, 0.3), min_size=1, max_size=80), st.floats(-1.0, 8.0))
+def test_reached_at_is_the_first_tick_the_walk_was_that_far_ahead_rounded_up_to_a_progress_step(steps, d):
+    xs = np.cumsum([0.0, *steps])  # forward and standing still, never back
+    result, _ = run([(x, quat()) for x in xs])
+    line = max(0.0, math.ceil(d / PROGRESS_STEP - 1e-9) * PROGRESS_STEP)
+    t = reached_at(result.progress, d)
+    if t is None:
+        assert xs.max() < line + 1e-9
+    else:
+        first = round(t / 0.025)
+        assert xs[first] >= line - 1e-9 and all(xs[:first] < line + 1e-9)

@@ -31,6 +31,17 @@ from hex_common.robot_model import JOINT_NAMES
 PROGRESS_STEP = 0.1
 """[m] the spacing of TrialResult.progress: the time each further 10 cm of forward progress was first reached."""
 
+
+def reached_at(progress, d: float) -> float | None:
+    """Trial time [s] at which a trial's base had first made `d` metres of forward progress, read off
+    its TrialResult.progress (None: it never did), `d` rounded up to a whole PROGRESS_STEP. A trial that
+    got that far and then fell back, tipped or turned away still reached it."""
+    steps = math.ceil(d / PROGRESS_STEP - 1e-9)  # whole steps, float noise above one ignored
+    if steps <= 0:
+        return 0.0
+    return progress[steps - 1] if steps <= len(progress) else None
+
+
 END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "body_contact", "servo_shutdown",
                "blow_up", "timeout")
 

@@ -22,14 +22,13 @@ elite with the best score in it (ties: the fitter).
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np
 
 from hex_controller.gait import GenomeError
 from hex_controller.genome_io import dump_gait, load_gait
-from hex_listener.fitness import PROGRESS_STEP
+from hex_listener.fitness import PROGRESS_STEP, reached_at
 from hex_sim.course import Course
 
 OBSTACLE_CLASSES = ("step_field", "box_beam", "dual_beam", "incline_approach")
@@ -63,14 +62,6 @@ def obstacle_regions(course: Course) -> dict[str, list[tuple[float, float]]]:
     return regions
 
 
-def _reached(progress, d: float) -> float | None:
-    """Trial time at which the base had first made `d` metres of progress (None: never)."""
-    if d <= 0:
-        return 0.0
-    k = math.ceil(d / PROGRESS_STEP - 1e-9) - 1
-    return progress[k] if k < len(progress) else None
-
-
 def class_speed(result: dict, start_x: float, stretches: list[tuple[float, float]]) -> float:
     """Forward speed [m/s] of one trial through `stretches` (course x); 0 where it never got."""
     progress, elapsed = result.get("progress") or [], float(result["elapsed"])
@@ -78,10 +69,10 @@ def class_speed(result: dict, start_x: float, stretches: list[tuple[float, float
     length = time = 0.0
     for a, b in stretches:
         da, db = a - start_x, b - start_x
-        t_in = _reached(progress, da)
+        t_in = reached_at(progress, da)
         if t_in is None:
             continue
-        t_out = _reached(progress, db)
+        t_out = reached_at(progress, db)
         if t_out is not None:
             length, time = length + (db - max(da, 0.0)), time + (t_out - t_in)
         else:

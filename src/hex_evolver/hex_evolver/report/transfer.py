@@ -17,6 +17,7 @@ from scipy.stats import spearmanr
 
 from hex_controller.gait import GaitConfig
 from hex_controller.genome_io import load_gait
+from hex_listener.fitness import reached_at
 from hex_sim.world import PhysicsConfig, check_engine
 
 from hex_evolver.evolution.run import Run
@@ -25,6 +26,8 @@ from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 
 INCLINE_FOOT = 5.9  # [m] of progress on `paper`: the foot of the incline (issue 15's goal line)
+# A walk is "at the incline" if it ends at x >= INCLINE_FOOT, and "reached" it if it got there at any time
+# (a walk that reaches the slope often ends a few cm back, backing up or tipping there).
 
 
 @dataclass(frozen=True)
@@ -70,7 +73,7 @@ def check_seeds(subjects: list[Subject], seeds: list[int]) -> None:
 
 def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluator, course: str = "paper",
           duration: float = 90.0) -> list[dict]:
-    """One row per subject and engine: every seed's distance, their summary and the incline count."""
+    """One row per subject and engine: every seed's distance, their summary and the incline counts."""
     engines = [check_engine(e) for e in engines]
     jobs = [Job((i, e, k), TrialSpec(genome=s.genome, gait=s.gait, course=course, seed=seed, duration=duration,
                                      physics=PhysicsConfig(engine=e)))
@@ -84,7 +87,8 @@ def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluat
             rows.append({"subject": s.name, "home": s.home, "engine": e, "seeds": list(seeds),
                          "distances": d.tolist(), "end_reasons": [t.end_reason for t in trials],
                          "distance_mean": float(d.mean()), "distance_sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                         "at_incline": int((d >= INCLINE_FOOT).sum())})
+                         "at_incline": int((d >= INCLINE_FOOT).sum()),
+                         "reached_incline": sum(reached_at(t.progress, INCLINE_FOOT) is not None for t in trials)})
     return rows
 
 
@@ -140,11 +144,12 @@ def rank_agreement(genomes, engines: list[str], seed: int, evaluator, course: st
 
 def table(rows: list[dict], ratios: list[dict]) -> str:
     seeds = rows[0]["seeds"] if rows else []
-    lines = [f"Distance [m] over course seeds {seeds[0]}-{seeds[-1]} (mean +- sd; seeds at x >= {INCLINE_FOOT} m)"
-             if seeds else "", "", "| gait | evolved in | engine | distance | at the incline |", "|---|---|---|---|---|"]
+    lines = [f"Distance [m] over course seeds {seeds[0]}-{seeds[-1]} (mean +- sd; seeds that end at x >= {INCLINE_FOOT} m, "
+                 "and that reached it at any time)"
+             if seeds else "", "", "| gait | evolved in | engine | distance | at the incline | reached it |", "|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['subject']} | {r['home'] or '-'} | {r['engine']} | {r['distance_mean']:.2f} +- "
-                     f"{r['distance_sd']:.2f} | {r['at_incline']} of {len(r['seeds'])} |")
+                     f"{r['distance_sd']:.2f} | {r['at_incline']} of {len(r['seeds'])} | {r['reached_incline']} |")
     if ratios:
         lines += ["", "| gait | transfer | ratio |", "|---|---|---|"]
         lines += [f"| {t['subject']} | {t['from']} -> {t['to']} | {t['ratio']:.2f} |" for t in ratios]

@@ -30,7 +30,9 @@ A finished configuration's cost is kept in its last run folder (compare-cost.jso
 summary files alone (as in docs/runs/compare-paper/) table it again.
 A second table says how each chosen genome's test walks ended (turned, tipped, backed up, a servo
 shut down, the time limit) and at what distances. Writes OUT/comparison.json and OUT/comparison.md
-(the tables) and prints the tables.
+(the tables; with other --test-seeds A-B, OUT/comparison-seeds-A-B.json and .md) and prints the
+tables. Each run folder keeps its test walks per seed range (compare-test-ENGINE-seeds-A-B.json),
+so a second range walks only its own seeds.
 """
 from __future__ import annotations
 
@@ -56,6 +58,7 @@ from hex_sim.world import ENGINES, PhysicsConfig
 from _cli import count, trial_duration  # bench/_cli.py
 
 COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
+DEFAULT_TEST_SEEDS = "100-109"
 CONFIGS = ("paper", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
 
 
@@ -132,7 +135,7 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
     jobs = []
     for r, row in enumerate(rows):
         for engine in engines:
-            cache = opts.out / row["run"] / f"compare-test-{engine}.json"
+            cache = opts.out / row["run"] / _test_file(engine, seeds)
             done = json.loads(cache.read_text()) if cache.exists() else None
             if done is not None and (done["seeds"], done["genome"], done.get("duration")) == (
                     seeds, row["genome"], opts.duration):
@@ -152,7 +155,7 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
         finally:
             evaluator.close()
         for r, engine in dict.fromkeys(job.key[:2] for job in jobs):  # the walks made now, each cached once
-            (opts.out / rows[r]["run"] / f"compare-test-{engine}.json").write_text(json.dumps(
+            (opts.out / rows[r]["run"] / _test_file(engine, seeds)).write_text(json.dumps(
                 {"seeds": seeds, "genome": rows[r]["genome"], "duration": opts.duration, "results": rows[r]["tests"][engine]}))
     for row in rows:
         for engine, results in row["tests"].items():
@@ -161,6 +164,11 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
                                      "at_incline": int((d >= INCLINE_FOOT).sum()),
                                      "reached_incline": sum(reached_at(t["progress"], INCLINE_FOOT) is not None
                                                             for t in results)}
+
+
+def _test_file(engine: str, seeds: list[int]) -> str:
+    """The file in a run folder that keeps its chosen genome's walks on `seeds` (one per seed range)."""
+    return f"compare-test-{engine}-seeds-{seeds[0]}-{seeds[-1]}.json"
 
 
 def _by_config(rows: list[dict]) -> list[dict]:
@@ -241,7 +249,7 @@ def main(argv=None) -> int:
     p.add_argument("--configs", default="paper:1,paper-train5,cmaes,map-elites-bred",
                    help=f"NAME[:SEEDS],... of {', '.join(CONFIGS)} (default: the paper EA with one seed, the rest --runs)")
     p.add_argument("--engine", choices=ENGINES, default="pybullet", help="the engine the runs evolve in")
-    p.add_argument("--test-seeds", default="100-109", help="A-B: the common test seeds (default 100-109)")
+    p.add_argument("--test-seeds", default=DEFAULT_TEST_SEEDS, help=f"A-B: the common test seeds (default {DEFAULT_TEST_SEEDS})")
     p.add_argument("--out", type=Path, default=Path("runs/compare"))
     p.add_argument("--finished-only", action="store_true", help="start nothing; table the runs finished so far")
     opts = p.parse_args(argv)
@@ -274,8 +282,9 @@ def main(argv=None) -> int:
             "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
             "budget": opts.budget, "population": opts.population, "duration": opts.duration, "test_seeds": seeds,
             "engine": opts.engine, "finished": len(rows), "planned": len(plan)}
-    (opts.out / "comparison.json").write_text(json.dumps({**meta, "rows": rows}, indent=1))
-    (opts.out / "comparison.md").write_text(f"`python bench/{meta['command']}` on {meta['machine']}\n\n{text}\n")
+    stem = "comparison" if opts.test_seeds == DEFAULT_TEST_SEEDS else f"comparison-seeds-{seeds[0]}-{seeds[-1]}"
+    (opts.out / f"{stem}.json").write_text(json.dumps({**meta, "rows": rows}, indent=1))
+    (opts.out / f"{stem}.md").write_text(f"`python bench/{meta['command']}` on {meta['machine']}\n\n{text}\n")
     print(text)
     return 0
 

@@ -31,8 +31,8 @@ summary files alone (as in docs/runs/compare-paper/) table it again.
 A second table says how each chosen genome's test walks ended (turned, tipped, backed up, a servo
 shut down, the time limit) and at what distances. Writes OUT/comparison.json and OUT/comparison.md
 (the tables; with other --test-seeds A-B, OUT/comparison-seeds-A-B.json and .md) and prints the
-tables. Each run folder keeps its test walks per seed range (compare-test-ENGINE-seeds-A-B.json),
-so a second range walks only its own seeds.
+tables. Each run folder keeps its test walks by seed (compare-test-ENGINE.json), so another
+range walks only the seeds not walked before.
 """
 from __future__ import annotations
 
@@ -130,45 +130,39 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
 
 
 def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) -> None:
-    """Walk every row's chosen genome on `seeds` in each engine; kept in the run folder, so walked once."""
+    """Walk every row's chosen genome on `seeds` in each engine. Each walk is kept in the run folder
+    (compare-test-ENGINE.json, by seed), so a seed is walked once whatever ranges ask for it."""
     _, gait = load_gait("all_terrain")
-    jobs = []
+    jobs, walks = [], {}  # (row, engine) -> {seed: result}
     for r, row in enumerate(rows):
         for engine in engines:
-            cache = opts.out / row["run"] / _test_file(engine, seeds)
-            done = json.loads(cache.read_text()) if cache.exists() else None
-            if done is not None and (done["seeds"], done["genome"], done.get("duration")) == (
-                    seeds, row["genome"], opts.duration):
-                row.setdefault("tests", {})[engine] = done["results"]
-                continue
-            row.setdefault("tests", {})[engine] = [None] * len(seeds)
-            jobs += [Job((r, engine, k), TrialSpec(genome=tuple(row["genome"]), gait=gait, course="paper", seed=s,
+            cache = opts.out / row["run"] / f"compare-test-{engine}.json"
+            done = json.loads(cache.read_text()) if cache.exists() else {}
+            same = (done.get("genome"), done.get("duration")) == (row["genome"], opts.duration)
+            walks[r, engine] = {int(k): v for k, v in done["walks"].items()} if same else {}
+            jobs += [Job((r, engine, s), TrialSpec(genome=tuple(row["genome"]), gait=gait, course="paper", seed=s,
                                                    duration=opts.duration, physics=PhysicsConfig(engine=engine)))
-                     for k, s in enumerate(seeds)]
+                     for s in seeds if s not in walks[r, engine]]
     if jobs:
         evaluator = InprocEvaluator(opts.workers)
         try:
             for o in evaluator.run(jobs):
                 if o.result is None:
                     raise SystemExit(f"test trial {o.key} failed: {o.error}")
-                rows[o.key[0]]["tests"][o.key[1]][o.key[2]] = o.result.as_dict()
+                walks[o.key[:2]][o.key[2]] = o.result.as_dict()
         finally:
             evaluator.close()
         for r, engine in dict.fromkeys(job.key[:2] for job in jobs):  # the walks made now, each cached once
-            (opts.out / rows[r]["run"] / _test_file(engine, seeds)).write_text(json.dumps(
-                {"seeds": seeds, "genome": rows[r]["genome"], "duration": opts.duration, "results": rows[r]["tests"][engine]}))
-    for row in rows:
-        for engine, results in row["tests"].items():
-            d = np.array([t["distance"] for t in results])
-            row[f"test_{engine}"] = {"mean": float(d.mean()), "sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
+            (opts.out / rows[r]["run"] / f"compare-test-{engine}.json").write_text(json.dumps(
+                {"genome": rows[r]["genome"], "duration": opts.duration,
+                 "walks": {str(k): v for k, v in sorted(walks[r, engine].items())}}))
+    for (r, engine), done in walks.items():
+        results = rows[r].setdefault("tests", {})[engine] = [done[s] for s in seeds]
+        d = np.array([t["distance"] for t in results])
+        rows[r][f"test_{engine}"] = {"mean": float(d.mean()), "sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
                                      "at_incline": int((d >= INCLINE_FOOT).sum()),
                                      "reached_incline": sum(reached_at(t["progress"], INCLINE_FOOT) is not None
                                                             for t in results)}
-
-
-def _test_file(engine: str, seeds: list[int]) -> str:
-    """The file in a run folder that keeps its chosen genome's walks on `seeds` (one per seed range)."""
-    return f"compare-test-{engine}-seeds-{seeds[0]}-{seeds[-1]}.json"
 
 
 def _by_config(rows: list[dict]) -> list[dict]:

@@ -48,12 +48,11 @@ import numpy as np
 
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.evolution.seeds import seed_sets
-from hex_evolver.report.transfer import INCLINE_FOOT  # [m] the goal line, defined once
+from hex_evolver.report.transfer import INCLINE_FOOT, incline_counts  # the goal line, defined once
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
-from hex_listener.fitness import reached_at
 from hex_sim.world import ENGINES, PhysicsConfig
 from _cli import count, trial_duration  # bench/_cli.py
 
@@ -92,10 +91,10 @@ def _walked(folder: Path) -> tuple[int, float, float]:
 
 def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
     """Evolve (or resume, or just read) one run of `name`; None if it is unfinished and `start` is False."""
-    trials, compute, simulated, archive, runs = 0, 0.0, 0.0, None, []
+    trials, compute, simulated, runs = 0, 0.0, 0.0, []  # runs: this configuration's phases so far
     for suffix, options, generations in _phases(name, opts.budget, opts.population):
         run = f"{name}-s{seed}{suffix}"
-        options = [o.replace("{archive}", str(opts.out / archive)) if archive else o for o in options]
+        options = [o.replace("{archive}", str(opts.out / runs[-1])) if runs else o for o in options]
         args = ["--inproc", "--workers", str(opts.workers), "--seed", str(seed), "--generations", str(generations),
                 "--duration", str(opts.duration), "--course", "paper", "--course-seed", str(COURSE_SEED),
                 "--test-seeds", str(RUN_TEST_SEEDS), "--validation-seeds", str(RUN_VALIDATION_SEEDS),
@@ -111,9 +110,9 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
                 raise SystemExit(f"{run}: hex-evolve --resume exited {code}")
         elif code := evolve(args):
             raise SystemExit(f"{run}: hex-evolve exited {code}")
-        archive = run
         runs.append(run)
-    cost = opts.out / archive / "compare-cost.json"  # the runs' cost, kept with their summary files
+    last = runs[-1]  # the configuration's chosen genome comes from its last phase
+    cost = opts.out / last / "compare-cost.json"  # the runs' cost, kept with their summary files
     if cost.exists():
         trials, compute, simulated = (json.loads(cost.read_text())[k] for k in ("trials", "compute", "simulated"))
     else:
@@ -121,9 +120,9 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
             n, seconds, walked = _walked(opts.out / run)
             trials, compute, simulated = trials + n, compute + seconds, simulated + walked
         cost.write_text(json.dumps({"trials": trials, "compute": compute, "simulated": simulated}))
-    held = json.loads((opts.out / archive / "heldout.json").read_text())
+    held = json.loads((opts.out / last / "heldout.json").read_text())
     chosen = held["finalists"][held["chosen"]]
-    return {"config": name, "seed": seed, "run": archive, "compute": compute, "simulated": simulated,
+    return {"config": name, "seed": seed, "run": last, "compute": compute, "simulated": simulated,
             "engine": opts.engine,
             "trials": trials, "genome": chosen["genome"], "training_distance": chosen["training"]["distance"],
             "training_fitness": chosen["training"]["fitness"]}
@@ -160,9 +159,7 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
         results = rows[r].setdefault("tests", {})[engine] = [done[s] for s in seeds]
         d = np.array([t["distance"] for t in results])
         rows[r][f"test_{engine}"] = {"mean": float(d.mean()), "sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                                     "at_incline": int((d >= INCLINE_FOOT).sum()),
-                                     "reached_incline": sum(reached_at(t["progress"], INCLINE_FOOT) is not None
-                                                            for t in results)}
+                                     **incline_counts(d.tolist(), [t["progress"] for t in results])}
 
 
 def _by_config(rows: list[dict]) -> list[dict]:

@@ -26,8 +26,13 @@ from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 
 INCLINE_FOOT = 5.9  # [m] of progress on `paper`: the foot of the incline (issue 15's goal line)
-# A walk is "at the incline" if it ends at x >= INCLINE_FOOT, and "reached" it if it got there at any time
-# (a walk that reaches the slope often ends a few cm back, backing up or tipping there).
+
+
+def incline_counts(distances, progresses) -> dict:
+    """How many walks end at x >= INCLINE_FOOT ("at_incline") and how many got there at any time
+    ("reached_incline"; a walk that reaches the slope often ends a few cm back, backing up or tipping)."""
+    return {"at_incline": sum(d >= INCLINE_FOOT for d in distances),
+            "reached_incline": sum(reached_at(p, INCLINE_FOOT) is not None for p in progresses)}
 
 
 @dataclass(frozen=True)
@@ -87,8 +92,7 @@ def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluat
             rows.append({"subject": s.name, "home": s.home, "engine": e, "seeds": list(seeds),
                          "distances": d.tolist(), "end_reasons": [t.end_reason for t in trials],
                          "distance_mean": float(d.mean()), "distance_sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                         "at_incline": int((d >= INCLINE_FOOT).sum()),
-                         "reached_incline": sum(reached_at(t.progress, INCLINE_FOOT) is not None for t in trials)})
+                         **incline_counts(d.tolist(), [t.progress for t in trials])})
     return rows
 
 

@@ -116,6 +116,24 @@ def test_with_a_horizon_one_command_covers_that_many_ticks_and_the_next_goes_out
     assert probe.spin_until(lambda: len(commands) == before + 2, 5)
 
 
+def test_the_arming_request_sent_again_sends_no_command_again(controller):
+    """A re-sent copy of `trial_start = T` (client.py PARAMETER_RESEND) while armed at T changes nothing:
+    the next command is the one for the first tick not yet covered, not the last one again."""
+    probe, commands, set_params, _, tick = controller
+    gait, _ = load_gait("all_terrain")
+    assert all(r.successful for r in set_params(genome=gait.tolist(), horizon=5, control_rate=40.0))
+    assert set_params(trial_start=2.0)[0].successful
+    assert probe.spin_until(lambda: (tick(2.0), len(commands) >= 1)[1], 5)
+    stamp = lambda msg: (msg.header.stamp.sec, msg.header.stamp.nanosec)  # noqa: E731
+    tick(2.125)  # answered after every tick 2.0 sent above: the commands so far are all in once it is
+    assert probe.spin_until(lambda: stamp(commands[-1]) == (2, 125_000_000), 5)
+    before = len(commands)
+    assert set_params(trial_start=2.0)[0].successful
+    tick(2.25)
+    assert probe.spin_until(lambda: len(commands) > before, 5)
+    assert stamp(commands[before]) == (2, 250_000_000)
+
+
 @pytest.mark.parametrize("values, reason", [({"horizon": 0}, "horizon"), ({"horizon": 3601}, "horizon"),
                                             ({"control_rate": 30.0}, "whole number of nanoseconds")])
 def test_a_horizon_or_control_rate_it_cannot_keep_is_refused(controller, values, reason):

@@ -82,6 +82,28 @@ def test_poses_before_the_trial_start_are_ignored_and_tipping_ends_it(listener):
     assert result.end_reason == "roll" and result.distance == pytest.approx(0.01)
 
 
+def test_the_arming_request_sent_again_mid_trial_changes_nothing(listener):
+    """The trial client sends an unanswered parameter set again (client.py PARAMETER_RESEND): a copy that
+    arrives after the trial took poses must neither restart its scoring nor publish a second result."""
+    probe, results, set_params, pose = listener
+    arming = {"duration": 100.0, "finish_x": 1.0, "trial_start": 2.0}
+    assert all(r.successful for r in set_params(**arming))
+    pose.first()
+    k, statuses = 0, []
+    probe.node.create_subscription(DiagnosticStatus, "listener/status", statuses.append, 10)
+    while not any(result_from_status(s)[1].elapsed > 0 for s in statuses):  # the listener reports a later tick
+        k += 1
+        assert k < 2000, "the listener reported no tick after the first"
+        pose(k, 0.0001 * k)
+        probe.executor.spin_once(timeout_sec=0.01)
+    assert all(r.successful for r in set_params(**arming))  # the same values again, as the re-sent copy is
+    pose(k + 1, 2.0)  # past finish_x: the trial ends
+    assert probe.spin_until(lambda: results, 5)
+    _, result, missed = result_from_status(results[-1])
+    assert missed == 0 and result.end_reason == "course_end" and len(results) == 1
+    assert result.distance == 2.0 and result.elapsed == pytest.approx((k + 1) * 0.025)  # from tick 0 at x = 0
+
+
 def test_a_missed_pose_is_reported_so_the_result_is_not_trusted(listener):
     probe, results, set_params, pose = listener
     set_params(duration=0.2, trial_start=2.0)

@@ -6,7 +6,8 @@ with the gait's angles for the next `horizon` ticks from trial time t - trial_st
 world, `horizon` ticks at once. The next command goes out at the first tick it did not cover, or
 when the sim sends a tick again (it waits for it: a command was lost). With `clock_source: wall`
 it runs a wall-clock timer at `control_rate` instead, one tick per command, for a real robot.
-A negative `trial_start` disarms it: it then publishes nothing.
+A negative `trial_start` disarms it: it then publishes nothing. Setting the `trial_start` in force
+again changes nothing.
 """
 from __future__ import annotations
 
@@ -97,13 +98,17 @@ class ControllerNode(Node):
         names = {p.name for p in params}
         if names & set(_GAIT_PARAMETERS):
             self._load_gait_parameters()
-        if c.TRIAL_START in names:
+        if c.TRIAL_START in names and self._start_ns() != self.start_ns:
             self._arm()
 
-    def _arm(self) -> None:
-        """Take trial_start: gait time zero at that sim time (and, in wall mode, from now), or disarm."""
+    def _start_ns(self) -> int | None:
         start = float(self.get_parameter(c.TRIAL_START).value)
-        self.start_ns = seconds_to_ns(start) if start >= 0 else None
+        return seconds_to_ns(start) if start >= 0 else None
+
+    def _arm(self) -> None:
+        """Take trial_start: gait time zero at that sim time (and, in wall mode, from now), or disarm.
+        Setting the start in force again changes nothing (a re-sent copy, client.py PARAMETER_RESEND)."""
+        self.start_ns = self._start_ns()
         self._covered_ns = -1
         self._armed_at = time.monotonic()
         if self.last_clock is not None:

@@ -1,7 +1,7 @@
 """The listener node: odometry in, a running status and a final trial result out.
 
 Armed by setting `trial_start` (sim time of the trial's first tick) with the trial's
-limits; it then feeds every new odometry tick at or after trial_start to the
+limits (setting the values in force again changes nothing); it then feeds every new odometry tick at or after trial_start to the
 FitnessMonitor (through the TrialGate, gate.py) and publishes the result (latched) once the
 trial ends: by the monitor's rules, or with end reason `timeout` when no new pose arrives
 for `tick_timeout` wall seconds (a stalled sim or a dead controller).
@@ -111,12 +111,18 @@ class ListenerNode(Node):
 
     def _apply(self, params) -> None:
         names = {p.name for p in params}
-        if names & set(_LIMIT_PARAMETERS) or c.TRIAL_START in names:
+        if (names & set(_LIMIT_PARAMETERS) or c.TRIAL_START in names) and self._arming() != self._armed:
             self._arm(float(self.get_parameter(c.TRIAL_START).value))
+
+    def _arming(self) -> tuple:
+        """What a trial is armed with; setting it to what is in force changes nothing, so a re-sent copy of
+        the arming request (client.py PARAMETER_RESEND) neither restarts a running trial nor scores it twice."""
+        return (float(self.get_parameter(c.TRIAL_START).value), self._limits(),
+                float(self.get_parameter("control_rate").value), bool(self.get_parameter("tick_reports").value))
 
     def _arm(self, trial_start: float) -> None:
         rate = float(self.get_parameter("control_rate").value)
-        self.trial_start = trial_start
+        self.trial_start, self._armed = trial_start, self._arming()
         self.gate = TrialGate(self._limits(), seconds_to_ns(trial_start) if trial_start >= 0 else None,
                               control_period_ns(rate) if rate > 0 else None,
                               bool(self.get_parameter("tick_reports").value))

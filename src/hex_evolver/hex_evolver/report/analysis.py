@@ -48,6 +48,17 @@ def load_records(run_dir: str | Path) -> tuple[Run, list[dict]]:
     return run, records
 
 
+def choose_generations(requested: tuple[int, int], complete: list[int], explicit: bool) -> list[int]:
+    """The requested range within the complete generations; if none is complete, the last up to four (default only)."""
+    chosen = [g for g in complete if requested[0] <= g <= requested[1]]
+    if chosen:
+        return chosen
+    if explicit:
+        raise ValueError(f"no complete generation in {requested[0]}-{requested[1]}; complete: "
+                         f"{complete[0]}-{complete[-1]}")
+    return complete[-4:]
+
+
 def complete_generations(records: list[dict], population: int) -> list[int]:
     """Generations all of whose `population` trials have finished."""
     counts: dict[int, int] = {}

@@ -29,17 +29,6 @@ FIGURES = ("fitness_distance.png", "stability.png", "front_leg.png", "gene_value
            "unseen_seeds.png")
 
 
-def choose_generations(requested: tuple[int, int], complete: list[int], explicit: bool) -> list[int]:
-    """The requested range within the complete generations; if none is complete, the last up to four (default only)."""
-    chosen = [g for g in complete if requested[0] <= g <= requested[1]]
-    if chosen:
-        return chosen
-    if explicit:
-        raise ValueError(f"no complete generation in {requested[0]}-{requested[1]}; complete: "
-                         f"{complete[0]}-{complete[-1]}")
-    return complete[-4:]
-
-
 def write_report(run_dir: Path, requested=(5, 8), explicit=False, unseen=10, workers=1, progress=print) -> Path:
     run, all_records = rp.load_records(run_dir)
     complete = rp.complete_generations(all_records, run.config.ea.population)
@@ -82,7 +71,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
                                                   f"individual {best['individual']})")
     progress("walking the best gait in process for its servo load")
     load = servo_load(best_spec)
-    chosen = choose_generations(requested, complete, explicit)
+    chosen = rp.choose_generations(requested, complete, explicit)
     best_by_gen = rp.best_of_generations(records, chosen)
     fig.gene_values(best_by_gen, figures / "gene_values.png")
     correlations = rp.gene_distance_correlation(records)
@@ -93,7 +82,9 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
         seed_list = rp.unseen_seeds(run.config.course_seed + run.config.train_seeds - 1, unseen)  # after the training seeds
         progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
         seeds = rp.evaluate_on_seeds(lambda s: run.spec(run.vector(best), s), seed_list, workers)
-        fig.unseen_seeds(seeds, best["result"]["distance"], run.config.course_seed, figures / "unseen_seeds.png")
+        train = run.config.seed_sets()["train"]
+        fig.unseen_seeds(seeds, best["result"]["distance"], f"seed {train[0]}" if len(train) == 1 else
+                         f"seeds {train[0]}-{train[-1]}, mean", figures / "unseen_seeds.png")
     sections = [
         _header(run, records, complete, partial),
         _generation_section(stats),
@@ -118,21 +109,32 @@ def _table(header: list[str], rows: list[list[str]]) -> str:
     return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
 
 
+def _trained_on(run) -> str:
+    c, seeds = run.config, run.config.seed_sets()["train"]
+    if c.train_seeds == 1:
+        return f"seed {c.course_seed}"
+    drawn = "drawn anew each generation, generation 0's " if c.resample_seeds else ""
+    return f"{c.train_seeds} training seeds, {drawn}{seeds[0]}-{seeds[-1]}, fitness the {c.aggregate} over them"
+
+
 def _header(run, records, complete, partial) -> str:
-    c = run.config
-    best = rp.two_best(records)[0]
+    c, best = run.config, rp.two_best(records)[0]
+    trials = sum(len(r.get("trials") or [r]) for r in records)
+    per_seed = ", ".join(f"{t['result']['distance']:.2f} m on seed {t['seed']}" for t in best.get("trials") or [])
     lines = [f"# Report of run `{run.folder.name}`", "",
              f"{c.ea.population} individuals x {c.ea.generations} generations of {c.duration:g} s trials on course "
-             f"`{c.course}` (seed {c.course_seed}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
-             f"{len(records) + partial} trials finished: generations {complete[0]}-{complete[-1]} complete"
-             + (f", {partial} trials of the next one (left out of this report)." if partial else "."),
+             f"`{c.course}` ({_trained_on(run)}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
+             f"{len(records) + partial} individuals finished ({trials} trials in the complete generations): "
+             f"generations {complete[0]}-{complete[-1]} complete"
+             + (f", {partial} individuals of the next one (left out of this report)." if partial else "."),
              "",
              f"Best: generation {best['generation']}, individual {best['individual']}: distance "
-             f"{best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, ended by "
-             f"`{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s "
-             f"(`hex-trial --genome best.yaml --course {c.course} --seed {c.course_seed} --duration {c.duration:g}"
+             f"{best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, "
+             + (f"the {c.aggregate} over its trials ({per_seed}) " if per_seed else
+                f"ended by `{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s ")
+             + f"(`hex-trial --genome best.yaml --course {c.course} --seed {c.course_seed} --duration {c.duration:g}"
              + (f" --engine {c.engine}" if c.engine != "pybullet" else "") + "` "
-             "in the run folder runs it again).",
+             f"in the run folder runs {'its seed-' + str(c.course_seed) + ' trial' if per_seed else 'it'} again).",
              "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
              "generation 23, fitness about 6 for 6.2 m."]
     if c.model != MODEL_VERSION:
@@ -261,7 +263,8 @@ def _unseen_section(seeds, best, training_seeds) -> str:
         f"{', '.join(map(str, training_seeds))}{'' if len(training_seeds) > 1 else ' only (as the paper did)'}. "
         f"On {len(seeds)} other instances of "
         f"the same course the best gait goes {s['mean']:.2f} +- {s['std']:.2f} m (mean +- sd; median {s['median']:.2f}, "
-        f"range {s['min']:.2f}-{s['max']:.2f} m) against {trained:.2f} m on its training seed: "
+        f"range {s['min']:.2f}-{s['max']:.2f} m) against {trained:.2f} m on its training seed"
+        f"{'s (their mean)' if len(training_seeds) > 1 else ''}: "
         f"{_f(100 * s['mean'] / trained if trained > 0 else math.nan, 0)} % of it. Near 100 % it learned to walk the course; far below, it learned "
         "this one instance.", "",
         _table(["seed", "distance [m]", "fitness", "ended by", "after [s]"], rows)])

@@ -106,14 +106,14 @@ def gene_correlation(correlations: list[GeneCorrelation], top: list[GeneCorrelat
     return _save(fig, path)
 
 
-def unseen_seeds(results: list[SeedResult], training_distance: float, training_seed: int, path: Path) -> Path:
+def unseen_seeds(results: list[SeedResult], training_distance: float, trained_on: str, path: Path) -> Path:
     fig, ax = plt.subplots(figsize=(8, 3.8))
     seeds = [str(r.seed) for r in results]
     distances = [r.distance for r in results]
     ax.bar(seeds, distances, color=_BEST, label="unseen course seeds")
     mean = float(np.mean(distances))
     ax.axhline(mean, color=_BEST, ls="--", lw=1, label=f"mean {mean:.2f} m")
-    ax.axhline(training_distance, color=_ACCENT, lw=1.5, label=f"training seed {training_seed}: {training_distance:.2f} m")
+    ax.axhline(training_distance, color=_ACCENT, lw=1.5, label=f"training ({trained_on}): {training_distance:.2f} m")
     ax.set(xlabel="course seed", ylabel="distance [m]", title="The best gait on course instances it never saw")
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=8)

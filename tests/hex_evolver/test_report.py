@@ -242,7 +242,7 @@ def test_a_report_that_fails_leaves_the_previous_one_whole(small_run, tmp_path, 
     assert not list(run_dir.glob(".report-*"))
 
 
-@pytest.mark.parametrize("name", ["paper-preset", "paper-preset-2", "paper-preset-m2"])
+@pytest.mark.parametrize("name", ["paper-preset", "paper-preset-2", "paper-preset-m2", "compare-paper/paper-train5-s1"])
 def test_the_committed_paper_preset_reports_agree_with_their_committed_run_logs(name):
     from pathlib import Path
 

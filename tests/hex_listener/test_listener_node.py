@@ -85,8 +85,9 @@ def test_poses_before_the_trial_start_are_ignored_and_tipping_ends_it(listener):
 def test_the_arming_request_sent_again_mid_trial_changes_nothing(listener):
     """The trial client sends an unanswered parameter set again (client.py PARAMETER_RESEND): a copy that
     arrives after the trial took poses must neither restart its scoring nor publish a second result."""
-    probe, results, set_params, pose = listener
-    arming = {"duration": 100.0, "finish_x": 1.0, "trial_start": 2.0}
+    probe, results, _, pose = listener
+    set_params = probe.parameter_setter("hex_listener", atomic=True)  # as the client sets them
+    arming = {"duration": 100.0, "finish_x": 1.0, "tick_timeout": 60.0, "trial_start": 2.0}
     assert all(r.successful for r in set_params(**arming))
     pose.first()
     k, statuses = 0, []

@@ -1,9 +1,9 @@
 """The listener node: odometry in, a running status and a final trial result out.
 
 Armed by setting `trial_start` (sim time of the trial's first tick) with the trial's
-limits (setting the values in force again changes nothing); it then feeds every new odometry tick at or after trial_start to the
-FitnessMonitor (through the TrialGate, gate.py) and publishes the result (latched) once the
-trial ends: by the monitor's rules, or with end reason `timeout` when no new pose arrives
+limits (setting the values in force again changes nothing); it then feeds every new
+odometry tick at or after trial_start to the FitnessMonitor (through the TrialGate, gate.py)
+and publishes the result (latched) once the trial ends: by the monitor's rules, or with end reason `timeout` when no new pose arrives
 for `tick_timeout` wall seconds (a stalled sim or a dead controller).
 """
 from __future__ import annotations
@@ -111,7 +111,7 @@ class ListenerNode(Node):
 
     def _apply(self, params) -> None:
         names = {p.name for p in params}
-        if (names & set(_LIMIT_PARAMETERS) or c.TRIAL_START in names) and self._arming() != self._armed:
+        if names & {*_LIMIT_PARAMETERS, c.TRIAL_START, "control_rate", "tick_reports"} and self._arming() != self._armed:
             self._arm(float(self.get_parameter(c.TRIAL_START).value))
 
     def _arming(self) -> tuple:

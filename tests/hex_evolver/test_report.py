@@ -218,7 +218,7 @@ def test_a_report_of_an_unfinished_run_uses_its_complete_generations(small_run, 
     (partial / "individuals.jsonl").write_text("\n".join(lines[:-2]) + "\n")
     assert report([str(partial), "--unseen", "0"]) == 0
     text = (partial / "report.md").read_text()
-    assert "generations 0-1 complete, 2 individuals of the next one (left out of this report)" in text
+    assert "generations 0-1 complete, 2 trials of the next one (left out of this report)" in text
     assert "| 2 |" not in text.split("## The best gait's front leg")[0]
     assert not (partial / "report" / "unseen_seeds.png").exists()
 
@@ -262,20 +262,31 @@ def test_the_committed_paper_preset_reports_agree_with_their_committed_run_logs(
         assert f"walks {held['test_summary']['distance_mean']:.2f} +- {held['test_summary']['distance_sd']:.2f} m" in text
 
 
-def test_a_run_trained_on_several_seeds_is_reported_as_such(tmp_path):
+@pytest.mark.parametrize("options, on", [
+    ([], "2 training seeds, 0, 1; fitness the mean over a genome's trials"),
+    (["--resample-seeds", "--aggregate", "min"],
+     "2 training seeds drawn anew each generation, 2 in all (2, 3); fitness the lowest over a genome's trials"),
+])
+def test_a_run_trained_on_several_seeds_is_reported_as_such(tmp_path, options, on):
     """Each individual is one trial per training seed: the header counts trials, names the seeds and gives the
-    best's figure as the aggregate of its trials, each listed; the unseen-seed figure compares with that mean."""
+    best's distance as the mean of its trials and its fitness as their aggregate, each listed; the unseen seeds
+    come after every seed the run trained on."""
     from hex_evolver.cli.evolve import main as evolve
 
     assert evolve(["--inproc", "--workers", "1", "--population", "4", "--generations", "1", "--duration", "2",
-                   "--course", "step_field", "--train-seeds", "2", "--test-seeds", "0", "--no-record", "--no-report",
-                   "--out", str(tmp_path), "--name", "two"]) == 0
+                   "--course", "step_field", "--train-seeds", "2", "--test-seeds", "0", "--validation-seeds", "0",
+                   *options, "--no-record", "--no-report", "--out", str(tmp_path), "--name", "two"]) == 0
     assert report([str(tmp_path / "two"), "--unseen", "1", "--workers", "1"]) == 0
     text = (tmp_path / "two" / "report.md").read_text()
     best = rp.two_best(rp.load_records(tmp_path / "two")[1])[0]
-    assert "on course `step_field` (2 training seeds, 0-1, fitness the mean over them)" in text
+    trials = best["trials"]
+    assert f"on course `step_field` ({on}, every other figure their mean)" in text
     assert "4 individuals finished (8 trials in the complete generations)" in text
-    per_seed = ", ".join(f"{t['result']['distance']:.2f} m on seed {t['seed']}" for t in best["trials"])
-    assert f"fitness {best['result']['fitness']:.4f}, the mean over its trials ({per_seed})" in text
-    assert best["result"]["distance"] == pytest.approx(np.mean([t["result"]["distance"] for t in best["trials"]]))
-    assert "runs its seed-0 trial again" in text and "on its training seeds (their mean)" in text
+    distances = ", ".join(f"{t['result']['distance']:.2f} m on seed {t['seed']}" for t in trials)
+    fitnesses = ", ".join(f"{t['result']['fitness']:.4f}" for t in trials)
+    assert f"distance {best['result']['distance']:.3f} m (the mean of {distances}), fitness " in text
+    assert f"{best['result']['fitness']:.4f} ({'the lowest' if options else 'the mean'} of {fitnesses})" in text
+    assert best["result"]["distance"] == pytest.approx(np.mean([t["result"]["distance"] for t in trials]))
+    assert f"--seed {trials[0]['seed']} " in text and f"runs its seed-{trials[0]['seed']} trial again" in text
+    unseen = text.split("unseen course seeds\n")[1]
+    assert "on its training seeds (their mean)" in unseen and f"\n| {max(t['seed'] for t in trials) + 1} | " in unseen

@@ -6,7 +6,6 @@ that changes between two runs of the command, so it can live in version control.
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 import shutil
@@ -21,6 +20,8 @@ from hex_common.robot_model import MODEL_VERSION
 from hex_listener.fitness import TrialLimits
 
 from . import analysis as rp
+from .beyond import heldout_section, repertoire_section, unseen_section
+from .markdown import aggregate_words as _of, number as _f, span as _span, table as _table
 from .servo_load import servo_load
 
 DEFAULT_GENERATIONS = "5-8"  # the paper's
@@ -77,64 +78,60 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     correlations = rp.gene_distance_correlation(records)
     top = rp.strongest(correlations)
     fig.gene_correlation(correlations, top, figures / "gene_correlation.png")
-    seeds = []
+    seeds, trained = [], rp.trained_seeds(run, complete)
     if unseen:
-        seed_list = rp.unseen_seeds(run.config.course_seed + run.config.train_seeds - 1, unseen)  # after the training seeds
+        seed_list = rp.unseen_seeds(trained[-1], unseen)
         progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
         seeds = rp.evaluate_on_seeds(lambda s: run.spec(run.vector(best), s), seed_list, workers)
-        train = run.config.seed_sets()["train"]
-        fig.unseen_seeds(seeds, best["result"]["distance"], f"seed {train[0]}" if len(train) == 1 else
-                         f"seeds {train[0]}-{train[-1]}, mean", figures / "unseen_seeds.png")
+        own = [t["seed"] for t in best.get("trials") or []] or run.config.training_seeds(best["generation"])
+        fig.unseen_seeds(seeds, best["result"]["distance"], f"seed {own[0]}" if len(own) == 1 else
+                         f"seeds {_span(own)}, mean", figures / "unseen_seeds.png")
     sections = [
-        _header(run, records, complete, partial),
+        _header(run, records, complete, partial, trained),
         _generation_section(stats),
         _front_leg_section(best, leg),
         _servo_section(run, best, best_spec, load),
         _gene_values_section(best_by_gen, requested, chosen),
         _correlation_section(correlations, top),
         _two_best_section(best, second),
-        _unseen_section(seeds, best, run.config.seed_sets()["train"]) if seeds else "",
-        _heldout_section(run),
-        _repertoire_section(run, figures),
+        unseen_section(seeds, best, trained) if seeds else "",
+        heldout_section(run),
+        repertoire_section(run, figures),
     ]
     return "\n\n".join(s for s in sections if s) + "\n"
 
 
-def _f(value: float, digits: int = 3) -> str:
-    return "n/a" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.{digits}f}"
-
-
-def _table(header: list[str], rows: list[list[str]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
-    return "\n".join(lines + ["| " + " | ".join(r) + " |" for r in rows])
-
-
-def _trained_on(run) -> str:
-    c, seeds = run.config, run.config.seed_sets()["train"]
-    if c.train_seeds == 1:
-        return f"seed {c.course_seed}"
-    drawn = "drawn anew each generation, generation 0's " if c.resample_seeds else ""
-    return f"{c.train_seeds} training seeds, {drawn}{seeds[0]}-{seeds[-1]}, fitness the {c.aggregate} over them"
-
-
-def _header(run, records, complete, partial) -> str:
+def _header(run, records, complete, partial, trained) -> str:
     c, best = run.config, rp.two_best(records)[0]
-    trials = sum(len(r.get("trials") or [r]) for r in records)
-    per_seed = ", ".join(f"{t['result']['distance']:.2f} m on seed {t['seed']}" for t in best.get("trials") or [])
+    trials, own = sum(len(r.get("trials") or [r]) for r in records), best.get("trials") or []
+    counted = "trials" if trials == len(records) else "individuals"
+    if c.resample_seeds:
+        on = (f"{c.train_seeds} training seed{'s' * (c.train_seeds > 1)} drawn anew each generation, "
+              f"{len(trained)} in all ({_span(trained)})")
+    else:
+        on = f"seed {c.course_seed}" if c.train_seeds == 1 else f"{c.train_seeds} training seeds, {_span(trained)}"
+    if len(own) > 1:
+        on += f"; fitness {_of(c.aggregate)} over a genome's trials, every other figure their mean"
+        ended = (f"distance {best['result']['distance']:.3f} m (the mean of " + ", ".join(
+            f"{t['result']['distance']:.2f} m on seed {t['seed']}" for t in own) + f"), fitness "
+            f"{best['result']['fitness']:.4f} ({_of(c.aggregate)} of " + ", ".join(
+            f"{t['result']['fitness']:.4f}" for t in own) + ") ")
+    else:
+        ended = (f"distance {best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, ended by "
+                 f"`{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s ")
+    seed = own[0]["seed"] if own else c.training_seeds(best["generation"])[0]
     lines = [f"# Report of run `{run.folder.name}`", "",
              f"{c.ea.population} individuals x {c.ea.generations} generations of {c.duration:g} s trials on course "
-             f"`{c.course}` ({_trained_on(run)}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
-             f"{len(records) + partial} individuals finished ({trials} trials in the complete generations): "
-             f"generations {complete[0]}-{complete[-1]} complete"
-             + (f", {partial} individuals of the next one (left out of this report)." if partial else "."),
+             f"`{c.course}` ({on}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
+             f"{len(records) + partial} {counted} finished"
+             + ("" if counted == "trials" else f" ({trials} trials in the complete generations)")
+             + f": generations {complete[0]}-{complete[-1]} complete"
+             + (f", {partial} {counted} of the next one (left out of this report)." if partial else "."),
              "",
-             f"Best: generation {best['generation']}, individual {best['individual']}: distance "
-             f"{best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, "
-             + (f"the {c.aggregate} over its trials ({per_seed}) " if per_seed else
-                f"ended by `{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s ")
-             + f"(`hex-trial --genome best.yaml --course {c.course} --seed {c.course_seed} --duration {c.duration:g}"
+             f"Best: generation {best['generation']}, individual {best['individual']}: {ended}"
+             f"(`hex-trial --genome best.yaml --course {c.course} --seed {seed} --duration {c.duration:g}"
              + (f" --engine {c.engine}" if c.engine != "pybullet" else "") + "` "
-             f"in the run folder runs {'its seed-' + str(c.course_seed) + ' trial' if per_seed else 'it'} again).",
+             f"in the run folder runs {f'its seed-{seed} trial' if len(own) > 1 else 'it'} again).",
              "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
              "generation 23, fitness about 6 for 6.2 m."]
     if c.model != MODEL_VERSION:
@@ -250,69 +247,3 @@ def _two_best_section(best, second) -> str:
         f"{mean:.1f} % of a gene's range on average, most in {biggest.gene} ({biggest.percent_of_range:.1f} %). "
         "A phase difference is taken the short way round the circle (at most pi, i.e. 50 % of its 2 pi range).", "",
         two_best_table(best, second)])
-
-
-def _unseen_section(seeds, best, training_seeds) -> str:
-    s = rp.seed_summary(seeds)
-    trained = best["result"]["distance"]
-    rows = [[str(r.seed), _f(r.distance), _f(r.fitness, 4), r.end_reason, _f(r.elapsed, 1)] for r in seeds]
-    return "\n".join([
-        f"## The best gait on {len(seeds)} unseen course seeds", "",
-        "![best gait on unseen seeds](report/unseen_seeds.png)", "",
-        f"The run trained on course seed{'s' if len(training_seeds) > 1 else ''} "
-        f"{', '.join(map(str, training_seeds))}{'' if len(training_seeds) > 1 else ' only (as the paper did)'}. "
-        f"On {len(seeds)} other instances of "
-        f"the same course the best gait goes {s['mean']:.2f} +- {s['std']:.2f} m (mean +- sd; median {s['median']:.2f}, "
-        f"range {s['min']:.2f}-{s['max']:.2f} m) against {trained:.2f} m on its training seed"
-        f"{'s (their mean)' if len(training_seeds) > 1 else ''}: "
-        f"{_f(100 * s['mean'] / trained if trained > 0 else math.nan, 0)} % of it. Near 100 % it learned to walk the course; far below, it learned "
-        "this one instance.", "",
-        _table(["seed", "distance [m]", "fitness", "ended by", "after [s]"], rows)])
-
-
-def _heldout_section(run) -> str:
-    """The run's own held-out stage (evolution.heldout), if it has one: read, not re-run."""
-    path = run.folder / "heldout.json"
-    if not path.exists():
-        return ""
-    h = json.loads(path.read_text())
-    seeds, test = h["seeds"], h["test_summary"]
-    rows = [[f"{f['generation']}/{f['individual']}" + (" (chosen)" if k == h["chosen"] else ""),
-             _f(f["training"]["fitness"], 4), _f(f["training"]["distance"]),
-             _f(f["validation_summary"]["distance_mean"]) if f["validation_summary"] else "-",
-             _f(f["validation_summary"]["fitness_mean"], 4) if f["validation_summary"] else "-"]
-            for k, f in enumerate(h["finalists"])]
-    span = lambda s: f"{s[0]}-{s[-1]}" if s else "none"  # noqa: E731
-    return "\n".join([
-        "## Held-out seeds: validation and test", "",
-        f"Training seeds {span(seeds['train'])} (fitness: {h['aggregate']} over them), validation seeds "
-        f"{span(seeds['validation'])}, test seeds {span(seeds['test'])}: disjoint, and selection never saw the last "
-        f"two. The chosen genome is the finalist with the best {h['chosen_by']}; on the test seeds it walks "
-        f"{test['distance_mean']:.2f} +- {test['distance_sd']:.2f} m (range {test['distance_min']:.2f}-"
-        f"{test['distance_max']:.2f} m), mean fitness {test['fitness_mean']:.4f}.", "",
-        _table(["finalist (generation/individual)", "training fitness", "training distance [m]",
-                "validation distance [m]", "validation fitness"], rows), "",
-        _table(["test seed", "distance [m]", "fitness", "ended by"],
-               [[str(s), _f(r["distance"]), _f(r["fitness"], 4), r["end_reason"]] for s, r in zip(seeds["test"], h["test"])])])
-
-
-def _repertoire_section(run, figures: Path) -> str:
-    path = run.folder / "repertoire" / "repertoire.json"
-    if not path.exists():
-        return ""
-    from hex_evolver.evolution.map_elites import BINS, MEASURES, RANGES
-
-    from . import figures as fig
-
-    rep = json.loads(path.read_text())
-    fig.archive_heatmap(rep["elites"], BINS, RANGES, MEASURES, figures / "archive.png")
-    rows = [[c, e["file"], _f(e["score"]), f"{e['generation']}/{e['individual']}", _f(e["fitness"], 4)]
-            for c, e in rep["classes"].items()]
-    return "\n".join([
-        "## MAP-Elites archive and repertoire", "",
-        f"The archive keeps the fittest gait per cell of (|yaw| at the end, share of the trial on the thorax): "
-        f"{len(rep['elites'])} cells filled ({100 * rep['coverage']:.0f} %). The repertoire (`repertoire/`) holds the "
-        f"elite that went fastest through each obstacle class; breed from it with `--seed-from`."
-        + (f" No elite made progress on: {', '.join(rep['unreached'])}." if rep.get("unreached") else ""), "",
-        "![archive](report/archive.png)", "",
-        _table(["obstacle class", "file", "speed through it [m/s]", "generation/individual", "fitness"], rows)])

@@ -136,3 +136,8 @@ def test_resampled_training_seeds_are_fresh_each_generation_and_never_held_out(t
     assert [list(next(iter(s))) for s in seeds] == [config.training_seeds(g) for g in range(3)]
     again = Run.open(run.folder).config  # the configuration as a resume reads it back
     assert [again.training_seeds(g) for g in range(3)] == [list(next(iter(s))) for s in seeds]  # as a resume draws them
+    held_out = json.loads((run.folder / "heldout.json").read_text())  # the seeds it trained on, not the nominal set
+    assert held_out["seeds"]["train"] == sorted(flat)
+    pick = held_out["finalists"][held_out["chosen"]]
+    chosen = yaml.safe_load((run.folder / "chosen.yaml").read_text())
+    assert chosen["training"]["seeds"] == config.training_seeds(pick["generation"])  # the ones that genome walked

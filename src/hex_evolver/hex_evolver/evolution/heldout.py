@@ -58,6 +58,7 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
     sets = run.config.seed_sets()
     if not sets["test"]:
         return None
+    sets["train"] = sorted({s for g in range(run.config.ea.generations) for s in run.config.training_seeds(g)})
     final = finalists(records)
     genomes = [run.vector(r) for r in final]
     validation = _walk(run, evaluator, genomes, sets["validation"], "validation") if sets["validation"] else []
@@ -79,7 +80,8 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
     c = final[chosen]
     extra = {"name": f"{run.folder.name} chosen (generation {c['generation']}, individual {c['individual']}), "
                      f"{out['chosen_by']}",
-             "training": {"seeds": sets["train"], "fitness": c["result"]["fitness"], "distance": c["result"]["distance"]},
+             "training": {"seeds": run.config.training_seeds(c["generation"]), "fitness": c["result"]["fitness"],
+                          "distance": c["result"]["distance"]},
              "validation": {"seeds": sets["validation"], **(out["finalists"][chosen]["validation_summary"] or {})},
              "test": {"seeds": sets["test"], **out["test_summary"]},
              "course": run.config.course}

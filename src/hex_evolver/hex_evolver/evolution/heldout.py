@@ -58,7 +58,7 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
     sets = run.config.seed_sets()
     if not sets["test"]:
         return None
-    sets["train"] = sorted({s for g in range(run.config.ea.generations) for s in run.config.training_seeds(g)})
+    sets["train"] = run.config.trained_on()
     final = finalists(records)
     genomes = [run.vector(r) for r in final]
     validation = _walk(run, evaluator, genomes, sets["validation"], "validation") if sets["validation"] else []

@@ -109,6 +109,11 @@ class RunConfig:
         return training_seeds(self.course_seed, self.train_seeds, self.test_seeds, self.validation_seeds,
                               generation, self.resample_seeds)
 
+    def trained_on(self, generations=None) -> list[int]:
+        """Every course seed generations `generations` (default: all) train on, sorted."""
+        return sorted({s for g in (range(self.ea.generations) if generations is None else generations)
+                       for s in self.training_seeds(g)})
+
     def decimation(self) -> int:
         ratio = CONTROL_RATE / self.record_rate if self.record_rate > 0 else 0
         if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:

@@ -255,11 +255,6 @@ class SeedResult:
     elapsed: float
 
 
-def trained_seeds(run, generations) -> list[int]:
-    """Every course seed the run trained on in `generations` (one set, or a new one each generation)."""
-    return sorted({s for g in generations for s in run.config.training_seeds(g)})
-
-
 def unseen_seeds(course_seed: int, k: int) -> list[int]:
     """k course seeds the run never trained on: the next ones after its own (`course_seed`, its highest)."""
     return [course_seed + 1 + i for i in range(k)]

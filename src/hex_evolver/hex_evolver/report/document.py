@@ -78,12 +78,12 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     correlations = rp.gene_distance_correlation(records)
     top = rp.strongest(correlations)
     fig.gene_correlation(correlations, top, figures / "gene_correlation.png")
-    seeds, trained = [], rp.trained_seeds(run, complete)
+    seeds, trained = [], run.config.trained_on(complete)
     if unseen:
         seed_list = rp.unseen_seeds(trained[-1], unseen)
         progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
         seeds = rp.evaluate_on_seeds(lambda s: run.spec(run.vector(best), s), seed_list, workers)
-        own = [t["seed"] for t in best.get("trials") or []] or run.config.training_seeds(best["generation"])
+        own = _walked_on(run, best)
         fig.unseen_seeds(seeds, best["result"]["distance"], f"seed {own[0]}" if len(own) == 1 else
                          f"seeds {_span(own)}, mean", figures / "unseen_seeds.png")
     sections = [
@@ -99,6 +99,11 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
         repertoire_section(run, figures),
     ]
     return "\n\n".join(s for s in sections if s) + "\n"
+
+
+def _walked_on(run, record) -> list[int]:
+    """The course seeds a genome of the run was walked on in training."""
+    return [t["seed"] for t in record.get("trials") or []] or run.config.training_seeds(record["generation"])
 
 
 def _header(run, records, complete, partial, trained) -> str:
@@ -119,7 +124,7 @@ def _header(run, records, complete, partial, trained) -> str:
     else:
         ended = (f"distance {best['result']['distance']:.3f} m, fitness {best['result']['fitness']:.4f}, ended by "
                  f"`{best['result']['end_reason']}` after {best['result']['elapsed']:.1f} s ")
-    seed = own[0]["seed"] if own else c.training_seeds(best["generation"])[0]
+    seed = _walked_on(run, best)[0]
     lines = [f"# Report of run `{run.folder.name}`", "",
              f"{c.ea.population} individuals x {c.ea.generations} generations of {c.duration:g} s trials on course "
              f"`{c.course}` ({on}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "

@@ -1,12 +1,15 @@
 """The controller node over DDS: a genome parameter validated when set, commands on the clock."""
 import numpy as np
 import pytest
+from nav_msgs.msg import Odometry
 from rcl_interfaces.srv import GetParameters
 from rclpy.qos import QoSProfile
 from rosgraph_msgs.msg import Clock
 from trajectory_msgs.msg import JointTrajectory
 
-from hex_controller.gait import joint_angles
+from hex_common import contract as c
+from hex_common.frames import quaternion_from_rpy
+from hex_controller.gait import GaitConfig, joint_angles
 from hex_controller.genome_io import load_gait
 from hex_common.robot_model import JOINT_NAMES
 
@@ -132,6 +135,44 @@ def test_the_arming_request_sent_again_sends_no_command_again(controller):
     tick(2.25)
     assert probe.spin_until(lambda: len(commands) > before, 5)
     assert stamp(commands[before]) == (2, 250_000_000)
+
+
+def test_with_the_heading_correction_a_tick_is_answered_once_its_pose_is_in_and_steered_by_its_yaw(controller):
+    """Closed loop: the command for tick t uses the yaw of the pose stamped t, whichever comes first."""
+    probe, commands, set_params, _, tick = controller
+    gait, config = load_gait("all_terrain")
+    (refused,) = set_params(heading_gain=2.0)  # with the default horizon of 40 ticks
+    assert not refused.successful and "needs horizon 1" in refused.reason
+    assert all(r.successful for r in probe.parameter_setter("hex_controller", atomic=True)(
+        genome=gait.tolist(), heading_gain=2.0, horizon=1))
+    odom = probe.node.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
+    assert probe.spin_until(lambda: odom.get_subscription_count() > 0, 10)
+
+    def pose(seconds: float, yaw: float):
+        msg = Odometry()
+        msg.header.stamp.sec, msg.header.stamp.nanosec = int(seconds), round((seconds % 1) * 1e9)
+        o = msg.pose.pose.orientation
+        o.x, o.y, o.z, o.w = quaternion_from_rpy(0.0, 0.0, yaw).tolist()
+        odom.publish(msg)
+
+    steered = GaitConfig(config.frequency, config.coxa_amplitude, heading_gain=2.0)
+    assert set_params(trial_start=2.0)[0].successful
+    pose(1.975, 0.0)  # the tick before: not this one's
+    tick(2.0)
+    probe.spin_until(lambda: False, 0.3)
+    assert commands == []  # waits for its pose
+    pose(2.0, 0.1)
+    assert probe.spin_until(lambda: len(commands) == 1, 5)
+    assert np.array(commands[0].points[0].positions) == pytest.approx(joint_angles(gait, 0.0, steered, 0.1), abs=1e-12)
+    pose(2.25, -0.2)  # a quarter cycle on, every coxa at its peak; the pose before the tick this time
+    tick(2.25)
+    assert probe.spin_until(lambda: len(commands) == 2, 5)
+    positions = np.array(commands[1].points[0].positions)
+    assert positions == pytest.approx(joint_angles(gait, 0.25, steered, -0.2), abs=1e-12)
+    open_loop = joint_angles(gait, 0.25, config)
+    coxa = [JOINT_NAMES.index(f"j_c1_{leg}") for leg in ("lf", "lm", "lr", "rf", "rm", "rr")]
+    assert positions[coxa] == pytest.approx(open_loop[coxa] * [0.6, 0.6, 0.6, 1, 1, 1], abs=1e-12)  # turned right:
+    #   the left side strides 0.6 as far
 
 
 @pytest.mark.parametrize("values, reason", [({"horizon": 0}, "horizon"), ({"horizon": 3601}, "horizon"),

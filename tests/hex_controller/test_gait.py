@@ -2,8 +2,10 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 
-from hex_controller.gait import GENE_HIGH, GENE_LOW, GENE_NAMES, GENES, GaitConfig, GenomeError, joint_angles, joint_speeds, validate_genome
+from hex_controller.gait import (GENE_HIGH, GENE_LOW, GENE_NAMES, GENES, GaitConfig, GenomeError, coxa_amplitudes,
+                                 joint_angles, joint_speeds, validate_genome)
 from hex_controller.genome_io import load_gait
 from hex_common.robot_model import JOINT_NAMES
 
@@ -74,3 +76,39 @@ def test_gait_config_is_validated():
         GaitConfig(frequency=0)
     with pytest.raises(ValueError, match="coxa_amplitude"):
         GaitConfig(coxa_amplitude=2.0)
+
+
+STEERED = GaitConfig(frequency=CONFIG.frequency, coxa_amplitude=CONFIG.coxa_amplitude, heading_gain=2.0)
+COXAS = [JOINT_NAMES.index(f"j_c1_{leg}") for leg in ("lf", "lm", "lr", "rf", "rm", "rr")]
+
+
+@pytest.mark.parametrize("heading, left, right", [
+    (0.0, 1.0, 1.0), (0.2, 1.0, 0.6), (-0.2, 0.6, 1.0), (0.5, 1.0, 0.0), (-3.0, 0.0, 1.0)])
+def test_the_heading_correction_shortens_the_stride_of_the_side_to_turn_towards(heading, left, right):
+    """Turned left (yaw > 0): the right legs stride shorter, so it turns back right; never past a standstill."""
+    a = CONFIG.coxa_amplitude
+    assert coxa_amplitudes(STEERED, heading) == pytest.approx([a * left] * 3 + [a * right] * 3)
+    t = 0.25 / CONFIG.frequency  # a quarter cycle: every coxa at its peak
+    steered, open_loop = joint_angles(GENOME, t, STEERED, heading), joint_angles(GENOME, t, CONFIG)
+    assert steered[COXAS] == pytest.approx(open_loop[COXAS] * ([left] * 3 + [right] * 3), abs=1e-12)
+    others = [i for i in range(18) if i not in COXAS]
+    np.testing.assert_array_equal(steered[others], open_loop[others])  # femur and tibia as evolved
+
+
+@settings(max_examples=300, deadline=None)
+@given(gain=st.floats(0.0, 20.0), heading=st.floats(-math.pi, math.pi), t=st.floats(0.0, 90.0))
+def test_the_steered_gait_never_asks_a_joint_for_more_than_the_open_loop_one(gain, heading, t):
+    config = GaitConfig(frequency=CONFIG.frequency, coxa_amplitude=CONFIG.coxa_amplitude, heading_gain=gain)
+    assert np.all(np.abs(joint_angles(GENOME, t, config, heading)) <= np.abs(joint_angles(GENOME, t, CONFIG)) + 1e-15)
+    assert np.all(np.abs(joint_speeds(GENOME, t, config, heading)) <= np.abs(joint_speeds(GENOME, t, CONFIG)) + 1e-15)
+
+
+def test_without_a_heading_gain_the_yaw_changes_nothing():
+    for heading in (-1.0, 0.3):
+        np.testing.assert_array_equal(joint_angles(GENOME, 1.3, CONFIG, heading), joint_angles(GENOME, 1.3, CONFIG))
+
+
+@pytest.mark.parametrize("gain", [-0.1, math.nan, math.inf, 20.5])
+def test_a_heading_gain_outside_0_to_20_is_refused(gain):
+    with pytest.raises(ValueError, match="heading_gain must be in \\[0, 20\\] per rad of yaw"):
+        GaitConfig(heading_gain=gain)

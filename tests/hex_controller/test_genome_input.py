@@ -54,6 +54,9 @@ def test_a_genome_in_bounds_loads_as_written_and_one_gene_out_of_bounds_is_named
     ("gait: [1, 2]\n", "'gait' must be a mapping"),
     ("gait: {frequency: fast}\n", "gait frequency must be a number, got 'fast'"),
     ("gait: {frequency: -1}\n", "gait frequency must be a positive number"),
+    ("gait: {heading_gain: -0.5}\n", "heading_gain must be in \\[0, 20\\] per rad of yaw"),
+    ("gait: {heading_gain: .nan}\n", "heading_gain must be in"),
+    ("gait: {steer: 1}\n", "unknown gait field\\(s\\) \\['steer'\\]; allowed: frequency, coxa_amplitude, heading_gain"),
 ])
 def test_bad_genome_files_are_named(tmp_path, content, message):
     genome, gait = load_gait("all_terrain")
@@ -97,3 +100,21 @@ def test_any_text_as_a_genome_file_is_read_or_refused_in_one_line(tmp_path, text
         load_gait(str(path))
     except GenomeError as err:
         assert "\n" not in str(err) and str(path) in str(err)
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(gain=st.floats(allow_nan=True, allow_infinity=True) | st.integers(-3, 30))
+def test_a_heading_gain_loads_if_it_is_0_to_20_and_round_trips_else_it_is_named(tmp_path, gain):
+    genome, gait = load_gait("all_terrain")
+    path = tmp_path / "g.yaml"
+    path.write_text(yaml.safe_dump({"gait": {"frequency": gait.frequency, "heading_gain": gain}, "genome": genome.tolist()}))
+    if not 0 <= gain <= 20:
+        with pytest.raises(GenomeError, match="heading_gain must be in"):
+            load_gait(str(path))
+        return
+    _, config = load_gait(str(path))
+    assert config.heading_gain == gain
+    written = yaml.safe_load(dump_gait(genome, config))["gait"]
+    assert ("heading_gain" in written) == (gain > 0)  # an open-loop gait's file reads as it always did
+    path.write_text(dump_gait(genome, config))
+    assert load_gait(str(path))[1] == config

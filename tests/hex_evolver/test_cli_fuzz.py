@@ -21,12 +21,14 @@ EVOLVE = {
     "--mutation-sigma": NUMBERS, "--workers": NUMBERS, "--worker": ["ns1", "bad ns!", ""], "--horizon": NUMBERS,
     "--max-body-contact": NUMBERS, "--record-rate": NUMBERS, "--name": ["r", "../up", "", "a/b"],
     "--resume": ["", "/nonexistent/run"], "--seed-from": ["/nonexistent/repertoire"], "--randomize": ["phantomx-1", "moon"],
-    "--inproc": None, "--no-record": None, "--resample-seeds": None, "--process-per-node": None,
+    "--heading-gain": NUMBERS, "--inproc": None, "--no-record": None, "--resample-seeds": None,
+    "--process-per-node": None,
 }
 TRIAL = {
     "--course": ["paper", "moon"], "--seed": NUMBERS, "--duration": NUMBERS, "--genome-convention": ["here", "gazebo"],
     "--max-body-contact": NUMBERS, "--randomize": ["phantomx-1", "moon"], "--engine": ["pybullet", "ode"],
-    "--timeout": NUMBERS, "--horizon": NUMBERS, "--live-rate": NUMBERS, "--inproc": None, "--single-process": None,
+    "--timeout": NUMBERS, "--horizon": NUMBERS, "--live-rate": NUMBERS, "--heading-gain": NUMBERS, "--inproc": None,
+    "--single-process": None,
 }
 
 REPLAY = {
@@ -46,6 +48,7 @@ TRANSFER = {
     "--gait": ["all_terrain", "nonexistent"], "--engines": ["pybullet,mujoco", "mujoco", "ode,mujoco", ""],
     "--seeds": ["100-109", "9-1", "x", "-1"], "--course": ["paper", "moon"], "--duration": NUMBERS,
     "--generation": NUMBERS, "--genomes": NUMBERS, "--workers": NUMBERS, "--json": ["/dev/null/t.json", "t.txt"],
+    "--heading-gain": NUMBERS,
 }
 
 

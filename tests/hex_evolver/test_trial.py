@@ -1,5 +1,7 @@
 """Whole trials: through the node graph and in process, and the paper's baselines."""
 import contextlib
+import math
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -29,6 +31,28 @@ def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process, en
     """For every horizon: the sim steps point j of a command at the j-th tick, so the same goals at the same ticks."""
     s = spec("all_terrain", "step_field", seed=3, duration=8.0, physics=PhysicsConfig(engine=engine))
     assert run_graph(s, single_process=single_process, horizon=horizon) == run_inproc(s)
+
+
+def test_a_steered_trial_through_the_graph_equals_the_in_process_one_to_the_bit():
+    """The heading correction closes the loop on each tick's pose: the controller waits for it (horizon 1, whatever
+    the worker's), in three processes as in one."""
+    open_loop = spec("all_terrain", "step_field", seed=3, duration=8.0)
+    steered = replace(open_loop, gait=replace(open_loop.gait, heading_gain=2.0))
+    inproc = run_inproc(steered)
+    assert run_graph(steered, single_process=False, horizon=40) == inproc
+    assert inproc != run_inproc(open_loop)  # it steered
+
+
+def test_the_heading_correction_keeps_a_gait_that_turns_away_on_the_course():
+    """all_terrain on step-field seed 3 turns past 90 degrees at 3.2 m; steered, it walks on to the time limit,
+    twice as far, and ends facing within 30 degrees of the course (on seed 0 it costs 0.4 of 8.0 m: BENCHMARKS.md)."""
+    open_loop = run_inproc(spec("all_terrain", "step_field", seed=3, duration=34.8))
+    genome, config = load_gait("all_terrain")
+    steered = run_inproc(TrialSpec(genome=tuple(genome), gait=replace(config, heading_gain=2.0), course="step_field",
+                                   seed=3, duration=34.8))
+    assert open_loop.end_reason == "yaw" and open_loop.distance < 4.0
+    assert steered.end_reason == "time_limit" and steered.distance > 1.5 * open_loop.distance
+    assert abs(steered.heading) < math.radians(30)
 
 
 TIPPING = {"course": str(DATA / "boulders.yaml"), "seed": 2}  # 25 cm cells: the seed gait rolls over at once

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-from hex_listener.fitness import PROGRESS_STEP, FitnessMonitor, TrialLimits, instability_of, reached_at, roll_pitch_yaw
+from hex_common.frames import roll_pitch_yaw
+from hex_listener.fitness import PROGRESS_STEP, FitnessMonitor, TrialLimits, instability_of, reached_at
 
 
 def quat(roll=0.0, pitch=0.0, yaw=0.0):

@@ -42,6 +42,15 @@ def quaternion_from_rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
                      cr * cp * cy + sr * sp * sy])
 
 
+def roll_pitch_yaw(q_xyzw) -> tuple[float, float, float]:
+    """ZYX Euler angles [rad] of a quaternion (x, y, z, w)."""
+    x, y, z, w = q_xyzw
+    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
+    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
 def rotate(q, v) -> np.ndarray:
     """v rotated by the unit quaternion q (x, y, z, w)."""
     u, w = np.asarray(q[:3], dtype=float), float(q[3])

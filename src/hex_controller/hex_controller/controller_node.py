@@ -8,6 +8,12 @@ when the sim sends a tick again (it waits for it: a command was lost). With `clo
 it runs a wall-clock timer at `control_rate` instead, one tick per command, for a real robot.
 A negative `trial_start` disarms it: it then publishes nothing. Setting the `trial_start` in force
 again changes nothing.
+
+With the heading correction on (`heading_gain` > 0, hex_controller.gait) the gait closes a loop on
+the pose: the node subscribes to `odom`, and in sim mode answers tick t only once it has the pose
+stamped t (whichever of the two comes first), one tick per command (`horizon` must be 1), so the
+graph computes what the cores in one process do. In wall mode each command uses the latest pose
+(none yet: straight ahead).
 """
 from __future__ import annotations
 
@@ -15,6 +21,7 @@ import math
 import sys
 import time
 
+from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
@@ -23,14 +30,15 @@ from trajectory_msgs.msg import JointTrajectory
 from hex_common import contract as c
 from hex_common.parameters import check_start_up, describe
 from hex_common.executor import run_nodes
+from hex_common.frames import roll_pitch_yaw
 from hex_common.messages import command_msg, trajectory_msg
 from hex_common.timebase import control_period_ns, seconds_to_ns, stamp_to_ns, trial_time
 
-from .gait import GaitConfig, GenomeError, joint_angles, validate_genome
+from .gait import MAX_HEADING_GAIN, GaitConfig, GenomeError, joint_angles, validate_genome
 from .genome_io import load_gait
 
 _DEFAULT_GAIT = "all_terrain"
-_GAIT_PARAMETERS = ("genome", "frequency", "coxa_amplitude")
+_GAIT_PARAMETERS = ("genome", "frequency", "coxa_amplitude", "heading_gain")
 
 
 class ControllerNode(Node):
@@ -42,6 +50,9 @@ class ControllerNode(Node):
         self.declare_parameter("frequency", config.frequency, describe("[Hz] coxa cycles per second", 0.01, 10.0))
         self.declare_parameter("coxa_amplitude", config.coxa_amplitude, describe(
             "[rad] peak coxa swing either side of the mount direction", 0.0, math.pi / 2))
+        self.declare_parameter("heading_gain", config.heading_gain, describe(
+            "[1/rad] heading correction: stride shortening per rad of yaw, from odom; 0 = open loop",
+            0.0, MAX_HEADING_GAIN))
         self.declare_parameter(c.TRIAL_START, c.DISARMED, describe(
             "[s] gait time zero on the node's clock; negative = disarmed", c.DISARMED, 1e12))
         self.declare_parameter("clock_source", "sim", describe("sim (a command per /clock tick) or wall (a timer)",
@@ -55,6 +66,9 @@ class ControllerNode(Node):
         self.genome, self.config = genome, config
         self.start_ns: int | None = None  # None = disarmed
         self._covered_ns = -1  # [ns sim time] the first tick the commands sent so far do not cover
+        self._pose: tuple[int, float] | None = None  # closed loop: (stamp [ns], yaw [rad]) of the latest odom
+        self._waiting: Clock | None = None  # closed loop, sim mode: the tick whose pose has not come yet
+        self._odom_subscription = None
         check_start_up(self, self._validate)
         self._load_gait_parameters()
         self.add_on_set_parameters_callback(self._validate)
@@ -70,11 +84,20 @@ class ControllerNode(Node):
             self.create_timer(1.0 / float(self.get_parameter("control_rate").value), self._on_wall_tick)
         else:
             raise ValueError(f"parameter 'clock_source' must be 'sim' or 'wall', got {source!r}")
+        self._listen_to_pose()
         self._arm()  # a trial_start given at start-up (-p trial_start:=0.0) arms the node as a later set does
 
     def _load_gait_parameters(self) -> None:
         values = {name: self.get_parameter(name).value for name in _GAIT_PARAMETERS}
         self.genome, self.config = _gait_from(values)
+
+    def _listen_to_pose(self) -> None:
+        """Subscribe to odom while the gait is closed-loop (an open-loop graph does not carry it here)."""
+        if self.config.closed_loop and self._odom_subscription is None:
+            self._odom_subscription = self.create_subscription(Odometry, c.ODOM, self._on_odom, c.TICK_QOS)
+        elif not self.config.closed_loop and self._odom_subscription is not None:
+            self.destroy_subscription(self._odom_subscription)
+            self._odom_subscription, self._pose, self._waiting = None, None, None
 
     def _validate(self, params) -> SetParametersResult:
         values = {name: self.get_parameter(name).value for name in _GAIT_PARAMETERS}
@@ -89,15 +112,21 @@ class ControllerNode(Node):
                 except ValueError as err:
                     return SetParametersResult(successful=False, reason=str(err))
         try:
-            _gait_from(values)
+            _, config = _gait_from(values)
         except (GenomeError, ValueError, TypeError) as err:
             return SetParametersResult(successful=False, reason=str(err))
+        horizon = next((p.value for p in params if p.name == "horizon"), self.get_parameter("horizon").value)
+        if config.closed_loop and horizon != 1 and self.get_parameter("clock_source").value == "sim":
+            return SetParametersResult(successful=False, reason=(
+                f"heading_gain {config.heading_gain} closes the loop on each tick's pose: it needs horizon 1 "
+                f"(one command per tick), not {horizon}; set horizon 1 with it, or heading_gain 0"))
         return SetParametersResult(successful=True)
 
     def _apply(self, params) -> None:
         names = {p.name for p in params}
         if names & set(_GAIT_PARAMETERS):
             self._load_gait_parameters()
+            self._listen_to_pose()
         if c.TRIAL_START in names and self._start_ns() != self.start_ns:
             self._arm()
 
@@ -110,6 +139,9 @@ class ControllerNode(Node):
         Setting the start in force again changes nothing (a re-sent copy, client.py PARAMETER_RESEND)."""
         self.start_ns = self._start_ns()
         self._covered_ns = -1
+        self._waiting = None
+        if self.start_ns is None:  # between trials: the next trial's poses are new (a reset sends its first)
+            self._pose = None
         self._armed_at = time.monotonic()
         if self.last_clock is not None:
             self._on_clock(self.last_clock)
@@ -123,12 +155,26 @@ class ControllerNode(Node):
         t_ns = stamp_to_ns(msg.clock)
         if self.start_ns is None or t_ns < self.start_ns or (t_ns < self._covered_ns and not again):
             return
+        heading = 0.0
+        if self.config.closed_loop:
+            if self._pose is None or self._pose[0] != t_ns:
+                self._waiting = msg  # answered when its pose comes (_on_odom)
+                return
+            heading, self._waiting = self._pose[1], None
         period = control_period_ns(float(self.get_parameter("control_rate").value))
         horizon = int(self.get_parameter("horizon").value)
         elapsed = t_ns - self.start_ns
-        angles = [joint_angles(self.genome, trial_time(elapsed + j * period), self.config) for j in range(horizon)]
+        angles = [joint_angles(self.genome, trial_time(elapsed + j * period), self.config, heading)
+                  for j in range(horizon)]
         self.publisher.publish(trajectory_msg(angles, msg.clock, period))
         self._covered_ns = t_ns + horizon * period
+
+    def _on_odom(self, msg: Odometry) -> None:
+        o = msg.pose.pose.orientation
+        self._pose = (stamp_to_ns(msg.header.stamp), roll_pitch_yaw((o.x, o.y, o.z, o.w))[2])
+        if self._waiting is not None and stamp_to_ns(self._waiting.clock) == self._pose[0]:
+            waiting, self.last_clock = self._waiting, None  # not "again": it was never answered
+            self._on_clock(waiting)
 
     def _on_wall_tick(self) -> None:
         """Real-robot mode: gait time is wall time since the node was armed."""
@@ -136,12 +182,14 @@ class ControllerNode(Node):
             self._command(time.monotonic() - self._armed_at, self.get_clock().now().to_msg())
 
     def _command(self, trial_t: float, stamp) -> None:
-        self.publisher.publish(command_msg(joint_angles(self.genome, trial_t, self.config), stamp))
+        heading = self._pose[1] if self.config.closed_loop and self._pose is not None else 0.0
+        self.publisher.publish(command_msg(joint_angles(self.genome, trial_t, self.config, heading), stamp))
 
 
 def _gait_from(values: dict):
     genome = validate_genome(values["genome"])
-    return genome, GaitConfig(frequency=float(values["frequency"]), coxa_amplitude=float(values["coxa_amplitude"]))
+    return genome, GaitConfig(frequency=float(values["frequency"]), coxa_amplitude=float(values["coxa_amplitude"]),
+                              heading_gain=float(values["heading_gain"]))
 
 
 def main(args: list[str] | None = None) -> int:

@@ -11,6 +11,16 @@ so three feet are always down.
 Only the front, middle and rear legs are evolved; the right side runs the
 left side's genes half a cycle later (PAPER.md). Angles follow the sign
 conventions of hex_common.robot_model: coxa + forward, femur + up, tibia + out.
+
+Heading correction (not the paper's; off unless `heading_gain` > 0): given the body's yaw from
+the course direction (+ turned left), the side the robot should turn towards strides shorter,
+
+  u = clip(heading_gain * yaw, -1, 1)
+  right coxa amplitude x (1 - u)  if u > 0        left coxa amplitude x (1 + u)  if u < 0
+
+so a gait that drifts left is steered right, and back. It only ever shrinks a stride: the steered
+gait asks no joint for more range or speed than the open-loop one. It closes a loop on the pose,
+so a gait with it needs the pose of every control tick (hex_controller.controller_node).
 """
 from __future__ import annotations
 
@@ -83,16 +93,34 @@ def validate_genome(values) -> np.ndarray:
     return genome
 
 
+MAX_HEADING_GAIN = 20.0  # [1/rad] at 20 a 3 deg yaw already stops the inner side's coxa
+
+
 @dataclass(frozen=True)
 class GaitConfig:
     frequency: float = 1.0  # [Hz] coxa cycles per second
     coxa_amplitude: float = 0.35  # [rad] peak coxa swing either side of the mount direction
+    heading_gain: float = 0.0  # [1/rad] stride shortening per rad of yaw (heading correction); 0 = open loop
 
     def __post_init__(self):
         if not (math.isfinite(self.frequency) and self.frequency > 0):
             raise ValueError(f"gait frequency must be a positive number of Hz, got {self.frequency}")
         if not 0 <= self.coxa_amplitude <= math.pi / 2:
             raise ValueError(f"coxa_amplitude must be in [0, pi/2] rad, got {self.coxa_amplitude}")
+        if not 0 <= self.heading_gain <= MAX_HEADING_GAIN:  # NaN fails too
+            raise ValueError(f"heading_gain must be in [0, {MAX_HEADING_GAIN:g}] per rad of yaw (0: no heading "
+                             f"correction), got {self.heading_gain}")
+
+    def as_dict(self) -> dict:
+        """The fields as recorded (YAML, config.json, recordings): heading_gain only when on, so an open-loop
+        gait's records read as they did before the heading correction existed."""
+        return {"frequency": self.frequency, "coxa_amplitude": self.coxa_amplitude,
+                **({"heading_gain": self.heading_gain} if self.closed_loop else {})}
+
+    @property
+    def closed_loop(self) -> bool:
+        """The gait's commands depend on the pose (heading correction on)."""
+        return self.heading_gain > 0
 
 
 _LEGS = ("lf", "lm", "lr", "rf", "rm", "rr")  # hex_common.robot_model.LEG_NAMES order
@@ -105,22 +133,36 @@ def _per_leg(genome: np.ndarray) -> np.ndarray:
     return genome.reshape(len(LEG_POSITIONS), len(SEGMENTS), len(PARAMETERS))[_LEG_POSITION_INDEX]
 
 
-def joint_angles(genome: np.ndarray, t: float, config: GaitConfig = GaitConfig()) -> np.ndarray:
-    """18 joint angles [rad] at trial time t [s], in hex_sim JOINT_NAMES order."""
+_LEFT = np.array([True, True, True, False, False, False])
+
+
+def coxa_amplitudes(config: GaitConfig, heading: float = 0.0) -> np.ndarray | float:
+    """[rad] each leg's coxa amplitude at body yaw `heading` [rad] (+ turned left): the heading correction."""
+    if not config.closed_loop:
+        return config.coxa_amplitude
+    if not math.isfinite(heading):
+        raise ValueError(f"heading must be a finite yaw [rad], got {heading}")
+    u = min(1.0, max(-1.0, config.heading_gain * heading))
+    return config.coxa_amplitude * np.where(_LEFT, 1.0 + min(u, 0.0), 1.0 - max(u, 0.0))
+
+
+def joint_angles(genome: np.ndarray, t: float, config: GaitConfig = GaitConfig(), heading: float = 0.0) -> np.ndarray:
+    """18 joint angles [rad] at trial time t [s] and body yaw `heading` [rad], in hex_sim JOINT_NAMES order
+    (the yaw matters only with the heading correction on)."""
     psi = 2 * math.pi * config.frequency * t + _LEG_PHASE
     genes = _per_leg(genome)
     period, phase, rng, shift = (genes[:, :, i] for i in range(4))
     femur_tibia = rng * np.cos(period * psi[:, None] + phase) + shift
-    coxa = config.coxa_amplitude * np.sin(psi)
+    coxa = coxa_amplitudes(config, heading) * np.sin(psi)
     return np.column_stack([coxa, femur_tibia]).ravel()
 
 
-def joint_speeds(genome: np.ndarray, t: float, config: GaitConfig = GaitConfig()) -> np.ndarray:
-    """Time derivative of joint_angles [rad/s]."""
+def joint_speeds(genome: np.ndarray, t: float, config: GaitConfig = GaitConfig(), heading: float = 0.0) -> np.ndarray:
+    """Time derivative of joint_angles [rad/s] at a held heading."""
     w = 2 * math.pi * config.frequency
     psi = w * t + _LEG_PHASE
     genes = _per_leg(genome)
     period, phase, rng, _ = (genes[:, :, i] for i in range(4))
     femur_tibia = -rng * period * w * np.sin(period * psi[:, None] + phase)
-    coxa = config.coxa_amplitude * w * np.cos(psi)
+    coxa = coxa_amplitudes(config, heading) * w * np.cos(psi)
     return np.column_stack([coxa, femur_tibia]).ravel()

@@ -1,6 +1,7 @@
 """Genomes as YAML: named genes (the readable form) or a flat list in genome order."""
 from __future__ import annotations
 
+from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
@@ -38,13 +39,16 @@ def _named_genes(genes, source: str) -> np.ndarray:
     return validate_genome([genes[n] for n in GENE_NAMES])
 
 
+GAIT_FIELDS = tuple(f.name for f in fields(GaitConfig))  # frequency, coxa_amplitude, heading_gain
+
+
 def gait_config_from_mapping(data) -> GaitConfig:
     gait = data.get("gait", {}) if isinstance(data, dict) else {}
     if not isinstance(gait, dict):
-        raise GenomeError(f"'gait' must be a mapping of frequency [Hz] and coxa_amplitude [rad], got {gait!r}")
-    unknown = set(map(str, gait)) - {"frequency", "coxa_amplitude"}
+        raise GenomeError(f"'gait' must be a mapping of {', '.join(GAIT_FIELDS)} (numbers), got {gait!r}")
+    unknown = set(map(str, gait)) - set(GAIT_FIELDS)
     if unknown:
-        raise GenomeError(f"unknown gait field(s) {sorted(unknown)}; allowed: frequency, coxa_amplitude")
+        raise GenomeError(f"unknown gait field(s) {sorted(unknown)}; allowed: {', '.join(GAIT_FIELDS)}")
     for key, value in gait.items():
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise GenomeError(f"gait {key} must be a number, got {value!r}")
@@ -78,7 +82,7 @@ def load_gait(name_or_path: str | Path) -> tuple[np.ndarray, GaitConfig]:
 def dump_gait(genome: np.ndarray, config: GaitConfig, extra: dict | None = None) -> str:
     genome = validate_genome(genome)
     data = {**(extra or {}),
-            "gait": {"frequency": config.frequency, "coxa_amplitude": config.coxa_amplitude},
+            "gait": config.as_dict(),
             "genes": {n: float(v) for n, v in zip(GENE_NAMES, genome)},
             "genome": [float(v) for v in genome]}
     return dump_yaml(data, sort_keys=False)

@@ -26,6 +26,7 @@ import numpy as np
 
 from hex_common.contacts import ContactTotals, TickReport
 from hex_common.contract import TRIAL_DURATION
+from hex_common.frames import roll_pitch_yaw
 from hex_common.robot_model import JOINT_NAMES
 
 PROGRESS_STEP = 0.1
@@ -89,15 +90,6 @@ class TrialResult:
 
     def as_dict(self) -> dict:
         return {**asdict(self), "progress": list(self.progress)}
-
-
-def roll_pitch_yaw(q_xyzw) -> tuple[float, float, float]:
-    """ZYX Euler angles [rad] of a quaternion (x, y, z, w)."""
-    x, y, z, w = q_xyzw
-    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
-    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    return roll, pitch, yaw
 
 
 @dataclass

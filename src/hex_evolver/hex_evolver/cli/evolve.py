@@ -124,7 +124,8 @@ def main(argv: list[str] | None = None) -> int:
           + f", population {c.ea.population} x {c.ea.generations} generations, "
           f"{c.duration:g} s trials "
           f"on {c.course} (seed {c.course_seed})"
-          + (f", dynamics drawn from {c.randomize['name']}" if c.randomize else "") + ", " + _workers(opts, cluster)
+          + (f", dynamics drawn from {c.randomize['name']}" if c.randomize else "")
+          + (f", heading correction {run.gait.heading_gain:g}/rad" if run.gait.closed_loop else "") + ", " + _workers(opts, cluster)
           + (" [resumed]" if opts.resume else ""), flush=True)
     t0 = time.monotonic()
     evaluator = None

@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 import os
 
-from hex_common.contract import HORIZON, MAX_HORIZON
+from hex_common.contract import HORIZON, MAX_HORIZON, TRIAL_DURATION
 from hex_controller.genome_io import load_gait
 from hex_sim.dynamics import load_profile
 from hex_sim.world import ENGINES
@@ -14,13 +14,19 @@ from hex_evolver.evolution.genes import GENE_SPACES
 from hex_evolver.evolution.optimizer import OPTIMIZERS
 from hex_evolver.evolution.paper_ea import EAConfig
 from hex_evolver.evolution.repertoire import load_repertoire
-from hex_evolver.evolution.run import PRESETS, RunConfig
+from hex_evolver.evolution.run import RunConfig
 
+PRESETS = {
+    "small": {"population": 10, "generations": 3, "duration": 20.0, "course": "paper", "test_seeds": 3,
+              "validation_seeds": 2},
+    "paper": {"population": 200, "generations": 23, "duration": TRIAL_DURATION, "course": "paper", "test_seeds": 10,
+              "validation_seeds": 5},
+}
 
 _RUN_OPTIONS = ("preset", "population", "generations", "duration", "course", "course_seed", "train_seeds",
                 "resample_seeds", "aggregate", "test_seeds", "validation_seeds", "randomize", "engine", "seed",
                 "seed_gait", "optimizer", "genes", "seed_from", "mutation_sigma", "max_body_contact", "no_record",
-                "record_rate", "out", "name")  # what config.json holds: a resumed run keeps its own
+                "record_rate", "heading_gain", "out", "name")  # what config.json holds: a resumed run keeps its own
 _GRAPH_OPTIONS = ("worker", "robot", "horizon", "process_per_node")
 
 
@@ -39,7 +45,8 @@ def parse(argv):
 
 _FLAGS = {"population": "--population", "generations": "--generations", "duration": "--duration",
           "mutation_sigma": "--mutation-sigma", "initial_sigma": "--mutation-sigma", "record_rate": "--record-rate",
-          "max_body_contact": "--max-body-contact", "course seed": "--course-seed"}
+          "max_body_contact": "--max-body-contact", "course seed": "--course-seed",
+          "heading_gain": "--heading-gain"}
 
 
 def flagged(text: str) -> str:
@@ -86,6 +93,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--genes", choices=GENE_SPACES, default="paper",
                    help="what evolves: paper (the 24 femur and tibia genes, default) or extended (those and the gait's "
                         "frequency and coxa amplitude, bounded so an AX-12A follows the coxa)")
+    p.add_argument("--heading-gain", type=float, metavar="PER_RAD",
+                   help="steer the gait back to the course direction: the inner side's stride shortens by PER_RAD x "
+                        "yaw [rad], up to all of it (default: the seed gait's, 0 = open loop as in the paper; try 2)")
     p.add_argument("--seed-from", metavar="REPERTOIRE",
                    help="start generation 0 from a repertoire's genomes too (a MAP-Elites run's RUN_DIR/repertoire)")
     p.add_argument("--mutation-sigma", type=float, default=0.1, help="Gaussian sigma, fraction of each gene's range")
@@ -142,4 +152,4 @@ def run_config(opts) -> RunConfig:
                      resample_seeds=opts.resample_seeds, aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
                      validation_seeds=pick(opts.validation_seeds, "validation_seeds"),
                      randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None,
-                     seed_from=opts.seed_from, seed_genomes=seeds, engine=opts.engine)
+                     seed_from=opts.seed_from, seed_genomes=seeds, engine=opts.engine, heading_gain=opts.heading_gain)

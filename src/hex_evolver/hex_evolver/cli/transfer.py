@@ -3,6 +3,7 @@
   hex-transfer RUN_DIR ... [--gait NAME ...]      each run's chosen gait (else best) and each named gait,
                                                   in each of --engines, on --seeds; the transfer ratio of
                                                   each run's gait from the engine it was evolved in
+               [--heading-gain G ...]             and each of those gaits again, steered with gain G
   hex-transfer RUN_DIR --generation G --genomes K the rank agreement (Spearman) of K genomes of
                                                   generation G between the engines
 
@@ -14,6 +15,7 @@ import argparse
 import json
 import os
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from hex_common.paths import check_output_file
@@ -24,8 +26,8 @@ from hex_sim.world import ENGINES, check_engine
 from hex_evolver.cli import check_applies
 from hex_evolver.spec import check_duration
 from hex_evolver.trials.evaluator import MAX_LOCAL_WORKERS
-from hex_evolver.report.transfer import (check_seeds, gait_subject, generation_genomes, rank_agreement, run_subject,
-                                         score, table, transfer_ratios)
+from hex_evolver.report.transfer import (Subject, check_seeds, gait_subject, generation_genomes, rank_agreement,
+                                         run_subject, score, table, transfer_ratios)
 
 
 def _parse(argv):
@@ -39,6 +41,8 @@ def _parse(argv):
                    help="course seeds A..B, none a training seed of a run (default 100-109)")
     p.add_argument("--course", default="paper", help="course (default paper)")
     p.add_argument("--duration", type=float, default=90.0, help="trial time limit [s] (default 90)")
+    p.add_argument("--heading-gain", type=float, action="append", default=[], metavar="PER_RAD",
+                   help="also score each gait steered with this heading correction (hex_controller.gait; repeatable)")
     p.add_argument("--generation", type=int, metavar="G", help="rank agreement of this generation of the one RUN_DIR")
     p.add_argument("--genomes", type=int, default=50, metavar="K", help="with --generation: its first K genomes")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="trial processes (default: one per core)")
@@ -46,6 +50,7 @@ def _parse(argv):
     opts = p.parse_args(argv)
     try:  # an option that would be silently ignored is refused
         check_applies(p, opts, ("genomes",), opts.generation is None, "it is for --generation")
+        check_applies(p, opts, ("heading_gain",), opts.generation is not None, "it is for scoring gaits, not --generation")
     except ValueError as err:
         p.error(str(err))
     return opts
@@ -60,6 +65,14 @@ def _seeds(text: str) -> list[int]:
     if not 0 <= first <= last:
         raise ValueError(f"--seeds {text}: need 0 <= A <= B")
     return list(range(first, last + 1))
+
+
+def _steered(subject: Subject, gain: float) -> Subject:
+    try:
+        gait = replace(subject.gait, heading_gain=gain)
+    except ValueError as err:
+        raise ValueError(f"--heading-gain: {err}") from None
+    return replace(subject, name=f"{subject.name}, heading gain {gain:g}", gait=gait)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -86,6 +99,7 @@ def main(argv: list[str] | None = None) -> int:
             subjects = [run_subject(Path(r)) for r in opts.runs] + [gait_subject(g) for g in opts.gait]
             if not subjects:
                 raise ValueError("name a RUN_DIR or a --gait to score")
+            subjects += [_steered(s, gain) for gain in opts.heading_gain for s in subjects]
             check_seeds(subjects, seeds)
     except (ValueError, OSError, GenomeError, CourseError) as err:
         print(f"hex-transfer: {err}", file=sys.stderr)

@@ -6,6 +6,7 @@ import json
 import math
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from hex_common.paths import check_output_file
@@ -43,6 +44,9 @@ def _parse(argv):
                              "or a YAML file) with --seed, as hex-evolve --randomize does")
     parser.add_argument("--engine", choices=ENGINES, default="pybullet",
                         help="the physics engine: pybullet (default) or mujoco")
+    parser.add_argument("--heading-gain", type=float, metavar="PER_RAD",
+                        help="steer back to the course direction (hex_controller.gait; default: the genome file's "
+                             "gait heading_gain, 0 = open loop)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
     parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
@@ -135,6 +139,11 @@ def main(argv: list[str] | None = None) -> int:
     opts = _parse(argv)
     try:
         genome, gait = load_gait(opts.genome)
+        if opts.heading_gain is not None:
+            try:
+                gait = replace(gait, heading_gain=opts.heading_gain)
+            except ValueError as err:
+                raise ValueError(f"--heading-gain: {err}") from None
         genome = convert(genome, opts.genome_convention)
         course = load_course(opts.course)
         dynamics = draw_for(opts.randomize, opts.seed, course) if opts.randomize else None

@@ -19,7 +19,7 @@ genome reads both kinds of run; `split` and `join` go between the two.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -93,7 +93,8 @@ class GeneSpace:
         v = np.asarray(vector, dtype=float)
         if self.size == len(GENES):
             return v.copy(), gait
-        return v[:len(GENES)].copy(), GaitConfig(frequency=float(v[len(GENES)]), coxa_amplitude=float(v[len(GENES) + 1]))
+        return v[:len(GENES)].copy(), replace(gait, frequency=float(v[len(GENES)]),
+                                              coxa_amplitude=float(v[len(GENES) + 1]))
 
     def join(self, genome, gait: GaitConfig) -> np.ndarray:
         """The vector of a genome and gait config (the seed of a run)."""

@@ -23,7 +23,7 @@ import json
 import math
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -45,14 +45,6 @@ from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, tra
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.spec import TrialSpec, check_duration
-
-PRESETS = {
-    "small": {"population": 10, "generations": 3, "duration": 20.0, "course": "paper", "test_seeds": 3,
-              "validation_seeds": 2},
-    "paper": {"population": 200, "generations": 23, "duration": TRIAL_DURATION, "course": "paper", "test_seeds": 10,
-              "validation_seeds": 5},
-}
-
 
 @dataclass(frozen=True)
 class RunConfig:
@@ -76,11 +68,13 @@ class RunConfig:
     randomize: dict | None = None  # the dynamics profile (hex_sim.dynamics.Profile.as_dict) each trial draws from
     #   with its course seed; None: the nominal robot (the paper's)
     engine: str = "pybullet"  # the physics engine of every trial (hex_sim.world.ENGINES)
+    heading_gain: float | None = None  # [1/rad] the heading correction (hex_controller.gait); None: the seed gait's
 
     def validate(self) -> tuple[np.ndarray, GaitConfig]:
         """The seed gait, after checking everything that can be checked before a run starts."""
         self.check()
-        return load_gait(self.seed_gait)
+        genome, gait = load_gait(self.seed_gait)
+        return genome, gait if self.heading_gain is None else replace(gait, heading_gain=self.heading_gain)
 
     def check(self) -> None:
         """Everything but the seed gait's file (a resumed run has its gait recorded and needs no file)."""
@@ -146,7 +140,7 @@ class Run:
         run = cls(folder, config)
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": asdict(run.gait),
+            write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": run.gait.as_dict(),
                                                               "versions": versions()}, indent=2))
         except OSError as err:
             raise ValueError(f"--out {parent}: cannot write the run folder {folder} ({err.strerror}); choose a "
@@ -278,7 +272,7 @@ class Run:
                   for s, o in sorted(outcomes.items())]
         genome, gait = self.space.split(genome, self.gait)
         record = {"generation": g, "individual": i, "genome": [float(x) for x in genome],
-                  **({"gait": asdict(gait)} if self.space.name != "paper" else {}),
+                  **({"gait": gait.as_dict()} if self.space.name != "paper" else {}),
                   **({"engine": self.config.engine} if self.config.engine != "pybullet" else {})}
         if len(trials) == 1 and not self.config.resample_seeds:  # the paper's setting: the record as it always was
             return {**record, **{k: v for k, v in trials[0].items() if k != "seed"}}

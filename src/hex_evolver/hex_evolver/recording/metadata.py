@@ -17,7 +17,7 @@ RECORDING_FORMAT = 5  # 1: before course_yaml and physics were stored; 2: before
 def trial_metadata(spec: TrialSpec, **extra) -> dict:
     """What a recording needs to be re-run anywhere: genome, gait, course (and its YAML), seed, physics."""
     return {**extra, "format": RECORDING_FORMAT, "model": MODEL_VERSION, "genome": list(spec.genome),
-            "gait": asdict(spec.gait), "course": spec.course, "course_yaml": course_text(spec.course), "seed": spec.seed,
+            "gait": spec.gait.as_dict(), "course": spec.course, "course_yaml": course_text(spec.course), "seed": spec.seed,
             "duration": spec.duration, "physics": asdict(spec.physics),
             "engine_version": engine_version(spec.physics.engine),
             "max_body_contact": None if math.isinf(spec.max_body_contact) else spec.max_body_contact,

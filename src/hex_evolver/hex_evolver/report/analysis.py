@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from hex_controller.gait import GENES, joint_angles
+from hex_common.frames import roll_pitch_yaw
 from hex_common.robot_model import JOINT_NAMES
 
 from hex_evolver.evolution.run import Run
@@ -231,7 +232,8 @@ def front_leg_trajectory(spec: TrialSpec, cycles: float = 2.0, skip_cycles: floa
         t = state.time
         if start - 1e-9 <= t <= end + 1e-9 and "goal" in previous:
             times.append(t)
-            commanded.append(joint_angles(genome, t, spec.gait)[index])
+            yaw = roll_pitch_yaw(state.base_orientation)[2] if spec.gait.closed_loop else 0.0  # heading correction
+            commanded.append(joint_angles(genome, t, spec.gait, yaw)[index])
             held.append(previous["goal"])
             measured.append(state.joint_positions[index])
         if command is not None:

@@ -126,9 +126,11 @@ class TrialClient:
         """Run one trial; TrialFailed says which step failed and why."""
         limits = spec.limits()
         self._results.clear()  # a restarted remote graph may hand out the same start time again
-        ticks = {} if self.robot else {"control_rate": float(spec.physics.control_rate), "horizon": self.horizon}
+        horizon = 1 if spec.gait.closed_loop else self.horizon  # a closed loop takes each tick's pose
+        ticks = {} if self.robot else {"control_rate": float(spec.physics.control_rate), "horizon": horizon}
         self.set_parameters(c.CONTROLLER_NODE, genome=list(spec.genome), frequency=spec.gait.frequency,
-                            coxa_amplitude=spec.gait.coxa_amplitude, trial_start=c.DISARMED, **ticks)
+                            coxa_amplitude=spec.gait.coxa_amplitude, heading_gain=spec.gait.heading_gain,
+                            trial_start=c.DISARMED, **ticks)
         self.set_parameters(c.LISTENER_NODE, trial_start=c.DISARMED)
         if not self.robot:
             self.set_parameters(c.SIM_NODE, course=spec.course, course_yaml=course_text(spec.course), seed=int(spec.seed),

@@ -1,7 +1,8 @@
 """Trials with the cores composed in this process (no ROS): one trial, and the in-process evaluator.
 
 `run_inproc` composes the cores in exactly the order the node graph runs them: the pose of
-tick k goes to the monitor, then the gait's command for tick k steps the world. Trial time
+tick k goes to the monitor, then the gait's command for tick k (with the heading correction, from
+that pose's yaw) steps the world. Trial time
 is the shared integer-nanosecond time base, so the graph (trials.graph) and this function
 give the same result to the bit.
 """
@@ -14,6 +15,7 @@ from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
 
+from hex_common.frames import roll_pitch_yaw
 from hex_common.timebase import control_period_ns, trial_time
 from hex_controller.gait import joint_angles
 from hex_listener.fitness import FitnessMonitor, TrialResult
@@ -47,7 +49,8 @@ def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> Tr
             if observer is not None:
                 observer(tick, state, None)
             return result
-        command = joint_angles(genome, t, spec.gait)
+        heading = roll_pitch_yaw(state.base_orientation)[2] if spec.gait.closed_loop else 0.0
+        command = joint_angles(genome, t, spec.gait, heading)
         if observer is not None:
             observer(tick, state, command)
         try:

@@ -164,7 +164,7 @@ def test_with_the_heading_correction_a_tick_is_answered_once_its_pose_is_in_and_
     pose(2.0, 0.1)
     assert probe.spin_until(lambda: len(commands) == 1, 5)
     assert np.array(commands[0].points[0].positions) == pytest.approx(joint_angles(gait, 0.0, steered, 0.1), abs=1e-12)
-    pose(2.25, -0.2)  # a quarter cycle on, every coxa at its peak; the pose before the tick this time
+    pose(2.25, -0.2)  # a quarter cycle on, every coxa at its peak (the pose sent first: either may arrive first)
     tick(2.25)
     assert probe.spin_until(lambda: len(commands) == 2, 5)
     positions = np.array(commands[1].points[0].positions)

@@ -56,19 +56,23 @@ def _orphaned() -> bool:
     return parent is not None and os.getppid() != int(parent)
 
 
-def spin(nodes, hot_subscriptions, service_period: float = 0.02) -> None:
-    """Spin `nodes` until shutdown; `hot_subscriptions` are served on the fast path."""
+def spin(nodes, service_period: float = 0.02) -> None:
+    """Spin `nodes` until shutdown; each node's `hot_subscriptions` are served on the fast path (read at every
+    turn: a node may add or drop one, as the controller does with odom for a closed-loop gait)."""
     executor = SingleThreadedExecutor(context=nodes[0].context)
     for node in nodes:
         executor.add_node(node)
     context = nodes[0].context
-    wait_set = _rclpy.WaitSet(len(hot_subscriptions), 1, 0, 0, 0, 0, context.handle)  # private rclpy API
+    hot_subscriptions, wait_set = None, None
     sigint = SignalHandlerGuardCondition(context=context)
     try:
         last_turn = time.monotonic()
         while context.ok():
             if _INTERRUPTED.is_set():  # a Ctrl-C (or SIGINT from the launcher), maybe before spinning began
                 raise KeyboardInterrupt
+            if (now := [sub for node in nodes for sub in node.hot_subscriptions]) != hot_subscriptions:
+                hot_subscriptions = now
+                wait_set = _rclpy.WaitSet(len(now), 1, 0, 0, 0, 0, context.handle)  # private rclpy API
             wait_set.clear_entities()
             for sub in hot_subscriptions:
                 wait_set.add_subscription(sub.handle)
@@ -143,7 +147,7 @@ def _run_nodes(make_nodes, args, prog, user_errors, own_options) -> int:
     nodes = []
     try:
         nodes = make_nodes()
-        spin(nodes, [sub for node in nodes for sub in node.hot_subscriptions])
+        spin(nodes)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RCLError:

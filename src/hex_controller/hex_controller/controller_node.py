@@ -92,10 +92,13 @@ class ControllerNode(Node):
         self.genome, self.config = _gait_from(values)
 
     def _listen_to_pose(self) -> None:
-        """Subscribe to odom while the gait is closed-loop (an open-loop graph does not carry it here)."""
+        """Subscribe to odom, on the fast path, while the gait is closed-loop (an open-loop graph does not carry it
+        here)."""
         if self.config.closed_loop and self._odom_subscription is None:
             self._odom_subscription = self.create_subscription(Odometry, c.ODOM, self._on_odom, c.TICK_QOS)
+            self.hot_subscriptions.append(self._odom_subscription)
         elif not self.config.closed_loop and self._odom_subscription is not None:
+            self.hot_subscriptions.remove(self._odom_subscription)  # before it is gone (hex_common.executor.spin)
             self.destroy_subscription(self._odom_subscription)
             self._odom_subscription, self._pose, self._waiting = None, None, None
 

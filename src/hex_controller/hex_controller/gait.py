@@ -19,8 +19,9 @@ the course direction (+ turned left), the side the robot should turn towards str
   right coxa amplitude x (1 - u)  if u > 0        left coxa amplitude x (1 + u)  if u < 0
 
 so a gait that drifts left is steered right, and back. It only ever shrinks a stride: the steered
-gait asks no joint for more range or speed than the open-loop one. It closes a loop on the pose,
-so a gait with it needs the pose of every control tick (hex_controller.controller_node).
+gait asks no joint for more range than the open-loop one, nor at a held heading more speed (a
+turning body adds coxa_amplitude x heading_gain x yaw rate). It closes a loop on the pose, so a
+gait with it needs the pose of every control tick (hex_controller.controller_node).
 """
 from __future__ import annotations
 

@@ -14,3 +14,16 @@ def check_applies(parser: argparse.ArgumentParser, opts, dests: tuple[str, ...],
     if given:
         raise ValueError(f"{', '.join(given)} {'does' if len(given) == 1 else 'do'} nothing here: {why}; leave "
                          f"{'it' if len(given) == 1 else 'them'} out")
+
+
+def check_graph_horizon(horizon: int | None, gait) -> None:
+    """ValueError if --horizon (None: not given) is out of range, or given above 1 for a steered gait, whose
+    controller takes each tick's pose before that tick's command (the trial client runs it at horizon 1)."""
+    from hex_common.contract import check_horizon
+
+    if horizon is None:
+        return
+    check_horizon(horizon)
+    if gait.closed_loop and horizon != 1:
+        raise ValueError(f"--horizon {horizon} does nothing here: the gait is steered (heading_gain {gait.heading_gain:g}), "
+                         f"which takes one command per tick; leave --horizon out")

@@ -8,10 +8,11 @@ from pathlib import Path
 
 import numpy as np
 
-from hex_common.contract import check_horizon, check_namespace
+from hex_common.contract import check_namespace
 from hex_controller.gait import GenomeError
 from hex_sim.course import CourseError
 
+from hex_evolver.cli import check_graph_horizon
 from hex_evolver.cli.evolve_options import flagged, parse, run_config
 from hex_evolver.cli.progress import Progress, duration_text
 from hex_evolver.evolution.run import Run
@@ -87,7 +88,6 @@ def main(argv: list[str] | None = None) -> int:
         if opts.workers > MAX_LOCAL_WORKERS:
             raise ValueError(f"--workers {opts.workers}: at most {MAX_LOCAL_WORKERS} on one machine; for more, "
                              f"--cluster spreads them over machines")
-        check_horizon(opts.horizon)
         for option, names in (("--worker", opts.worker), ("--robot", opts.robot)):
             for name in names:
                 check_namespace(name, option)
@@ -101,11 +101,13 @@ def main(argv: list[str] | None = None) -> int:
         resumed = Run.open(Path(opts.resume)) if opts.resume is not None else None
         if resumed:
             resumed.check_resumable()
+            check_graph_horizon(opts.horizon, resumed.gait)
         else:
             try:
                 (config := run_config(opts)).validate()
             except ValueError as err:  # the settings' checks name fields: say which option set it
                 raise ValueError(flagged(str(err))) from None
+            check_graph_horizon(opts.horizon, config.seed()[1])
             new_run_folder(Path(opts.out), opts.name)
         if opts.live is not None and (resumed.config if resumed else config).record is False:
             raise ValueError("--live plays the best trial's recording: leave out --no-record")

@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import argparse
 import os
+from dataclasses import replace
 
 from hex_common.contract import HORIZON, MAX_HORIZON, TRIAL_DURATION
-from hex_controller.genome_io import load_gait
 from hex_sim.dynamics import load_profile
 from hex_sim.world import ENGINES
 
@@ -37,7 +37,7 @@ def parse(argv):
         check_applies(p, opts, _RUN_OPTIONS, opts.resume is not None,
                       "--resume continues the run with the settings in its config.json")
         check_applies(p, opts, _GRAPH_OPTIONS, opts.inproc, "it is for worker graphs, and --inproc runs trials "
-                                                            "in process")
+                                                     "in process")
     except ValueError as err:
         p.error(str(err))
     return opts
@@ -59,7 +59,7 @@ def flagged(text: str) -> str:
 
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hex-evolve", description="hex-evolve (ros2 run hex_evolver evolve): the paper's "
-                                "evolution, over worker graphs or in process.")
+                         "evolution, over worker graphs or in process.")
     p.add_argument("--preset", choices=PRESETS, default="small",
                    help="small (default: 10 x 3 generations of 20 s trials, minutes) or paper (200 x 23 of 90 s)")
     p.add_argument("--population", type=int, help="individuals per generation")
@@ -115,9 +115,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--shared-storage", action="store_true",
                    help="with --cluster: the workers write recordings straight into the run folder, which every "
                         "machine mounts at the same path")
-    p.add_argument("--horizon", type=int, default=HORIZON, metavar="TICKS",
-                   help=f"worker graphs: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON}; "
-                        "the same run for every value)")
+    p.add_argument("--horizon", type=int, metavar="TICKS",
+                   help=f"worker graphs: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON}, "
+                        "1 for a steered gait; the same run for every value)")
     p.add_argument("--process-per-node", action="store_true",
                    help="start each local worker as three processes (sim, controller, listener) instead of one")
     p.add_argument("--max-body-contact", type=float, metavar="SECONDS",
@@ -138,18 +138,20 @@ def _parser() -> argparse.ArgumentParser:
 
 def run_config(opts) -> RunConfig:
     preset = PRESETS[opts.preset]
-    seeds = None
-    if opts.seed_from:
-        seeds = [g.tolist() for _, g in load_repertoire(opts.seed_from, load_gait(opts.seed_gait)[1])]
     pick = lambda value, key: preset[key] if value is None else value  # noqa: E731  (0 is refused, not defaulted)
     ea = EAConfig(population=pick(opts.population, "population"), generations=pick(opts.generations, "generations"),
                   mutation_sigma=opts.mutation_sigma, initial_sigma=opts.mutation_sigma, seed=opts.seed,
                   genes=opts.genes)
-    return RunConfig(ea=ea, seed_gait=opts.seed_gait, course=pick(opts.course, "course"),
-                     course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
-                     record=not opts.no_record, record_rate=opts.record_rate,
-                     max_body_contact=opts.max_body_contact, optimizer=opts.optimizer, train_seeds=opts.train_seeds,
-                     resample_seeds=opts.resample_seeds, aggregate=opts.aggregate, test_seeds=pick(opts.test_seeds, "test_seeds"),
-                     validation_seeds=pick(opts.validation_seeds, "validation_seeds"),
-                     randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None,
-                     seed_from=opts.seed_from, seed_genomes=seeds, engine=opts.engine, heading_gain=opts.heading_gain)
+    config = RunConfig(ea=ea, seed_gait=opts.seed_gait, course=pick(opts.course, "course"),
+                       course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
+                       record=not opts.no_record, record_rate=opts.record_rate,
+                       max_body_contact=opts.max_body_contact, optimizer=opts.optimizer,
+                       train_seeds=opts.train_seeds, resample_seeds=opts.resample_seeds, aggregate=opts.aggregate,
+                       test_seeds=pick(opts.test_seeds, "test_seeds"),
+                       validation_seeds=pick(opts.validation_seeds, "validation_seeds"),
+                       randomize=load_profile(opts.randomize).as_dict() if opts.randomize else None,
+                       seed_from=opts.seed_from, engine=opts.engine, heading_gain=opts.heading_gain)
+    if opts.seed_from:  # the repertoire's genomes, checked against the gait the run walks
+        seeds = [g.tolist() for _, g in load_repertoire(opts.seed_from, config.seed()[1])]
+        config = replace(config, seed_genomes=seeds)
+    return config

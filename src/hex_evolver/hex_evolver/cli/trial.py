@@ -10,7 +10,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from hex_common.paths import check_output_file
-from hex_common.contract import HORIZON, MAX_HORIZON, TRIAL_DURATION, check_horizon
+from hex_common.contract import HORIZON, MAX_HORIZON, TRIAL_DURATION
 from hex_common.timebase import control_period_ns
 from hex_controller.gait import GenomeError
 from hex_controller.conventions import CONVENTIONS, convert
@@ -20,7 +20,7 @@ from hex_sim.course import CourseError, load_course
 from hex_sim.dynamics import draw_for
 from hex_sim.world import ENGINES, PhysicsConfig
 
-from hex_evolver.cli import check_applies
+from hex_evolver.cli import check_applies, check_graph_horizon
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import run_inproc
@@ -51,8 +51,9 @@ def _parse(argv):
     parser.add_argument("--inproc", action="store_true", help="compose the cores in this process, no ROS")
     parser.add_argument("--single-process", action="store_true", help="run the three nodes in one process")
     parser.add_argument("--timeout", type=float, default=None, help="wall seconds to wait for the result")
-    parser.add_argument("--horizon", type=int, default=HORIZON, metavar="TICKS",
-                        help=f"graph: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON})")
+    parser.add_argument("--horizon", type=int, metavar="TICKS",
+                        help=f"graph: control ticks per controller command, 1..{MAX_HORIZON} (default {HORIZON}, 1 for a "
+                             "steered gait)")
     parser.add_argument("--record", metavar="FILE.mcap", help="record the trial to MCAP (10 Hz), for hex-replay")
     parser.add_argument("--live", metavar="[HOST:]PORT", help="with --inproc: serve the trial to the Foxglove app "
                         "as it runs (ws://127.0.0.1:PORT; 8765 is the app's default), paced by --live-rate")
@@ -151,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
                          max_body_contact=opts.max_body_contact, dynamics=dynamics,
                          physics=PhysicsConfig(engine=opts.engine))
         record = _record_path(opts.record)
-        check_horizon(opts.horizon)
+        check_graph_horizon(opts.horizon, gait)
         if opts.timeout is not None and not (math.isfinite(opts.timeout) and opts.timeout > 0):
             raise ValueError(f"--timeout must be a positive number of wall seconds, got {opts.timeout}")
         live = _live(opts)

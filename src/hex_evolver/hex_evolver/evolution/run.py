@@ -73,6 +73,10 @@ class RunConfig:
     def validate(self) -> tuple[np.ndarray, GaitConfig]:
         """The seed gait, after checking everything that can be checked before a run starts."""
         self.check()
+        return self.seed()
+
+    def seed(self) -> tuple[np.ndarray, GaitConfig]:
+        """The seed gait's genome, and the gait configuration the run walks (with --heading-gain, steered)."""
         genome, gait = load_gait(self.seed_gait)
         return genome, gait if self.heading_gain is None else replace(gait, heading_gain=self.heading_gain)
 
@@ -115,8 +119,8 @@ class RunConfig:
                              f"got {self.record_rate}")
         return round(ratio)
 
-    def as_dict(self) -> dict:
-        return {**asdict(self), "ea": self.ea.as_dict()}
+    def as_dict(self) -> dict:  # heading_gain only when set, so an open-loop run's config.json reads as before
+        return {**{k: v for k, v in asdict(self).items() if k != "heading_gain" or v is not None}, "ea": self.ea.as_dict()}
 
     @classmethod
     def from_dict(cls, data: dict) -> "RunConfig":

@@ -127,8 +127,10 @@ def _header(run, records, complete, partial, trained) -> str:
     seed = _walked_on(run, best)[0]
     lines = [f"# Report of run `{run.folder.name}`", "",
              f"{c.ea.population} individuals x {c.ea.generations} generations of {c.duration:g} s trials on course "
-             f"`{c.course}` ({on}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`. "
-             f"{len(records) + partial} {counted} finished"
+             f"`{c.course}` ({on}) in {c.engine}, EA seed {c.ea.seed}, seed gait `{c.seed_gait}`"
+             + (f", steered by its heading correction (gain {run.gait.heading_gain:g} per rad of yaw). "
+                if run.gait.closed_loop else ". ")
+             + f"{len(records) + partial} {counted} finished"
              + ("" if counted == "trials" else f" ({trials} trials in the complete generations)")
              + f": generations {complete[0]}-{complete[-1]} complete"
              + (f", {partial} {counted} of the next one (left out of this report)." if partial else "."),

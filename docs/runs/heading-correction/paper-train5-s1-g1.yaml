@@ -1,0 +1,55 @@
+name: paper-train5-s1 chosen, heading gain 1
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+  heading_gain: 1.0
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 5.809150040371453
+  front_femur_range: 0.8949892384676295
+  front_femur_shift: 0.8008738854249777
+  front_tibia_period: 1.0
+  front_tibia_phase: 3.826868065422084
+  front_tibia_range: 0.6320668389937413
+  front_tibia_shift: 0.3422363159302244
+  middle_femur_period: 1.0
+  middle_femur_phase: 6.269481980500772
+  middle_femur_range: 1.006950462791946
+  middle_femur_shift: 0.42425489497797103
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 0.887273013380982
+  middle_tibia_range: 0.5321514662869666
+  middle_tibia_shift: 0.17
+  rear_femur_period: 1.0
+  rear_femur_phase: 0.18859489352759357
+  rear_femur_range: 0.5711924852642278
+  rear_femur_shift: 0.52
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 2.2582828660741554
+  rear_tibia_range: 0.35
+  rear_tibia_shift: 0.15594264606311928
+genome:
+- 1.0
+- 5.809150040371453
+- 0.8949892384676295
+- 0.8008738854249777
+- 1.0
+- 3.826868065422084
+- 0.6320668389937413
+- 0.3422363159302244
+- 1.0
+- 6.269481980500772
+- 1.006950462791946
+- 0.42425489497797103
+- 1.0
+- 0.887273013380982
+- 0.5321514662869666
+- 0.17
+- 1.0
+- 0.18859489352759357
+- 0.5711924852642278
+- 0.52
+- 1.0
+- 2.2582828660741554
+- 0.35
+- 0.15594264606311928

@@ -95,7 +95,8 @@ def _parser() -> argparse.ArgumentParser:
                         "frequency and coxa amplitude, bounded so an AX-12A follows the coxa)")
     p.add_argument("--heading-gain", type=float, metavar="PER_RAD",
                    help="steer the gait back to the course direction: the inner side's stride shortens by PER_RAD x "
-                        "yaw [rad], up to all of it (default: the seed gait's, 0 = open loop as in the paper; try 2)")
+                        "yaw [rad], up to all of it (default: the seed gait's, 0 = open loop as in the paper; 1 did best, "
+                        "BENCHMARKS.md section 8)")
     p.add_argument("--seed-from", metavar="REPERTOIRE",
                    help="start generation 0 from a repertoire's genomes too (a MAP-Elites run's RUN_DIR/repertoire)")
     p.add_argument("--mutation-sigma", type=float, default=0.1, help="Gaussian sigma, fraction of each gene's range")

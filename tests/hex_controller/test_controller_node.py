@@ -148,13 +148,7 @@ def test_with_the_heading_correction_a_tick_is_answered_once_its_pose_is_in_and_
     odom = probe.node.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
     assert probe.spin_until(lambda: odom.get_subscription_count() > 0, 10)
 
-    def pose(seconds: float, yaw: float):
-        msg = Odometry()
-        msg.header.stamp.sec, msg.header.stamp.nanosec = int(seconds), round((seconds % 1) * 1e9)
-        o = msg.pose.pose.orientation
-        o.x, o.y, o.z, o.w = quaternion_from_rpy(0.0, 0.0, yaw).tolist()
-        odom.publish(msg)
-
+    pose = lambda seconds, yaw: publish_pose(odom, seconds, yaw)  # noqa: E731
     steered = GaitConfig(config.frequency, config.coxa_amplitude, heading_gain=2.0)
     assert set_params(trial_start=2.0)[0].successful
     pose(1.975, 0.0)  # the tick before: not this one's
@@ -173,6 +167,46 @@ def test_with_the_heading_correction_a_tick_is_answered_once_its_pose_is_in_and_
     coxa = [JOINT_NAMES.index(f"j_c1_{leg}") for leg in ("lf", "lm", "lr", "rf", "rm", "rr")]
     assert positions[coxa] == pytest.approx(open_loop[coxa] * [0.6, 0.6, 0.6, 1, 1, 1], abs=1e-12)  # turned right:
     #   the left side strides 0.6 as far
+
+
+def publish_pose(odom, seconds: float, yaw: float) -> None:
+    msg = Odometry()
+    msg.header.stamp.sec, msg.header.stamp.nanosec = int(seconds), round((seconds % 1) * 1e9)
+    o = msg.pose.pose.orientation
+    o.x, o.y, o.z, o.w = quaternion_from_rpy(0.0, 0.0, yaw).tolist()
+    odom.publish(msg)
+
+
+def test_the_odom_subscription_outlives_a_switch_to_open_loop_and_back(controller):
+    """A reader destroyed and made again in one process could match the sim's writer and get nothing (a steered
+    trial after an open-loop one stalled at its first tick): the node subscribes once, ignores the poses while
+    open-loop, and steers by them again after."""
+    probe, commands, set_params, _, tick = controller
+    gait, config = load_gait("all_terrain")
+    setter = probe.parameter_setter("hex_controller", atomic=True)
+    assert all(r.successful for r in setter(genome=gait.tolist(), heading_gain=2.0, horizon=1))
+    odom = probe.node.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
+    assert probe.spin_until(lambda: odom.get_subscription_count() == 1, 10)
+    assert setter(heading_gain=0.0)[0].successful
+    probe.spin_until(lambda: odom.get_subscription_count() != 1, 1.0)
+    assert odom.get_subscription_count() == 1  # still subscribed
+
+    assert set_params(trial_start=2.0)[0].successful
+    publish_pose(odom, 2.25, 0.3)
+    tick(2.25)  # a quarter cycle on, every coxa at its peak
+    assert probe.spin_until(lambda: len(commands) == 1, 5)
+    assert np.array(commands[0].points[0].positions) == pytest.approx(joint_angles(gait, 0.25, config), abs=1e-12)
+
+    assert set_params(trial_start=-1.0)[0].successful
+    assert setter(heading_gain=2.0)[0].successful
+    assert set_params(trial_start=3.0)[0].successful
+    publish_pose(odom, 3.25, -0.2)
+    tick(3.25)
+    assert probe.spin_until(lambda: len(commands) == 2, 5)
+    steered = GaitConfig(config.frequency, config.coxa_amplitude, heading_gain=2.0)
+    positions = np.array(commands[1].points[0].positions)
+    assert positions == pytest.approx(joint_angles(gait, 0.25, steered, -0.2), abs=1e-12)
+    assert positions != pytest.approx(joint_angles(gait, 0.25, config), abs=1e-3)  # it steered
 
 
 @pytest.mark.parametrize("values, reason", [({"horizon": 0}, "horizon"), ({"horizon": 3601}, "horizon"),

@@ -35,12 +35,28 @@ def test_a_graph_trial_equals_the_in_process_trial_to_the_bit(single_process, en
 
 def test_a_steered_trial_through_the_graph_equals_the_in_process_one_to_the_bit():
     """The heading correction closes the loop on each tick's pose: the controller waits for it (horizon 1, whatever
-    the worker's), in three processes as in one."""
+    the worker's), in three processes (one process: the next test)."""
     open_loop = spec("all_terrain", "step_field", seed=3, duration=8.0)
     steered = replace(open_loop, gait=replace(open_loop.gait, heading_gain=2.0))
     inproc = run_inproc(steered)
     assert run_graph(steered, single_process=False, horizon=40) == inproc
     assert inproc != run_inproc(open_loop)  # it steered
+
+
+def test_one_worker_runs_steered_open_loop_and_steered_trials_in_turn_each_as_in_process():
+    """One process, one graph: the controller's odom subscription, made for the first steered trial, serves the
+    next steered trial after an open-loop one (a subscription made anew there could stall it at its first tick)."""
+    from hex_evolver.trials.evaluator import Job
+    from hex_evolver.trials.graph import GraphWorker
+
+    open_loop = spec("all_terrain", "step_field", seed=3, duration=8.0)
+    steered = replace(open_loop, gait=replace(open_loop.gait, heading_gain=2.0))
+    worker = GraphWorker("turns", single_process=True, record=False, horizon=40, params={"course": "step_field"})
+    try:
+        outcomes = [worker.run(Job((0, i), trial)).result for i, trial in enumerate((steered, open_loop, steered))]
+    finally:
+        worker.stop()
+    assert outcomes == [run_inproc(steered), run_inproc(open_loop), run_inproc(steered)]
 
 
 def test_the_heading_correction_keeps_a_gait_that_turns_away_on_the_course():

@@ -58,7 +58,7 @@ def _orphaned() -> bool:
 
 def spin(nodes, service_period: float = 0.02) -> None:
     """Spin `nodes` until shutdown; each node's `hot_subscriptions` are served on the fast path (read at every
-    turn: a node may add or drop one, as the controller does with odom for a closed-loop gait)."""
+    turn: a node may add or drop one, as the controller adds odom for its first closed-loop gait)."""
     executor = SingleThreadedExecutor(context=nodes[0].context)
     for node in nodes:
         executor.add_node(node)

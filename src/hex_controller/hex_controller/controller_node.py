@@ -92,15 +92,17 @@ class ControllerNode(Node):
         self.genome, self.config = _gait_from(values)
 
     def _listen_to_pose(self) -> None:
-        """Subscribe to odom, on the fast path, while the gait is closed-loop (an open-loop graph does not carry it
-        here)."""
+        """Subscribe to odom, on the fast path, from the first closed-loop gait on (a graph that only ever runs
+        open-loop gaits does not carry it here), and keep the subscription for the node's life: a reader destroyed
+        and made again in the same process could match the sim's writer and still get nothing (Fast DDS 2.14;
+        seen as a steered trial stalling at its first tick in a one-process worker), while one made once is
+        matched late at worst, and the sim's re-sent tick brings the pose then. Open-loop, its poses are
+        ignored."""
         if self.config.closed_loop and self._odom_subscription is None:
             self._odom_subscription = self.create_subscription(Odometry, c.ODOM, self._on_odom, c.TICK_QOS)
             self.hot_subscriptions.append(self._odom_subscription)
-        elif not self.config.closed_loop and self._odom_subscription is not None:
-            self.hot_subscriptions.remove(self._odom_subscription)  # before it is gone (hex_common.executor.spin)
-            self.destroy_subscription(self._odom_subscription)
-            self._odom_subscription, self._pose, self._waiting = None, None, None
+        elif not self.config.closed_loop:
+            self._pose, self._waiting = None, None
 
     def _validate(self, params) -> SetParametersResult:
         values = {name: self.get_parameter(name).value for name in _GAIT_PARAMETERS}
@@ -173,6 +175,8 @@ class ControllerNode(Node):
         self._covered_ns = t_ns + horizon * period
 
     def _on_odom(self, msg: Odometry) -> None:
+        if not self.config.closed_loop:
+            return
         o = msg.pose.pose.orientation
         self._pose = (stamp_to_ns(msg.header.stamp), roll_pitch_yaw((o.x, o.y, o.z, o.w))[2])
         if self._waiting is not None and stamp_to_ns(self._waiting.clock) == self._pose[0]:

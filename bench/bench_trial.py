@@ -1,6 +1,11 @@
 """The same 90 s trial through the node graph and in process, side by side, and messages per tick.
 
     python bench/bench_trial.py [--repeats 3] [--course paper] [--gait all_terrain] [--horizons 1,40]
+                                [--heading-gain G]
+
+With --heading-gain the same gait is also run steered (the closed loop: the controller waits for
+each tick's pose, so the client forces horizon 1), in process and through both graphs, and its rows
+are set against the open-loop in-process trial of the same run.
 
 Graph wall time counts from the first service call of the trial to its result (the
 graph is started and discovered beforehand); start-up is reported separately. CPU time
@@ -14,6 +19,7 @@ import argparse
 import os
 import platform
 import time
+from dataclasses import replace
 
 import rclpy
 from nav_msgs.msg import Odometry
@@ -83,27 +89,38 @@ def main() -> None:
     parser.add_argument("--course", default="paper")
     parser.add_argument("--gait", default="all_terrain")
     parser.add_argument("--horizons", default="1,40", help="controller horizons [ticks] to compare, comma-separated")
+    parser.add_argument("--heading-gain", type=float, default=0.0, metavar="G",
+                        help="also run the gait steered at this heading gain [1/rad] (default 0: open loop only)")
     opts = parser.parse_args()
     try:
         genome, config = load_gait(opts.gait)
         load_course(opts.course)
         horizons = [check_horizon(int(h) if h.strip().isdigit() else h) for h in opts.horizons.split(",")]
+        steered = replace(config, heading_gain=opts.heading_gain)
     except (ValueError, GenomeError, CourseError) as err:
         parser.error(str(err))
     spec = TrialSpec(genome=tuple(genome), gait=config, course=opts.course, seed=0, duration=90.0)
     sessions = {f"graph, {n}, horizon {h}": GraphSession(single, horizon=h)
                 for h in horizons for n, single in (("3 processes", False), ("1 process", True))}
-    times = {name: [] for name in ["in process", *sessions]}
+    # (row, spec, session or None for in process); a steered trial runs at horizon 1 whatever the session's
+    runs = [("in process", spec, None), *((name, spec, session) for name, session in sessions.items())]
+    if steered.closed_loop:
+        tag = f"steered G={opts.heading_gain:g}"
+        runs += [(f"in process, {tag}", replace(spec, gait=steered), None),
+                 *((f"graph, {n}, {tag}", replace(spec, gait=steered), session) for (name, session), n
+                   in zip(sessions.items(), ("3 processes", "1 process")))]
+    times = {name: [] for name, _, _ in runs}
     cpu = {name: [] for name in times}
     results = {}
     try:
         for _ in range(opts.repeats):
-            t0, c0 = time.perf_counter(), time.process_time()
-            results["in process"] = run_inproc(spec)
-            times["in process"].append(time.perf_counter() - t0)
-            cpu["in process"].append(time.process_time() - c0)
-            for name, session in sessions.items():
-                wall, used, results[name] = session.run(spec)
+            for name, run_spec, session in runs:
+                if session is None:
+                    t0, c0 = time.perf_counter(), time.process_time()
+                    results[name] = run_inproc(run_spec)
+                    wall, used = time.perf_counter() - t0, time.process_time() - c0
+                else:
+                    wall, used, results[name] = session.run(run_spec)
                 times[name].append(wall)
                 cpu[name].append(used)
         startups = {name: s.startup for name, s in sessions.items()}
@@ -124,7 +141,8 @@ def main() -> None:
     print("\n| mode | trial wall | / in process | CPU (all processes) | / in process | start-up | same result |")
     print("|---|---|---|---|---|---|---|")
     for name, ts in times.items():
-        same = "yes" if results[name] == results["in process"] else "NO"
+        reference = f"in process, {name.rsplit(', ', 1)[1]}" if "steered" in name else "in process"
+        same = "yes" if results[name] == results[reference] else "NO"
         startup = f"{startups[name]:.1f} s" if name in startups else "-"
         print(f"| {name} | {min(ts):.2f} s | {min(ts) / base:.2f} | {min(cpu[name]):.2f} s | "
               f"{min(cpu[name]) / cpu_base:.2f} | {startup} | {same} |")

@@ -30,7 +30,7 @@ def test_every_parameter_has_a_description_and_every_number_a_range(rclpy_contex
 
 @pytest.mark.parametrize("which, name", [
     ("sim", "physics_rate"), ("sim", "command_timeout"),
-    ("controller", "frequency"), ("controller", "trial_start"),
+    ("controller", "frequency"), ("controller", "trial_start"), ("controller", "pose_timeout"),
     ("listener", "trial_start"), ("listener", "tick_timeout"), ("listener", "duration"), ("listener", "finish_x"),
 ])
 def test_non_finite_and_absurd_values_are_refused_and_change_nothing(rclpy_context, which, name):

@@ -209,6 +209,27 @@ def test_the_odom_subscription_outlives_a_switch_to_open_loop_and_back(controlle
     assert positions != pytest.approx(joint_angles(gait, 0.25, config), abs=1e-3)  # it steered
 
 
+def test_in_wall_mode_a_fresh_pose_steers_and_a_lost_one_is_not_steered_by(start_node, probe):
+    """The real robot: while motion capture has lost it (no pose for `pose_timeout`, 0.5 s), the gait walks
+    open-loop instead of keeping the last correction in force."""
+    start_node("hex_controller.controller_node", "--ros-args", "-p", "clock_source:=wall", "-p", "control_rate:=40.0",
+               "-p", "heading_gain:=2.0", "-p", "trial_start:=0.0")
+    commands = []
+    probe.node.create_subscription(JointTrajectory, "joint_commands", commands.append, 100)
+    odom = probe.node.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
+    assert probe.spin_until(lambda: odom.get_subscription_count() > 0, 10)
+    gait, config = load_gait("all_terrain")  # the node's default gait
+    left = [JOINT_NAMES.index(f"j_c1_{leg}") for leg in ("lf", "lm", "lr")]
+    steered = GaitConfig(config.frequency, config.coxa_amplitude, heading_gain=2.0)
+    centre = joint_angles(gait, 0.0, steered, -0.5)[left]  # turned right 0.5 rad at G = 2: the left strides shrink
+    #   to nothing, whatever the gait time, so its coxas hold their centre
+    held = lambda msg: np.allclose(np.array(msg.points[0].positions)[left], centre, atol=1e-9)  # noqa: E731
+    assert probe.spin_until(lambda: len(commands) >= 2, 10) and not held(commands[-1])  # no pose yet: open loop
+    assert probe.spin_until(lambda: (publish_pose(odom, 0.0, -0.5), bool(commands) and held(commands[-1]))[1], 10)
+    steering = len(commands)
+    assert probe.spin_until(lambda: len(commands) > steering and not held(commands[-1]), 10)  # poses stopped
+
+
 @pytest.mark.parametrize("values, reason", [({"horizon": 0}, "horizon"), ({"horizon": 3601}, "horizon"),
                                             ({"control_rate": 30.0}, "whole number of nanoseconds")])
 def test_a_horizon_or_control_rate_it_cannot_keep_is_refused(controller, values, reason):

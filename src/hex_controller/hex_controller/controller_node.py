@@ -12,8 +12,9 @@ again changes nothing.
 With the heading correction on (`heading_gain` > 0, hex_controller.gait) the gait closes a loop on
 the pose: the node subscribes to `odom`, and in sim mode answers tick t only once it has the pose
 stamped t (whichever of the two comes first), one tick per command (`horizon` must be 1), so the
-graph computes what the cores in one process do. In wall mode each command uses the latest pose
-(none yet: straight ahead).
+graph computes what the cores in one process do. In wall mode each command uses the latest pose if
+it came within `pose_timeout`, and walks straight ahead (open loop) otherwise: before the first pose
+and while motion capture has lost the robot, a stale yaw is not steered by.
 """
 from __future__ import annotations
 
@@ -53,6 +54,9 @@ class ControllerNode(Node):
         self.declare_parameter("heading_gain", config.heading_gain, describe(
             "[1/rad] heading correction: stride shortening per rad of yaw, from odom; 0 = open loop",
             0.0, MAX_HEADING_GAIN))
+        self.declare_parameter("pose_timeout", 0.5, describe(
+            "[s wall] wall mode, heading correction: a pose older than this (by its arrival) is not steered by; "
+            "the gait walks open-loop until the next one", 0.01, 10.0))
         self.declare_parameter(c.TRIAL_START, c.DISARMED, describe(
             "[s] gait time zero on the node's clock; negative = disarmed", c.DISARMED, 1e12))
         self.declare_parameter("clock_source", "sim", describe("sim (a command per /clock tick) or wall (a timer)",
@@ -67,6 +71,8 @@ class ControllerNode(Node):
         self.start_ns: int | None = None  # None = disarmed
         self._covered_ns = -1  # [ns sim time] the first tick the commands sent so far do not cover
         self._pose: tuple[int, float] | None = None  # closed loop: (stamp [ns], yaw [rad]) of the latest odom
+        self._pose_arrival = 0.0  # [s, time.monotonic] when it came (wall mode: its age)
+        self._pose_stale = False  # wall mode: the pose in hand is older than pose_timeout (warned once)
         self._waiting: Clock | None = None  # closed loop, sim mode: the tick whose pose has not come yet
         self._odom_subscription = None
         check_start_up(self, self._validate)
@@ -179,6 +185,7 @@ class ControllerNode(Node):
             return
         o = msg.pose.pose.orientation
         self._pose = (stamp_to_ns(msg.header.stamp), roll_pitch_yaw((o.x, o.y, o.z, o.w))[2])
+        self._pose_arrival = time.monotonic()
         if self._waiting is not None and stamp_to_ns(self._waiting.clock) == self._pose[0]:
             waiting, self.last_clock = self._waiting, None  # not "again": it was never answered
             self._on_clock(waiting)
@@ -189,8 +196,24 @@ class ControllerNode(Node):
             self._command(time.monotonic() - self._armed_at, self.get_clock().now().to_msg())
 
     def _command(self, trial_t: float, stamp) -> None:
-        heading = self._pose[1] if self.config.closed_loop and self._pose is not None else 0.0
-        self.publisher.publish(command_msg(joint_angles(self.genome, trial_t, self.config, heading), stamp))
+        self.publisher.publish(command_msg(joint_angles(self.genome, trial_t, self.config, self._wall_heading()), stamp))
+
+    def _wall_heading(self) -> float:
+        """The yaw to steer by in wall mode: the latest pose's if it is fresh, 0 (open loop) otherwise. Its age is
+        taken from its arrival, not its stamp, so a motion-capture machine's clock need not agree with this one's."""
+        if not self.config.closed_loop or self._pose is None:
+            return 0.0
+        age = time.monotonic() - self._pose_arrival
+        if age <= float(self.get_parameter("pose_timeout").value):
+            if self._pose_stale:
+                self.get_logger().info("poses are back: steering again")
+                self._pose_stale = False
+            return self._pose[1]
+        if not self._pose_stale:
+            self._pose_stale = True
+            self.get_logger().warning(f"no pose on {c.ODOM} for {age:.2f} s (pose_timeout): walking open-loop, "
+                                      f"not steering by the last yaw, until one comes")
+        return 0.0
 
 
 def _gait_from(values: dict):

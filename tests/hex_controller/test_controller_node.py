@@ -212,8 +212,8 @@ def test_the_odom_subscription_outlives_a_switch_to_open_loop_and_back(controlle
 def test_in_wall_mode_a_fresh_pose_steers_and_a_lost_one_is_not_steered_by(start_node, probe):
     """The real robot: while motion capture has lost it (no pose for `pose_timeout`, 0.5 s), the gait walks
     open-loop instead of keeping the last correction in force."""
-    start_node("hex_controller.controller_node", "--ros-args", "-p", "clock_source:=wall", "-p", "control_rate:=40.0",
-               "-p", "heading_gain:=2.0", "-p", "trial_start:=0.0")
+    node = start_node("hex_controller.controller_node", "--ros-args", "-p", "clock_source:=wall",
+                      "-p", "control_rate:=40.0", "-p", "heading_gain:=2.0", "-p", "trial_start:=0.0")
     commands = []
     probe.node.create_subscription(JointTrajectory, "joint_commands", commands.append, 100)
     odom = probe.node.create_publisher(Odometry, c.ODOM, c.TICK_QOS)
@@ -225,9 +225,12 @@ def test_in_wall_mode_a_fresh_pose_steers_and_a_lost_one_is_not_steered_by(start
     #   to nothing, whatever the gait time, so its coxas hold their centre
     held = lambda msg: np.allclose(np.array(msg.points[0].positions)[left], centre, atol=1e-9)  # noqa: E731
     assert probe.spin_until(lambda: len(commands) >= 2, 10) and not held(commands[-1])  # no pose yet: open loop
+    assert probe.spin_until(lambda: "no pose on odom" in node.log(), 10)  # said once 0.5 s after arming
     assert probe.spin_until(lambda: (publish_pose(odom, 0.0, -0.5), bool(commands) and held(commands[-1]))[1], 10)
+    assert probe.spin_until(lambda: "poses are back" in node.log(), 10)
     steering = len(commands)
     assert probe.spin_until(lambda: len(commands) > steering and not held(commands[-1]), 10)  # poses stopped
+    assert probe.spin_until(lambda: node.log().count("no pose on odom") == 2, 10)
 
 
 @pytest.mark.parametrize("values, reason", [({"horizon": 0}, "horizon"), ({"horizon": 3601}, "horizon"),

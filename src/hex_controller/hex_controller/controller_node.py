@@ -108,7 +108,7 @@ class ControllerNode(Node):
             self._odom_subscription = self.create_subscription(Odometry, c.ODOM, self._on_odom, c.TICK_QOS)
             self.hot_subscriptions.append(self._odom_subscription)
         elif not self.config.closed_loop:
-            self._pose, self._waiting = None, None
+            self._pose, self._waiting, self._pose_stale = None, None, False
 
     def _validate(self, params) -> SetParametersResult:
         values = {name: self.get_parameter(name).value for name in _GAIT_PARAMETERS}
@@ -152,7 +152,7 @@ class ControllerNode(Node):
         self._covered_ns = -1
         self._waiting = None
         if self.start_ns is None:  # between trials: the next trial's poses are new (a reset sends its first)
-            self._pose = None
+            self._pose, self._pose_stale = None, False
         self._armed_at = time.monotonic()
         if self.last_clock is not None:
             self._on_clock(self.last_clock)
@@ -201,18 +201,19 @@ class ControllerNode(Node):
     def _wall_heading(self) -> float:
         """The yaw to steer by in wall mode: the latest pose's if it is fresh, 0 (open loop) otherwise. Its age is
         taken from its arrival, not its stamp, so a motion-capture machine's clock need not agree with this one's."""
-        if not self.config.closed_loop or self._pose is None:
+        if not self.config.closed_loop:
             return 0.0
-        age = time.monotonic() - self._pose_arrival
-        if age <= float(self.get_parameter("pose_timeout").value):
+        age = time.monotonic() - (self._pose_arrival if self._pose is not None else self._armed_at)
+        fresh = age <= float(self.get_parameter("pose_timeout").value)
+        if self._pose is not None and fresh:
             if self._pose_stale:
-                self.get_logger().info("poses are back: steering again")
+                self.get_logger().warning("poses are back: steering again")
                 self._pose_stale = False
             return self._pose[1]
-        if not self._pose_stale:
+        if not fresh and not self._pose_stale:  # once per dropout (or per trial with no pose at all)
             self._pose_stale = True
             self.get_logger().warning(f"no pose on {c.ODOM} for {age:.2f} s (pose_timeout): walking open-loop, "
-                                      f"not steering by the last yaw, until one comes")
+                                      f"not steering by a stale yaw, until one comes")
         return 0.0
 
 

@@ -4,8 +4,9 @@
                                 [--heading-gain G]
 
 With --heading-gain the same gait is also run steered (the closed loop: the controller waits for
-each tick's pose, so the client forces horizon 1), in process and through both graphs, and its rows
-are set against the open-loop in-process trial of the same run.
+each tick's pose, so the client forces horizon 1), in process and through two graphs of its own (a
+controller that has run a steered gait stays subscribed to odom), and each steered row is set
+against the steered in-process trial of the same run.
 
 Graph wall time counts from the first service call of the trial to its result (the
 graph is started and discovered beforehand); start-up is reported separately. CPU time
@@ -106,9 +107,10 @@ def main() -> None:
     runs = [("in process", spec, None), *((name, spec, session) for name, session in sessions.items())]
     if steered.closed_loop:
         tag = f"steered G={opts.heading_gain:g}"
+        for n, single in (("3 processes", False), ("1 process", True)):
+            sessions[f"graph, {n}, {tag}"] = GraphSession(single, horizon=1)
         runs += [(f"in process, {tag}", replace(spec, gait=steered), None),
-                 *((f"graph, {n}, {tag}", replace(spec, gait=steered), session) for (name, session), n
-                   in zip(sessions.items(), ("3 processes", "1 process")))]
+                 *((name, replace(spec, gait=steered), session) for name, session in sessions.items() if tag in name)]
     times = {name: [] for name, _, _ in runs}
     cpu = {name: [] for name in times}
     results = {}
@@ -135,17 +137,17 @@ def main() -> None:
     finally:
         counter.close()
     ticks = round(results["in process"].elapsed * CONTROL_RATE) + 1
-    base, cpu_base = min(times["in process"]), min(cpu["in process"])
     print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python {platform.python_version()}; "
           f"{opts.gait} on {opts.course}, seed 0, {results['in process'].elapsed:.0f} s trial, best of {opts.repeats}")
-    print("\n| mode | trial wall | / in process | CPU (all processes) | / in process | start-up | same result |")
+    print("\n| mode | trial wall | / its in-process trial | CPU (all processes) | / its in-process trial | start-up "
+          "| same result |")
     print("|---|---|---|---|---|---|---|")
     for name, ts in times.items():
         reference = f"in process, {name.rsplit(', ', 1)[1]}" if "steered" in name else "in process"
         same = "yes" if results[name] == results[reference] else "NO"
         startup = f"{startups[name]:.1f} s" if name in startups else "-"
-        print(f"| {name} | {min(ts):.2f} s | {min(ts) / base:.2f} | {min(cpu[name]):.2f} s | "
-              f"{min(cpu[name]) / cpu_base:.2f} | {startup} | {same} |")
+        print(f"| {name} | {min(ts):.2f} s | {min(ts) / min(times[reference]):.2f} | {min(cpu[name]):.2f} s | "
+              f"{min(cpu[name]) / min(cpu[reference]):.2f} | {startup} | {same} |")
     print(f"\nmessages per control tick ({ticks} ticks, counted by a subscriber on every topic):")
     print("| topic | messages | per tick |\n|---|---|---|")
     for topic, n in counts.items():

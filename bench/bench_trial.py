@@ -105,12 +105,14 @@ def main() -> None:
                 for h in horizons for n, single in (("3 processes", False), ("1 process", True))}
     # (row, spec, session or None for in process); a steered trial runs at horizon 1 whatever the session's
     runs = [("in process", spec, None), *((name, spec, session) for name, session in sessions.items())]
+    reference = {name: "in process" for name, _, _ in runs}  # each row's in-process baseline
     if steered.closed_loop:
         tag = f"steered G={opts.heading_gain:g}"
         for n, single in (("3 processes", False), ("1 process", True)):
             sessions[f"graph, {n}, {tag}"] = GraphSession(single, horizon=1)
         runs += [(f"in process, {tag}", replace(spec, gait=steered), None),
                  *((name, replace(spec, gait=steered), session) for name, session in sessions.items() if tag in name)]
+        reference.update({name: f"in process, {tag}" for name, _, _ in runs if tag in name})
     times = {name: [] for name, _, _ in runs}
     cpu = {name: [] for name in times}
     results = {}
@@ -143,11 +145,11 @@ def main() -> None:
           "| same result |")
     print("|---|---|---|---|---|---|---|")
     for name, ts in times.items():
-        reference = f"in process, {name.rsplit(', ', 1)[1]}" if "steered" in name else "in process"
-        same = "yes" if results[name] == results[reference] else "NO"
+        base = reference[name]
+        same = "yes" if results[name] == results[base] else "NO"
         startup = f"{startups[name]:.1f} s" if name in startups else "-"
-        print(f"| {name} | {min(ts):.2f} s | {min(ts) / min(times[reference]):.2f} | {min(cpu[name]):.2f} s | "
-              f"{min(cpu[name]) / min(cpu[reference]):.2f} | {startup} | {same} |")
+        print(f"| {name} | {min(ts):.2f} s | {min(ts) / min(times[base]):.2f} | {min(cpu[name]):.2f} s | "
+              f"{min(cpu[name]) / min(cpu[base]):.2f} | {startup} | {same} |")
     print(f"\nmessages per control tick ({ticks} ticks, counted by a subscriber on every topic):")
     print("| topic | messages | per tick |\n|---|---|---|")
     for topic, n in counts.items():

@@ -18,7 +18,7 @@ comparison has every configuration's first seed before any second):
 Every run's chosen genome (best of its finalists on its validation seeds) is then walked on
 the same test seeds (`--test-seeds`, disjoint from every run's training and validation seeds,
 nominal dynamics), so the columns compare like with like: training distance, test distance
-mean +- sd, how many test walks end at the foot of the incline (x >= 5.9 m) and how many got there
+mean +- sd, how many test walks end at the foot of the incline (course x >= 5.9 m) and how many got there
 at any time (a walk that reaches the slope often ends a few cm back, tipping or backing up), and what the run
 cost: the simulated time its evolution trials walked (early ends make a run cheaper; the same on any
 machine) and the sum of its trials' wall times (it survives interruptions and resumes, which a
@@ -53,6 +53,7 @@ from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
+from hex_sim.course import course_text, load_course
 from hex_sim.world import ENGINES, PhysicsConfig
 from _cli import count, trial_duration  # bench/_cli.py
 
@@ -122,8 +123,9 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
         cost.write_text(json.dumps({"trials": trials, "compute": compute, "simulated": simulated}))
     held = json.loads((opts.out / last / "heldout.json").read_text())
     chosen = held["finalists"][held["chosen"]]
+    evolved_on = json.loads((opts.out / last / "config.json").read_text()).get("course_version", 1)
     return {"config": name, "seed": seed, "run": last, "compute": compute, "simulated": simulated,
-            "engine": opts.engine,
+            "engine": opts.engine, "course_version": evolved_on,
             "trials": trials, "genome": chosen["genome"], "training_distance": chosen["training"]["distance"],
             "training_fitness": chosen["training"]["fitness"]}
 
@@ -132,12 +134,12 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
     """Walk every row's chosen genome on `seeds` in each engine. Each walk is kept in the run folder
     (compare-test-ENGINE.json, by seed), so a seed is walked once whatever ranges ask for it."""
     _, gait = load_gait("all_terrain")
-    jobs, walks = [], {}  # (row, engine) -> {seed: result}
+    jobs, walks, course = [], {}, course_text("paper")  # (row, engine) -> {seed: result}
     for r, row in enumerate(rows):
         for engine in engines:
             cache = opts.out / row["run"] / f"compare-test-{engine}.json"
             done = json.loads(cache.read_text()) if cache.exists() else {}
-            same = (done.get("genome"), done.get("duration")) == (row["genome"], opts.duration)
+            same = (done.get("genome"), done.get("duration"), done.get("course")) == (row["genome"], opts.duration, course)
             walks[r, engine] = {int(k): v for k, v in done["walks"].items()} if same else {}
             jobs += [Job((r, engine, s), TrialSpec(genome=tuple(row["genome"]), gait=gait, course="paper", seed=s,
                                                    duration=opts.duration, physics=PhysicsConfig(engine=engine)))
@@ -153,13 +155,13 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
             evaluator.close()
         for r, engine in dict.fromkeys(job.key[:2] for job in jobs):  # the walks made now, each cached once
             (opts.out / rows[r]["run"] / f"compare-test-{engine}.json").write_text(json.dumps(
-                {"genome": rows[r]["genome"], "duration": opts.duration,
+                {"genome": rows[r]["genome"], "duration": opts.duration, "course": course,
                  "walks": {str(k): v for k, v in sorted(walks[r, engine].items())}}))
     for (r, engine), done in walks.items():
         results = rows[r].setdefault("tests", {})[engine] = [done[s] for s in seeds]
         d = np.array([t["distance"] for t in results])
         rows[r][f"test_{engine}"] = {"mean": float(d.mean()), "sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                                     **incline_counts(d.tolist(), [t["progress"] for t in results])}
+                                     **incline_counts(d.tolist(), [t["progress"] for t in results], load_course("paper").start_x)}
 
 
 def _by_config(rows: list[dict]) -> list[dict]:
@@ -269,6 +271,9 @@ def main(argv=None) -> int:
     text = table(rows, seeds, engines) + "\n\n" + ends_table(rows, engines)
     if len(rows) < len(plan):
         text += f"\n\n{len(rows)} of the {len(plan)} runs {'has' if len(rows) == 1 else 'have'} finished."
+    if older := [r["run"] for r in rows if r["course_version"] != (today := load_course("paper").version)]:
+        text += (f"\n\n{', '.join(older)} evolved on an older version of the paper course (hex_sim.course.Course.version); "
+                 f"every test walk here is on version {today}.")
     meta = {"command": " ".join([Path(sys.argv[0]).name, *(argv if argv is not None else sys.argv[1:])]),
             "machine": f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}",
             "budget": opts.budget, "population": opts.population, "duration": opts.duration, "test_seeds": seeds,

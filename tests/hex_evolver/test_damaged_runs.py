@@ -9,6 +9,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.cli.report import main as report
 from hex_evolver.evolution.runfiles import read_records
+from hex_sim.course import load_course
 
 
 def _lines(path):
@@ -125,3 +126,20 @@ def test_a_run_folder_that_cannot_be_written_is_refused_with_exit_2(tmp_path, ca
     assert evolve(["--inproc", "--workers", "1", "--population", "3", "--generations", "1", "--duration", "1",
                    "--no-report", "--out", out]) == 2
     assert f"--out {out}: cannot write the run folder" in capsys.readouterr().err
+
+
+def test_a_run_keeps_its_course_version_and_is_not_resumed_on_another(small_run, tmp_path, capsys):
+    """A run walks the course version it started on to the end; an older run (no version stored:
+    version 1, the start on the first cells) is refused a resume, and its report says its figures
+    were simulated on today's version."""
+    assert json.loads((small_run / "config.json").read_text())["course_version"] == load_course("paper").version == 2
+    folder = tmp_path / "older"
+    shutil.copytree(small_run, folder, ignore=shutil.ignore_patterns("trials", "report*"))
+    _edit_config(lambda c: c.pop("course_version"))(folder)
+    before = {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()}
+    assert evolve(["--resume", str(folder), "--inproc", "--workers", "1"]) == 2
+    assert ("was evolved on version 1 of course 'paper'; that course is at version 2 now, so its remaining trials "
+            "would walk another terrain or start: start a new run") in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()} == before
+    assert report([str(folder), "--unseen", "0", "--workers", "1"]) == 0
+    assert "evolved on version 1 of course 'paper', which is at version 2 now" in (folder / "report.md").read_text()

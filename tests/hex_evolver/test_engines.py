@@ -11,6 +11,7 @@ from hex_evolver.cli.report import main as report
 from hex_evolver.cli.trial import main as trial
 from hex_evolver.cli.transfer import main as transfer
 from hex_evolver.recording.replay import load_recording
+from hex_sim.course import load_course
 from hex_sim.world import engine_version
 
 
@@ -131,3 +132,21 @@ def test_a_recording_whose_engine_is_not_installed_is_refused_naming_it(mujoco_r
     monkeypatch.delitem(sys.modules, "hex_sim.mujoco_world", raising=False)
     assert replay([str(first), "--resimulate"]) == 2
     assert "physics engine 'mujoco' is not installed here" in capsys.readouterr().err
+
+
+def test_the_incline_foot_is_a_course_x_so_the_walk_to_it_counts_from_the_start():
+    """The goal line (course x 5.9 m) is where it is on the ground: from version 2's start, 0.3 m behind
+    the field, a walk must make 6.2 m to end there, and a walk of 5.9 m ends 0.3 m short."""
+    from hex_evolver.report.transfer import INCLINE_FOOT, incline_counts
+    from hex_listener.fitness import PROGRESS_STEP
+
+    start = load_course("paper").start_x
+    assert start == pytest.approx(-0.3)
+
+    def progress(d):  # a trial time per PROGRESS_STEP made
+        return [0.5 * k for k in range(1, int(d / PROGRESS_STEP + 1e-9) + 1)]
+
+    far, short, back = INCLINE_FOOT - start + 0.01, INCLINE_FOOT + 0.01, INCLINE_FOOT - start - 0.05
+    reached = [progress(far), progress(short), progress(far)]  # the last got there and backed up 6 cm
+    assert incline_counts([far, short, back], reached, start) == {"at_incline": 1, "reached_incline": 2}
+    assert incline_counts([far, short, back], reached, 0.0) == {"at_incline": 3, "reached_incline": 3}  # version 1

@@ -60,12 +60,12 @@ def test_one_worker_runs_steered_open_loop_and_steered_trials_in_turn_each_as_in
 
 
 def test_the_heading_correction_keeps_a_gait_that_turns_away_on_the_course():
-    """all_terrain on step-field seed 3 turns past 90 degrees at 3.2 m; steered, it walks on to the time limit,
-    twice as far, and ends facing within 30 degrees of the course (on seed 0 it costs 0.4 of 8.0 m: BENCHMARKS.md)."""
-    open_loop = run_inproc(spec("all_terrain", "step_field", seed=3, duration=34.8))
+    """all_terrain on step-field seed 8 turns past 90 degrees at 2.4 m; steered, it walks on to the time limit,
+    three times as far, and ends facing within 30 degrees of the course (BENCHMARKS.md section 8)."""
+    open_loop = run_inproc(spec("all_terrain", "step_field", seed=8, duration=34.8))
     genome, config = load_gait("all_terrain")
     steered = run_inproc(TrialSpec(genome=tuple(genome), gait=replace(config, heading_gain=2.0), course="step_field",
-                                   seed=3, duration=34.8))
+                                   seed=8, duration=34.8))
     assert open_loop.end_reason == "yaw" and open_loop.distance < 4.0
     assert steered.end_reason == "time_limit" and steered.distance > 1.5 * open_loop.distance
     assert abs(steered.heading) < math.radians(30)
@@ -91,7 +91,7 @@ def test_a_stalled_servo_ends_the_trial_naming_it_and_the_alarm():
     genome, config = load_gait(str(DATA / "overloading.yaml"))
     result = run_inproc(TrialSpec(genome=tuple(genome), gait=config, course="paper", duration=30.0))
     assert result.end_reason == "servo_shutdown" and result.elapsed <= 4.0
-    assert result.detail.startswith("j_tibia_rm overload at t=4.000 s") and "Alarm Shutdown cut its torque" in result.detail
+    assert result.detail.startswith("j_c1_lf overload at t=3.308 s") and "Alarm Shutdown cut its torque" in result.detail
 
 
 def test_the_flat_gait_beats_the_papers_8_6_m_in_34_8_s_on_flat():

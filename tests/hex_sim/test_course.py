@@ -7,6 +7,7 @@ import pybullet as pb
 import pytest
 from hypothesis import given, settings, strategies as st
 
+from hex_common.robot_model import LEG_NAMES, foot_position
 from hex_sim.course import (CourseError, available_courses, build_terrain, load_course, parse_course,
                             parse_course_text)
 from hex_sim.terrain_mesh import terrain_mesh
@@ -32,6 +33,30 @@ def test_paper_course_has_the_papers_obstacles():
     assert fields[0].start == 0.0 and fields[0].end == 3.0 and fields[0].max_height == pytest.approx(0.076)
     incline = course.segments[-1]
     assert incline.kind == "incline" and incline.angle_deg == 45 and incline.end == pytest.approx(8.2)
+
+
+def test_a_course_has_a_version_and_the_shipped_ones_say_theirs():
+    assert parse_course(MINIMAL).version == 1 and parse_course({**MINIMAL, "version": 7}).version == 7
+    assert {name: load_course(name).version for name in ("paper", "step_field", "flat")} == \
+        {"paper": 2, "step_field": 2, "flat": 1}  # version 2: the start moved off the first cells
+
+
+@pytest.mark.parametrize("name", ["paper", "step_field"])
+def test_the_robot_starts_with_its_whole_footprint_on_the_floor(name):
+    """Every foot of the neutral stance, sphere and all, stands on bare floor at the start: no cell
+    or beam of any seed reaches under it (version 1 stood the middle feet on the first cells' edge)."""
+    course = load_course(name)
+    with PyBulletWorld() as world:
+        feet = [foot_position(world.model, leg, *angles)
+                for leg, angles in zip(LEG_NAMES, world.stance.reshape(len(LEG_NAMES), 3))]
+        r = world.model.foot_radius
+    reach = (min(x for x, _, _ in feet) - r, max(x for x, _, _ in feet) + r)
+    assert reach[1] - reach[0] > 0.5  # the front and rear feet are half a metre apart
+    for seed in range(5):
+        solids = [b for b in build_terrain(course, seed).boxes if b.role in ("cell", "beam")]
+        nearest = min(b.centre[0] - b.half_extents[0] for b in solids)
+        assert nearest > course.start_x + reach[1] + 0.02  # 2 cm clear of the front feet
+    assert course.start_x + reach[0] > min(s.start for s in course.segments)  # and the rear ones on the course
 
 
 def test_same_seed_same_terrain_other_seed_other_terrain():
@@ -81,6 +106,10 @@ def test_the_physics_sees_the_drawn_terrain():
     ({"friction": 0.0}, "'friction' must be positive"),
     ({"friction": 5.0}, "'friction' 5.0 is beyond any dry pair of materials"),
     ({"friction": float("nan")}, "'friction' must be a finite number"),
+    ({"version": 0}, "'version' must be a whole number >= 1"),
+    ({"version": 1.5}, "'version' must be a whole number >= 1"),
+    ({"version": True}, "'version' must be a whole number >= 1"),
+    ({"version": "2"}, "'version' must be a whole number >= 1"),
 ])
 def test_invalid_courses_are_refused_with_the_field_named(change, message):
     with pytest.raises(CourseError) as err:
@@ -144,6 +173,18 @@ def test_a_course_the_sim_could_not_build_is_refused_naming_the_field(change, me
 
 
 @settings(max_examples=300, deadline=None)
+@given(version=st.one_of(st.integers(-5, 10**12), st.floats(allow_nan=True), st.booleans(), st.text(max_size=5),
+                         st.none(), st.lists(st.integers(), max_size=2)))
+def test_any_course_version_is_taken_if_a_whole_number_from_1_else_refused_naming_it(version):
+    ok = isinstance(version, int) and not isinstance(version, bool) and version >= 1
+    try:
+        course = parse_course({**MINIMAL, "version": version}, "c.yaml")
+    except CourseError as err:
+        assert not ok and "'version' must be a whole number >= 1" in str(err) and "\n" not in str(err)
+    else:
+        assert ok and course.version == version
+
+
 @given(text=st.text(alphabet=st.sampled_from(list("ab1.: -[]{}'\"\n\t#&*!|>%@,?")), max_size=40))
 def test_any_text_as_a_course_file_is_read_or_refused_in_one_line(text):
     try:

@@ -46,6 +46,16 @@ def test_reset_settles_the_robot_over_the_start_and_starts_the_clock(world):
     assert state.report.servo_temperatures.shape == (N,) and state.report.shutdown == ""
 
 
+@pytest.mark.parametrize("seed", [126, 190])
+def test_reset_stands_on_six_feet_whatever_the_first_cells_are(world, seed):
+    """Under version 1's start (x = 0) the middle feet stood on the first cells' edge: on seed 126
+    (MuJoCo) and 190 (PyBullet), whose cells there are high, the robot settled on them, a servo shut
+    down in the settle, and every genome failed at the start."""
+    state = world.reset(load_course("paper"), seed)
+    assert state.report.shutdown == "" and state.foot_contacts.all()
+    assert np.abs(state.joint_positions - world.stance).max() < 0.1
+
+
 def test_a_step_is_one_control_period_and_the_report_covers_it(world):
     states = _walk(world, 4)
     period = 1.0 / world.physics.control_rate

@@ -53,12 +53,13 @@ class Course:
     friction: float | None = None  # [-] if set: every robot part slides at this coefficient (overrides materials)
     description: str = ""
     source: str = ""
+    version: int = 1  # the course's revision: raised whenever its terrain or start changes (runs store it)
 
 
 _COMMON = {"name": str, "description": str, "length": float, "width": float, "wall_height": float,
-           "start_x": float, "cell_size": float, "surface": str, "friction": float, "segments": list}
+           "start_x": float, "cell_size": float, "surface": str, "friction": float, "segments": list, "version": int}
 _REQUIRED = ("name", "length", "width", "start_x", "segments")
-_DEFAULTS = {"description": "", "wall_height": 0.3, "cell_size": 0.2, "surface": "wood", "friction": None}
+_DEFAULTS = {"description": "", "wall_height": 0.3, "cell_size": 0.2, "surface": "wood", "friction": None, "version": 1}
 _SEGMENT_FIELDS = {
     "flat": ({"start", "end"}, set()),
     "step_field": ({"start", "end", "max_height"}, set()),
@@ -153,8 +154,7 @@ def parse_course(data: Any, source: str = "<data>") -> Course:
         raise CourseError(f"{where}: missing field(s) {missing}")
     values = {**_DEFAULTS, **data}
     numbers = ["length", "width", "wall_height", "start_x", "cell_size"] + (["friction"] if values["friction"] is not None else [])
-    for key in numbers:
-        values[key] = _number(where, key, values[key])
+    values.update({key: _number(where, key, values[key]) for key in numbers})
     for key in ("width", "wall_height", "cell_size", "friction"):
         if values[key] is not None and values[key] <= 0:
             raise CourseError(f"{where}: '{key}' must be positive, got {values[key]}")
@@ -169,10 +169,11 @@ def parse_course(data: Any, source: str = "<data>") -> Course:
     if not all(isinstance(values[k], (str, int, float)) for k in ("name", "description")):
         raise CourseError(f"{where}: 'name' and 'description' must be text, got {values['name']!r:.40}, "
                           f"{values['description']!r:.40}")
-    course = Course(name=str(values["name"]), description=str(values["description"]),
-                    length=values["length"], width=values["width"], wall_height=values["wall_height"],
-                    start_x=values["start_x"], cell_size=values["cell_size"],
-                    surface=values["surface"], friction=values["friction"], segments=segments, source=source)
+    if isinstance(v := values["version"], bool) or not isinstance(v, int) or v < 1:
+        raise CourseError(f"{where}: 'version' must be a whole number >= 1 (raise it when the terrain changes), got {v!r:.40}")
+    course = Course(**{k: values[k] for k in ("length", "width", "wall_height", "start_x", "cell_size", "surface",
+                                              "friction", "version")},
+                    name=str(values["name"]), description=str(values["description"]), segments=segments, source=source)
     _check_layout(where, course)
     return course
 
@@ -262,8 +263,7 @@ def _incline(course: Course, seg: Segment, rng: np.random.Generator):
         for i in range(ns):
             s = (i + 0.5) * ds
             for j in range(ny):
-                h = heights[i, j]
-                if h <= 1e-4:
+                if (h := heights[i, j]) <= 1e-4:
                     continue
                 sx, sz = seg.start + s * math.cos(a), s * math.sin(a)
                 off = h / 2

@@ -3,7 +3,7 @@
 `hex-evolve --resume` reads config.json, checkpoint.json and individuals.jsonl. Any of them
 edited, or written by another version, could make the remaining trials those of another run;
 each of these is refused with the file, the values and the fix:
-- the robot model (a trial of another model is not comparable);
+- the robot model, and the course's version (a trial of another model or terrain is not comparable);
 - the optimizer, and its whole configuration (population, budget, seed, operators, genes),
   between config.json and the checkpoint;
 - the checkpoint's generation beyond the run's budget;
@@ -15,6 +15,7 @@ from __future__ import annotations
 import json
 
 from hex_common.robot_model import MODEL_VERSION
+from hex_sim.course import load_course
 
 from hex_evolver.evolution.optimizer import OPTIMIZERS, restore_optimizer
 
@@ -25,6 +26,10 @@ def check_resumable(run) -> None:
         raise ValueError(f"{folder} was evolved with robot model {config.model}; this hex-evolver simulates model "
                          f"{MODEL_VERSION}, so its remaining trials would not be comparable: start a new run "
                          f"(hex-report still reads this one)")
+    if config.course_version != (today := load_course(config.course).version):
+        raise ValueError(f"{folder} was evolved on version {config.course_version} of course {config.course!r}; "
+                         f"that course is at version {today} now, so its remaining trials would walk another "
+                         f"terrain or start: start a new run (hex-report still reads this one)")
     try:
         state = json.loads((folder / "checkpoint.json").read_text())
         if not isinstance(state, dict):

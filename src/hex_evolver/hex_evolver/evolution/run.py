@@ -69,6 +69,7 @@ class RunConfig:
     #   with its course seed; None: the nominal robot (the paper's)
     engine: str = "pybullet"  # the physics engine of every trial (hex_sim.world.ENGINES)
     heading_gain: float | None = None  # [1/rad] the heading correction (hex_controller.gait); None: the seed gait's
+    course_version: int | None = None  # the course's version (hex_sim.course.Course) it started on; None: today's
 
     def validate(self) -> tuple[np.ndarray, GaitConfig]:
         """The seed gait, after checking everything that can be checked before a run starts."""
@@ -124,14 +125,15 @@ class RunConfig:
 
     @classmethod
     def from_dict(cls, data: dict) -> "RunConfig":
-        return cls(**{"model": 1, **data, "ea": EAConfig(**data["ea"])})  # runs before `model` was stored: 1
+        return cls(**{"model": 1, "course_version": 1, **data, "ea": EAConfig(**data["ea"])})  # stored later: 1
 
 
 class Run:
     def __init__(self, folder: Path, config: RunConfig, gait: GaitConfig | None = None):
         """`gait`: the run's gait configuration as recorded when it started (a resumed run keeps it
         even if the seed gait's file has changed since)."""
-        self.folder, self.config = Path(folder), config
+        today = None if config.course_version is not None else load_course(config.course).version  # a new run's
+        self.folder, self.config = Path(folder), config if today is None else replace(config, course_version=today)
         self.seed_genome, seed_gait = config.validate() if gait is None else (None, None)
         self.gait = gait or seed_gait
         self.space = gene_space(config.ea.genes)
@@ -144,7 +146,7 @@ class Run:
         run = cls(folder, config)
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            write_atomic(folder / "config.json", json.dumps({**config.as_dict(), "gait": run.gait.as_dict(),
+            write_atomic(folder / "config.json", json.dumps({**run.config.as_dict(), "gait": run.gait.as_dict(),
                                                               "versions": versions()}, indent=2))
         except OSError as err:
             raise ValueError(f"--out {parent}: cannot write the run folder {folder} ({err.strerror}); choose a "

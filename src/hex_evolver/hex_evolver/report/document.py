@@ -18,6 +18,7 @@ from hex_controller.feasibility import feasibility
 from hex_controller.gait import GENES
 from hex_common.robot_model import MODEL_VERSION
 from hex_listener.fitness import TrialLimits
+from hex_sim.course import load_course
 
 from . import analysis as rp
 from .beyond import heldout_section, repertoire_section, unseen_section
@@ -145,6 +146,10 @@ def _header(run, records, complete, partial, trained) -> str:
         lines += ["", f"The run was evolved with robot model {c.model}; the figures this report simulates (the front "
                       f"leg, the servo load, the unseen seeds) come from model {MODEL_VERSION}, so they can differ from "
                       f"its log."]
+    if c.course_version != (today := load_course(c.course).version):
+        lines += ["", f"The run was evolved on version {c.course_version} of course {c.course!r}, which is at version "
+                      f"{today} now: the trials this report simulates, and the `hex-trial` command above, walk version "
+                      f"{today}, so their figures can differ from its log."]
     return "\n".join(lines)
 
 

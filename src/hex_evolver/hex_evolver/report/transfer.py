@@ -18,6 +18,7 @@ from scipy.stats import spearmanr
 from hex_controller.gait import GaitConfig
 from hex_controller.genome_io import load_gait
 from hex_listener.fitness import reached_at
+from hex_sim.course import load_course
 from hex_sim.world import PhysicsConfig, check_engine
 
 from hex_evolver.evolution.run import Run
@@ -25,14 +26,15 @@ from hex_evolver.evolution.runfiles import read_config, read_records
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
 
-INCLINE_FOOT = 5.9  # [m] of progress on `paper`: the foot of the incline (issue 15's goal line)
+INCLINE_FOOT = 5.9  # [m] course x on `paper`: the foot of the incline (issue 15's goal line)
 
 
-def incline_counts(distances, progresses) -> dict:
-    """How many walks end at x >= INCLINE_FOOT ("at_incline") and how many got there at any time
-    ("reached_incline"; a walk that reaches the slope often ends a few cm back, backing up or tipping)."""
-    return {"at_incline": sum(d >= INCLINE_FOOT for d in distances),
-            "reached_incline": sum(reached_at(p, INCLINE_FOOT) is not None for p in progresses)}
+def incline_counts(distances, progresses, start_x: float) -> dict:
+    """How many walks end at course x >= INCLINE_FOOT ("at_incline") and how many got there at any time
+    ("reached_incline"; a walk that reaches the slope often ends a few cm back, backing up or tipping).
+    Distances and progress count from the start, at course x `start_x` (the course's)."""
+    return {"at_incline": sum(start_x + d >= INCLINE_FOOT for d in distances),
+            "reached_incline": sum(reached_at(p, INCLINE_FOOT - start_x) is not None for p in progresses)}
 
 
 @dataclass(frozen=True)
@@ -92,7 +94,7 @@ def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluat
             rows.append({"subject": s.name, "home": s.home, "engine": e, "seeds": list(seeds),
                          "distances": d.tolist(), "end_reasons": [t.end_reason for t in trials],
                          "distance_mean": float(d.mean()), "distance_sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                         **incline_counts(d.tolist(), [t.progress for t in trials])})
+                         **incline_counts(d.tolist(), [t.progress for t in trials], load_course(course).start_x)})
     return rows
 
 

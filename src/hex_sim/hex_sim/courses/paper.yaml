@@ -7,7 +7,8 @@ description: >
 length: 8.2          # [m] the trial ends when the base passes the top of the incline
 width: 3.0           # [m] between the walls
 wall_height: 0.3     # [m] chosen
-start_x: 0.0         # [m] the robot starts at the beginning of the step field
+start_x: -0.3        # [m] chosen: all six feet on the floor, 3 cm before the first cells (version 2; was 0)
+version: 2           # the course's revision (hex_sim.course.Course.version)
 cell_size: 0.2       # [m] chosen: step-field cell edge
 surface: wood         # floor, steps and beams: painted plywood (friction from hex_sim.materials)
 segments:

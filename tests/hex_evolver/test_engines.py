@@ -1,6 +1,7 @@
 """The physics engine as configuration: chosen per run and per trial, stored with every trial, and
 resimulated in the engine it was recorded with (docs/seams/world.md)."""
 import json
+import shutil
 import sys
 
 import pytest
@@ -150,3 +151,16 @@ def test_the_incline_foot_is_a_course_x_so_the_walk_to_it_counts_from_the_start(
     reached = [progress(far), progress(short), progress(far)]  # the last got there and backed up 6 cm
     assert incline_counts([far, short, back], reached, start) == {"at_incline": 1, "reached_incline": 2}
     assert incline_counts([far, short, back], reached, 0.0) == {"at_incline": 3, "reached_incline": 3}  # version 1
+
+
+def test_hex_transfer_says_when_a_run_evolved_on_an_older_version_of_the_course_it_scores(mujoco_run, tmp_path, capsys):
+    older = tmp_path / "older"
+    shutil.copytree(mujoco_run, older, ignore=shutil.ignore_patterns("trials"))
+    config = json.loads((older / "config.json").read_text())
+    assert config.pop("course_version") == load_course("step_field").version == 2
+    (older / "config.json").write_text(json.dumps(config))  # as a run from before versions were stored
+    args = ["--course", "step_field", "--seeds", "100", "--duration", "1", "--workers", "1"]
+    assert transfer([str(mujoco_run), str(older), *args]) == 0
+    text = capsys.readouterr().out
+    assert "older chosen evolved on version 1 of course 'step_field'; these walks are on version 2." in text
+    assert "mj chosen evolved" not in text

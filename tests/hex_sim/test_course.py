@@ -52,11 +52,10 @@ def test_the_robot_starts_with_its_whole_footprint_on_the_floor(name):
         r = world.model.foot_radius
     reach = (min(x for x, _, _ in feet) - r, max(x for x, _, _ in feet) + r)
     assert reach[1] - reach[0] > 0.5  # the front and rear feet are half a metre apart
-    for seed in range(5):
-        solids = [b for b in build_terrain(course, seed).boxes if b.role in ("cell", "beam")]
-        nearest = min(b.centre[0] - b.half_extents[0] for b in solids)
-        assert nearest > course.start_x + reach[1] + 0.02  # 2 cm clear of the front feet
-    assert course.start_x + reach[0] > min(s.start for s in course.segments)  # and the rear ones on the course
+    solids = [b for b in build_terrain(course, 0).boxes if b.role in ("cell", "beam")]  # every seed's grid is this one
+    nearest = min(b.centre[0] - b.half_extents[0] for b in solids)
+    assert nearest > course.start_x + reach[1] + 0.02  # 2 cm clear of the front feet
+    assert course.start_x + reach[0] > min(s.start for s in course.segments) + 0.2  # the rear ones well inside the walls
 
 
 def test_same_seed_same_terrain_other_seed_other_terrain():
@@ -172,7 +171,7 @@ def test_a_course_the_sim_could_not_build_is_refused_naming_the_field(change, me
         parse_course(data, "test")
 
 
-@settings(max_examples=300, deadline=None)
+@settings(deadline=None)
 @given(version=st.one_of(st.integers(-5, 10**12), st.floats(allow_nan=True), st.booleans(), st.text(max_size=5),
                          st.none(), st.lists(st.integers(), max_size=2)))
 def test_any_course_version_is_taken_if_a_whole_number_from_1_else_refused_naming_it(version):
@@ -185,6 +184,7 @@ def test_any_course_version_is_taken_if_a_whole_number_from_1_else_refused_namin
         assert ok and course.version == version
 
 
+@settings(max_examples=300, deadline=None)
 @given(text=st.text(alphabet=st.sampled_from(list("ab1.: -[]{}'\"\n\t#&*!|>%@,?")), max_size=40))
 def test_any_text_as_a_course_file_is_read_or_refused_in_one_line(text):
     try:

@@ -27,7 +27,7 @@ from hex_evolver.cli import check_applies
 from hex_evolver.spec import check_duration
 from hex_evolver.trials.evaluator import MAX_LOCAL_WORKERS
 from hex_evolver.report.transfer import (Subject, check_seeds, gait_subject, generation_genomes, rank_agreement,
-                                         run_subject, score, table, transfer_ratios)
+                                         older_course, run_subject, score, table, transfer_ratios)
 
 
 def _parse(argv):
@@ -114,6 +114,8 @@ def main(argv: list[str] | None = None) -> int:
             rows = score(subjects, engines, seeds, evaluator, opts.course, opts.duration)
             out = {"rows": rows, "transfer": transfer_ratios(rows)}
             print(table(rows, out["transfer"]), end="")
+            for line in older_course(subjects, opts.course):
+                print(f"\n{line}.")
     except RuntimeError as err:
         print(f"hex-transfer: {err}", file=sys.stderr)
         return 1

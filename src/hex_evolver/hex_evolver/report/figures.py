@@ -35,7 +35,7 @@ def _per_generation(stats: list[GenerationStats], left: dict, path: Path) -> Pat
     ax_d.plot(g, [s.best_distance for s in stats], "o-", color=_BEST, label="fittest individual")
     ax_d.plot(g, [s.max_distance for s in stats], "^:", color=_ACCENT, label="furthest individual")
     ax_d.plot(g, [s.mean_distance for s in stats], "s--", color=_MEAN, label="population mean")
-    ax_d.set(xlabel="generation", ylabel="distance along the course [m]", title="Distance per generation")
+    ax_d.set(xlabel="generation", ylabel="distance walked [m]", title="Distance per generation")
     for ax in (ax_l, ax_d):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)

@@ -44,6 +44,15 @@ class Subject:
     gait: GaitConfig
     home: str | None = None  # the engine it was evolved in (None: a hand-made gait)
     training_seeds: tuple[int, ...] = ()  # course seeds its selection saw
+    evolved_on: tuple[str, int] | None = None  # (course, its version) the run evolved on
+
+
+def older_course(subjects: list[Subject], course: str) -> list[str]:
+    """A line for each run whose gait evolved on another version of `course` than it is scored on."""
+    today = load_course(course).version
+    return list(dict.fromkeys(f"{s.name.split(',')[0]} evolved on version {s.evolved_on[1]} of course {course!r}; "
+                              f"these walks are on version {today}" for s in subjects
+                              if s.evolved_on and s.evolved_on[0] == course and s.evolved_on[1] != today))
 
 
 def run_subject(run_dir: Path) -> Subject:
@@ -55,7 +64,7 @@ def run_subject(run_dir: Path) -> Subject:
         if (run_dir / name).exists():
             genome, gait = load_gait(run_dir / name)
             return Subject(f"{run_dir.name} {name[:-5]}", tuple(genome), gait, config.get("engine", "pybullet"),
-                           tuple(range(seed, seed + n)))
+                           tuple(range(seed, seed + n)), (config.get("course", "paper"), config.get("course_version", 1)))
     raise FileNotFoundError(f"{run_dir} has neither chosen.yaml nor best.yaml: let the run finish first")
 
 

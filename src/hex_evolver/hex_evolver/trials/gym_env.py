@@ -14,7 +14,7 @@ body_contact, servo_shutdown, blow_up, course_end) and `truncated` at the time l
 step's `info["result"]` is the TrialResult as a dict.
 
     import gymnasium, hex_evolver.trials.gym_env
-    env = gymnasium.make("hex_evolver/HexCourse-v0", course="paper", engine="mujoco")
+    env = gymnasium.make("hex_evolver/HexCourse-v1", course="paper", engine="mujoco")
     obs, info = env.reset(seed=0)          # info["course_seed"]: the course instance drawn
 
 `reset(seed=...)` seeds the env's generator, which draws the course seed; `options={"course_seed":
@@ -38,7 +38,7 @@ from hex_sim.world import PhysicsBlowUp, PhysicsConfig, make_world
 
 from hex_evolver.spec import check_duration
 
-ENV_ID = "hex_evolver/HexCourse-v0"
+ENV_ID = "hex_evolver/HexCourse-v1"  # v1: the courses at version 2 (the start off the first cells)
 TRUNCATING = ("time_limit",)
 OBSERVATION_NAMES = (*(f"{j}.position" for j in JOINT_NAMES), *(f"{j}.velocity" for j in JOINT_NAMES),
                      "base.z", "base.qx", "base.qy", "base.qz", "base.qw",

@@ -32,7 +32,8 @@ INCLINE_FOOT = 5.9  # [m] course x on `paper`: the foot of the incline (issue 15
 def incline_counts(distances, progresses, start_x: float) -> dict:
     """How many walks end at course x >= INCLINE_FOOT ("at_incline") and how many got there at any time
     ("reached_incline"; a walk that reaches the slope often ends a few cm back, backing up or tipping).
-    Distances and progress count from the start, at course x `start_x` (the course's)."""
+    Distances and progress count from where the robot settled, within a few mm of the course's
+    `start_x` (tests/hex_sim/test_stance.py), which is taken for it."""
     return {"at_incline": sum(start_x + d >= INCLINE_FOOT for d in distances),
             "reached_incline": sum(reached_at(p, INCLINE_FOOT - start_x) is not None for p in progresses)}
 

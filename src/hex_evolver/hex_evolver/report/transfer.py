@@ -32,8 +32,8 @@ INCLINE_FOOT = 5.9  # [m] course x on `paper`: the foot of the incline (issue 15
 def incline_counts(distances, progresses, start_x: float) -> dict:
     """How many walks end at course x >= INCLINE_FOOT ("at_incline") and how many got there at any time
     ("reached_incline"; a walk that reaches the slope often ends a few cm back, backing up or tipping).
-    Distances and progress count from where the robot settled, within a few mm of the course's
-    `start_x` (tests/hex_sim/test_stance.py), which is taken for it."""
+    Distances and progress count from where the robot settled, which is taken to be the course's
+    `start_x` (on `paper` it settles within 2 mm of it: docs/runs/course-v2/starts.txt)."""
     return {"at_incline": sum(start_x + d >= INCLINE_FOOT for d in distances),
             "reached_incline": sum(reached_at(p, INCLINE_FOOT - start_x) is not None for p in progresses)}
 

@@ -135,6 +135,7 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
     (compare-test-ENGINE.json, by seed), so a seed is walked once whatever ranges ask for it."""
     _, gait = load_gait("all_terrain")
     jobs, walks, course = [], {}, course_text("paper")  # (row, engine) -> {seed: result}
+    start_x = load_course("paper").start_x
     for r, row in enumerate(rows):
         for engine in engines:
             cache = opts.out / row["run"] / f"compare-test-{engine}.json"
@@ -161,7 +162,7 @@ def test_chosen(rows: list[dict], seeds: list[int], engines: list[str], opts) ->
         results = rows[r].setdefault("tests", {})[engine] = [done[s] for s in seeds]
         d = np.array([t["distance"] for t in results])
         rows[r][f"test_{engine}"] = {"mean": float(d.mean()), "sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                                     **incline_counts(d.tolist(), [t["progress"] for t in results], load_course("paper").start_x)}
+                                     **incline_counts(d.tolist(), [t["progress"] for t in results], start_x)}
 
 
 def _by_config(rows: list[dict]) -> list[dict]:
@@ -271,7 +272,8 @@ def main(argv=None) -> int:
     text = table(rows, seeds, engines) + "\n\n" + ends_table(rows, engines)
     if len(rows) < len(plan):
         text += f"\n\n{len(rows)} of the {len(plan)} runs {'has' if len(rows) == 1 else 'have'} finished."
-    if older := [r["run"] for r in rows if r["course_version"] != (today := load_course("paper").version)]:
+    today = load_course("paper").version
+    if older := [r["run"] for r in rows if r["course_version"] != today]:
         text += (f"\n\n{', '.join(older)} evolved on an older version of the paper course (hex_sim.course.Course.version); "
                  f"every test walk here is on version {today}.")
     meta = {"command": " ".join([Path(sys.argv[0]).name, *(argv if argv is not None else sys.argv[1:])]),

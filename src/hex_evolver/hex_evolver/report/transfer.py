@@ -92,6 +92,7 @@ def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluat
           duration: float = 90.0) -> list[dict]:
     """One row per subject and engine: every seed's distance, their summary and the incline counts."""
     engines = [check_engine(e) for e in engines]
+    start_x = load_course(course).start_x
     jobs = [Job((i, e, k), TrialSpec(genome=s.genome, gait=s.gait, course=course, seed=seed, duration=duration,
                                      physics=PhysicsConfig(engine=e)))
             for i, s in enumerate(subjects) for e in engines for k, seed in enumerate(seeds)]
@@ -104,7 +105,7 @@ def score(subjects: list[Subject], engines: list[str], seeds: list[int], evaluat
             rows.append({"subject": s.name, "home": s.home, "engine": e, "seeds": list(seeds),
                          "distances": d.tolist(), "end_reasons": [t.end_reason for t in trials],
                          "distance_mean": float(d.mean()), "distance_sd": float(d.std(ddof=1)) if len(d) > 1 else 0.0,
-                         **incline_counts(d.tolist(), [t.progress for t in trials], load_course(course).start_x)})
+                         **incline_counts(d.tolist(), [t.progress for t in trials], start_x)})
     return rows
 
 

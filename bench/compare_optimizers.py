@@ -123,7 +123,8 @@ def run_config(name: str, seed: int, opts, start: bool = True) -> dict | None:
         cost.write_text(json.dumps({"trials": trials, "compute": compute, "simulated": simulated}))
     held = json.loads((opts.out / last / "heldout.json").read_text())
     chosen = held["finalists"][held["chosen"]]
-    evolved_on = json.loads((opts.out / last / "config.json").read_text()).get("course_version", 1)
+    evolved_on = min(json.loads((opts.out / run / "config.json").read_text()).get("course_version", 1)
+                     for run in runs)  # a configuration with any phase on an older course is noted as such
     return {"config": name, "seed": seed, "run": last, "compute": compute, "simulated": simulated,
             "engine": opts.engine, "course_version": evolved_on,
             "trials": trials, "genome": chosen["genome"], "training_distance": chosen["training"]["distance"],

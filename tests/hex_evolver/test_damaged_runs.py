@@ -9,6 +9,7 @@ from hypothesis import HealthCheck, given, settings, strategies as st
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.cli.report import main as report
 from hex_evolver.evolution.runfiles import read_records
+from hex_evolver.evolution.run import Run
 from hex_sim.course import load_course
 
 
@@ -133,6 +134,8 @@ def test_a_run_keeps_its_course_version_and_is_not_resumed_on_another(small_run,
     version 1, the start on the first cells) is refused a resume, and its report says its figures
     were simulated on today's version."""
     assert json.loads((small_run / "config.json").read_text())["course_version"] == load_course("paper").version == 2
+    run = Run.open(small_run)
+    assert run.spec(run.vector(run.best())).course_version == 2  # its trials ask for it, wherever they run
     folder = tmp_path / "older"
     shutil.copytree(small_run, folder, ignore=shutil.ignore_patterns("trials", "report*"))
     _edit_config(lambda c: c.pop("course_version"))(folder)
@@ -142,4 +145,6 @@ def test_a_run_keeps_its_course_version_and_is_not_resumed_on_another(small_run,
             "would walk another terrain or start: start a new run") in capsys.readouterr().err
     assert {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()} == before
     assert report([str(folder), "--unseen", "0", "--workers", "1"]) == 0
-    assert "evolved on version 1 of course 'paper', which is at version 2 now" in (folder / "report.md").read_text()
+    text = (folder / "report.md").read_text()
+    assert "evolved on version 1 of course 'paper', which is at version 2 now" in text
+    assert "Distances here count from the start at x = -0.3 m, so they include the 0.3 m run-up to the field." in text

@@ -12,7 +12,7 @@ from hex_evolver.cli.report import main as report
 from hex_evolver.cli.trial import main as trial
 from hex_evolver.cli.transfer import main as transfer
 from hex_evolver.recording.replay import load_recording
-from hex_sim.course import load_course
+from hex_sim.course import course_path, load_course
 from hex_sim.world import engine_version
 
 
@@ -164,3 +164,7 @@ def test_hex_transfer_says_when_a_run_evolved_on_an_older_version_of_the_course_
     text = capsys.readouterr().out
     assert "older chosen evolved on version 1 of course 'step_field'; these walks are on version 2." in text
     assert "mj chosen evolved" not in text
+    config["course"] = str(course_path("step_field"))  # a run started with --course PATH: the same file
+    (older / "config.json").write_text(json.dumps(config))
+    assert transfer([str(older), *args]) == 0
+    assert "older chosen evolved on version 1 of course 'step_field'" in capsys.readouterr().out

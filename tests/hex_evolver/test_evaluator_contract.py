@@ -73,3 +73,12 @@ def test_a_job_that_cannot_run_yields_its_error_and_the_others_still_run(evaluat
     outcomes = {o.key: o for o in evaluator.run([Job((1, 0), doomed), Job((1, 1), SPECS[0])])}
     assert outcomes[(1, 0)].result is None and "gone.yaml" in outcomes[(1, 0)].error
     assert outcomes[(1, 1)].result == reference(0)
+
+
+def test_a_job_asking_for_another_course_version_than_the_workers_have_yields_an_error_naming_both(evaluator):
+    """A worker on another checkout (a Dask machine not updated) must not walk its own terrain silently."""
+    stale = TrialSpec(genome=SPECS[2].genome, gait=SPECS[2].gait, course="paper", seed=2, duration=1.5,
+                      course_version=1)
+    (outcome,) = evaluator.run([Job((2, 0), stale)])
+    assert outcome.result is None
+    assert "asks for version 1 of course 'paper', but this machine's hex_sim has version 2" in outcome.error

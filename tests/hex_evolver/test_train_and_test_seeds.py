@@ -5,6 +5,8 @@ import numpy as np
 import pytest
 import yaml
 
+from hex_sim.course import load_course
+
 from hex_controller.genome_io import load_gait
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.evolution.paper_ea import EAConfig
@@ -90,7 +92,10 @@ def test_the_held_out_stage_chooses_on_validation_and_reports_on_test_seeds(mult
     assert held["test_summary"]["distance_mean"] == pytest.approx(np.mean([r["distance"] for r in held["test"]]))
     genome, _ = load_gait(str(run.folder / "chosen.yaml"))  # loadable by hex-trial --genome
     assert list(genome) == chosen["genome"]
-    assert yaml.safe_load((run.folder / "chosen.yaml").read_text())["test"]["seeds"] == [2, 3, 4]
+    chosen_yaml = yaml.safe_load((run.folder / "chosen.yaml").read_text())
+    assert chosen_yaml["test"]["seeds"] == [2, 3, 4]
+    course = (run.config.course, load_course(run.config.course).version)  # what the held-out walks were on
+    assert (held["course"], held["course_version"]) == (chosen_yaml["course"], chosen_yaml["course_version"]) == course
 
 
 def test_a_multi_seed_run_interrupted_mid_generation_resumes_to_the_same_run(multi_seed_run, tmp_path):

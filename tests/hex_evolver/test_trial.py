@@ -5,6 +5,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from hex_controller.genome_io import load_gait
 from hex_evolver.cli.trial import run_graph
@@ -327,3 +328,16 @@ def test_a_worker_that_records_nothing_reads_no_per_tick_topic_and_gives_the_sam
             worker.run(Job((0, 1), trial, tmp_path / "t.mcap"))
     finally:
         worker.stop()
+
+
+@settings(max_examples=60, deadline=None)
+@given(version=st.one_of(st.integers(max_value=0), st.booleans(), st.floats(allow_nan=True), st.text(max_size=5)))
+def test_a_course_version_that_is_not_a_whole_number_from_1_is_refused_naming_it(version):
+    with pytest.raises(ValueError, match="course_version must be a whole number >= 1 or None"):
+        spec("all_terrain", course_version=version)
+
+
+def test_a_trial_walks_the_course_version_it_asks_for_or_none():
+    assert spec("all_terrain", course_version=2).load_course().version == 2  # paper is at version 2
+    with pytest.raises(ValueError, match="asks for version 3 of course 'paper'.*install the same checkout"):
+        run_inproc(spec("all_terrain", duration=1.0, course_version=3))

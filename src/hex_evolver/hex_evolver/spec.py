@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from hex_common.contract import CONTROL_RATE, MAX_TRIAL_DURATION, TRIAL_DURATION
 from hex_controller.gait import GaitConfig, validate_genome
 from hex_listener.fitness import TrialLimits
-from hex_sim.course import check_seed, load_course
+from hex_sim.course import Course, check_seed, load_course
 from hex_sim.dynamics import Dynamics
 from hex_sim.world import PhysicsConfig
 
@@ -41,6 +41,7 @@ class TrialSpec:
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
     max_body_contact: float = math.inf  # [s] unbroken thorax contact that ends the trial; inf = off (the paper's)
     dynamics: Dynamics | None = None  # the trial's drawn physical properties (hex_sim.dynamics); None = nominal
+    course_version: int | None = None  # the course version it must walk (a run's); None: this checkout's
 
     def __post_init__(self):
         object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
@@ -51,7 +52,19 @@ class TrialSpec:
             raise ValueError(f"dynamics must be a hex_sim.dynamics.Dynamics or None, got {self.dynamics!r}")
         if not self.max_body_contact > 0:
             raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
+        v = self.course_version
+        if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
+            raise ValueError(f"course_version must be a whole number >= 1 or None (this checkout's), got {v!r:.40}")
+
+    def load_course(self) -> Course:
+        """The course the trial walks, as this checkout has it; ValueError if that is not the version the trial
+        asks for (a worker on another checkout would otherwise walk other terrain silently)."""
+        course = load_course(self.course)
+        if self.course_version is not None and course.version != self.course_version:
+            raise ValueError(f"the trial asks for version {self.course_version} of course {self.course!r}, but this "
+                             f"machine's hex_sim has version {course.version}: install the same checkout on every worker")
+        return course
 
     def limits(self) -> TrialLimits:
-        return TrialLimits(duration=self.duration, finish_x=load_course(self.course).length,
+        return TrialLimits(duration=self.duration, finish_x=self.load_course().length,
                            max_body_contact=self.max_body_contact)

@@ -68,7 +68,8 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
     else:
         chosen = 0
     test = _walk(run, evaluator, [genomes[chosen]], sets["test"], "test")[0]
-    out = {"seeds": sets, "aggregate": run.config.aggregate, "chosen": chosen,
+    out = {"course": run.config.course, "course_version": run.config.course_version,  # what every walk was on
+           "seeds": sets, "aggregate": run.config.aggregate, "chosen": chosen,
            "chosen_by": "mean validation fitness" if validation else "training fitness (no validation seeds)",
            "finalists": [{"generation": r["generation"], "individual": r["individual"], "genome": r["genome"],
                           **({"gait": r["gait"]} if "gait" in r else {}),
@@ -84,6 +85,6 @@ def held_out(run, evaluator, records: list[dict]) -> dict | None:
                           "distance": c["result"]["distance"]},
              "validation": {"seeds": sets["validation"], **(out["finalists"][chosen]["validation_summary"] or {})},
              "test": {"seeds": sets["test"], **out["test_summary"]},
-             "course": run.config.course}
+             "course": run.config.course, "course_version": run.config.course_version}
     (run.folder / "chosen.yaml").write_text(dump_gait(*run.space.split(run.vector(c), run.gait), extra))
     return out

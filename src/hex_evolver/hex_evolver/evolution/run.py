@@ -179,7 +179,7 @@ class Run:
         genome, gait = self.space.split(vector, self.gait)
         return TrialSpec(genome=tuple(genome), gait=gait, course=self.config.course, seed=seed,
                          duration=self.config.duration, max_body_contact=math.inf if body is None else body,
-                         dynamics=self._dynamics(seed), physics=self._physics)
+                         dynamics=self._dynamics(seed), physics=self._physics, course_version=self.config.course_version)
 
     def _dynamics(self, seed: int) -> Dynamics | None:
         """The dynamics of course seed `seed`'s trials (the same for every genome on that seed)."""

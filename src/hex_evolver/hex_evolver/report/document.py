@@ -10,6 +10,7 @@ import math
 import os
 import shutil
 import tempfile
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -66,7 +67,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     fig.fitness_and_distance(stats, figures / "fitness_distance.png")
     fig.stability_and_distance(stats, figures / "stability.png")
     best, second = rp.two_best(records)
-    best_spec = run.spec(run.vector(best))
+    best_spec = replace(run.spec(run.vector(best)), course_version=None)  # today's course (noted if newer)
     progress("simulating the best gait's front leg over two cycles")
     leg = rp.front_leg_trajectory(best_spec)
     fig.front_leg(leg, figures / "front_leg.png", f"Left front leg of the best gait (generation {best['generation']}, "
@@ -83,7 +84,7 @@ def _write_into(staging: Path, run, records, partial, complete, requested, expli
     if unseen:
         seed_list = rp.unseen_seeds(trained[-1], unseen)
         progress(f"running the best gait on {unseen} unseen course seeds ({seed_list[0]}-{seed_list[-1]})")
-        seeds = rp.evaluate_on_seeds(lambda s: run.spec(run.vector(best), s), seed_list, workers)
+        seeds = rp.evaluate_on_seeds(lambda s: replace(run.spec(run.vector(best), s), course_version=None), seed_list, workers)
         own = _walked_on(run, best)
         fig.unseen_seeds(seeds, best["result"]["distance"], f"seed {own[0]}" if len(own) == 1 else
                          f"seeds {_span(own)}, mean", figures / "unseen_seeds.png")
@@ -141,7 +142,9 @@ def _header(run, records, complete, partial, trained) -> str:
              + (f" --engine {c.engine}" if c.engine != "pybullet" else "") + "` "
              f"in the run folder runs {f'its seed-{seed} trial' if len(own) > 1 else 'it'} again).",
              "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
-             "generation 23, fitness about 6 for 6.2 m."]
+             "generation 23, fitness about 6 for 6.2 m."
+             + (f" Distances here count from the start at x = {start:g} m, so they include the {-start:g} m run-up "
+                "to the field." if (start := load_course(c.course).start_x) < 0 else "")]
     if c.model != MODEL_VERSION:
         lines += ["", f"The run was evolved with robot model {c.model}; the figures this report simulates (the front "
                       f"leg, the servo load, the unseen seeds) come from model {MODEL_VERSION}, so they can differ from "

@@ -18,7 +18,7 @@ from scipy.stats import spearmanr
 from hex_controller.gait import GaitConfig
 from hex_controller.genome_io import load_gait
 from hex_listener.fitness import reached_at
-from hex_sim.course import load_course
+from hex_sim.course import CourseError, course_path, load_course
 from hex_sim.world import PhysicsConfig, check_engine
 
 from hex_evolver.evolution.run import Run
@@ -53,7 +53,15 @@ def older_course(subjects: list[Subject], course: str) -> list[str]:
     today = load_course(course).version
     return list(dict.fromkeys(f"{s.name.split(',')[0]} evolved on version {s.evolved_on[1]} of course {course!r}; "
                               f"these walks are on version {today}" for s in subjects
-                              if s.evolved_on and s.evolved_on[0] == course and s.evolved_on[1] != today))
+                              if s.evolved_on and _same_file(s.evolved_on[0], course) and s.evolved_on[1] != today))
+
+
+def _same_file(a: str, b: str) -> bool:
+    """Whether two course names or paths (a run may store either) name the same course file."""
+    try:
+        return course_path(a).resolve() == course_path(b).resolve()
+    except (CourseError, OSError):  # a course that is gone is not the one scored on
+        return False
 
 
 def run_subject(run_dir: Path) -> Subject:

@@ -19,7 +19,6 @@ from hex_common.frames import roll_pitch_yaw
 from hex_common.timebase import control_period_ns, trial_time
 from hex_controller.gait import joint_angles
 from hex_listener.fitness import FitnessMonitor, TrialResult
-from hex_sim.course import load_course
 from hex_sim.world import PhysicsBlowUp, World, make_world
 
 from .evaluator import Outcome
@@ -40,7 +39,7 @@ def run_inproc(spec: TrialSpec, world: World | None = None, observer=None) -> Tr
     genome = np.array(spec.genome)
     monitor = FitnessMonitor(spec.limits())
     period_ns = control_period_ns(spec.physics.control_rate)
-    state = world.reset(load_course(spec.course), spec.seed, spec.dynamics)
+    state = world.reset(spec.load_course(), spec.seed, spec.dynamics)
     tick = 0
     while True:
         t = trial_time(tick * period_ns)

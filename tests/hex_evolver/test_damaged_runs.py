@@ -147,4 +147,4 @@ def test_a_run_keeps_its_course_version_and_is_not_resumed_on_another(small_run,
     assert report([str(folder), "--unseen", "0", "--workers", "1"]) == 0
     text = (folder / "report.md").read_text()
     assert "evolved on version 1 of course 'paper', which is at version 2 now" in text
-    assert "Distances here count from the start at x = -0.3 m, so they include the 0.3 m run-up to the field." in text
+    assert "Distances here count from the start at x = -0.3 m, so they include the 0.3 m from there to the course's x = 0." in text

@@ -143,8 +143,8 @@ def _header(run, records, complete, partial, trained) -> str:
              f"in the run folder runs {f'its seed-{seed} trial' if len(own) > 1 else 'it'} again).",
              "", "Made by `hex-report`; figures in `report/`. The paper's anchors: 6.2 m in generation 8, 5.9 m in "
              "generation 23, fitness about 6 for 6.2 m."
-             + (f" Distances here count from the start at x = {start:g} m, so they include the {-start:g} m run-up "
-                "to the field." if (start := load_course(c.course).start_x) < 0 else "")]
+             + (f" Distances here count from the start at x = {start:g} m, so they include the {-start:g} m "
+                "from there to the course's x = 0." if (start := load_course(c.course).start_x) < 0 else "")]
     if c.model != MODEL_VERSION:
         lines += ["", f"The run was evolved with robot model {c.model}; the figures this report simulates (the front "
                       f"leg, the servo load, the unseen seeds) come from model {MODEL_VERSION}, so they can differ from "

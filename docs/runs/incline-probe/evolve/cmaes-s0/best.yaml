@@ -1,0 +1,85 @@
+name: cmaes-s0 best (generation 2, individual 21)
+result:
+  fitness: 1.2732844252640751
+  distance: 1.3291155074777437
+  velocity: 0.04430385024925812
+  stability: 0.21249386320437538
+  instability: 0.037060182582223836
+  elapsed: 30.0
+  end_reason: time_limit
+  detail: 30 s
+  non_foot_load_share: 0.10959139827041524
+  body_contact_time: 0.0
+  peak_servo_temperature: 37.189740642932286
+  hottest_servo: j_thigh_lr
+  heading: 0.3390452890257859
+  progress:
+  - 0.6
+  - 0.85
+  - 1.3
+  - 1.65
+  - 2.0
+  - 2.45
+  - 2.725
+  - 3.15
+  - 3.475
+  - 3.85
+  - 4.5
+  - 5.25
+  - 25.775
+course: docs/runs/incline-probe/courses/probe-cells-mu-course.yaml
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+  heading_gain: 1.0
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 5.836187671231525
+  front_femur_range: 0.6296407657468207
+  front_femur_shift: 0.7917295300088398
+  front_tibia_period: 1.0
+  front_tibia_phase: 1.5764003358496934
+  front_tibia_range: 0.3300610722643913
+  front_tibia_shift: 0.7400174612702664
+  middle_femur_period: 1.0
+  middle_femur_phase: 5.757652241266
+  middle_femur_range: 0.7124642146442541
+  middle_femur_shift: 0.40162330723409534
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 0.497195968566003
+  middle_tibia_range: 0.26650624262323624
+  middle_tibia_shift: 0.011641499172819536
+  rear_femur_period: 1.0
+  rear_femur_phase: 5.660884364858789
+  rear_femur_range: 0.35639485779639063
+  rear_femur_shift: 0.512385662721391
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 2.270533884214034
+  rear_tibia_range: 0.44194436761304634
+  rear_tibia_shift: 0.17740385627614308
+genome:
+- 1.0
+- 5.836187671231525
+- 0.6296407657468207
+- 0.7917295300088398
+- 1.0
+- 1.5764003358496934
+- 0.3300610722643913
+- 0.7400174612702664
+- 1.0
+- 5.757652241266
+- 0.7124642146442541
+- 0.40162330723409534
+- 1.0
+- 0.497195968566003
+- 0.26650624262323624
+- 0.011641499172819536
+- 1.0
+- 5.660884364858789
+- 0.35639485779639063
+- 0.512385662721391
+- 1.0
+- 2.270533884214034
+- 0.44194436761304634
+- 0.17740385627614308

@@ -1,0 +1,85 @@
+name: paper-ea-mu2-s0 best (generation 9, individual 5)
+result:
+  fitness: 1.3195477176329828
+  distance: 1.3788638726673983
+  velocity: 0.04596212908891328
+  stability: 0.19254077197909172
+  instability: 0.04193705155127307
+  elapsed: 30.0
+  end_reason: time_limit
+  detail: 30 s
+  non_foot_load_share: 0.22525960681276888
+  body_contact_time: 6.733333333333343
+  peak_servo_temperature: 49.23052361907335
+  hottest_servo: j_c1_rm
+  heading: 0.029380296293573072
+  progress:
+  - 0.725
+  - 1.425
+  - 2.075
+  - 2.725
+  - 3.55
+  - 4.3
+  - 5.0
+  - 5.675
+  - 6.325
+  - 7.0
+  - 9.425
+  - 12.725
+  - 17.1
+course: docs/runs/incline-probe/courses/probe-cells-mu-2.yaml
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+  heading_gain: 1.0
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 5.610404473557447
+  front_femur_range: 0.5405227240060279
+  front_femur_shift: 1.0
+  front_tibia_period: 1.0
+  front_tibia_phase: 2.535362194503936
+  front_tibia_range: 0.35
+  front_tibia_shift: 0.33139927811474734
+  middle_femur_period: 1.0
+  middle_femur_phase: 5.457106843110881
+  middle_femur_range: 0.33629958957573425
+  middle_femur_shift: 0.47132789633769356
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 1.2115473392236464
+  middle_tibia_range: 0.1852288021685107
+  middle_tibia_shift: 0.37265736529378546
+  rear_femur_period: 1.0
+  rear_femur_phase: 5.4217929612423434
+  rear_femur_range: 0.53
+  rear_femur_shift: 0.7898185337519456
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 2.37973911473506
+  rear_tibia_range: 0.4462988717606651
+  rear_tibia_shift: 0.21386162610319975
+genome:
+- 1.0
+- 5.610404473557447
+- 0.5405227240060279
+- 1.0
+- 1.0
+- 2.535362194503936
+- 0.35
+- 0.33139927811474734
+- 1.0
+- 5.457106843110881
+- 0.33629958957573425
+- 0.47132789633769356
+- 1.0
+- 1.2115473392236464
+- 0.1852288021685107
+- 0.37265736529378546
+- 1.0
+- 5.4217929612423434
+- 0.53
+- 0.7898185337519456
+- 1.0
+- 2.37973911473506
+- 0.4462988717606651
+- 0.21386162610319975

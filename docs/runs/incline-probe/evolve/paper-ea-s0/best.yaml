@@ -1,0 +1,85 @@
+name: paper-ea-s0 best (generation 4, individual 19)
+result:
+  fitness: 1.2377217337950472
+  distance: 1.2948499901389439
+  velocity: 0.10195669213692472
+  stability: 0.15228486326101048
+  instability: 0.055666408242166385
+  elapsed: 12.7
+  end_reason: pitch
+  detail: pitch -71.4 deg beyond 70
+  non_foot_load_share: 0.08829489085970554
+  body_contact_time: 0.12916666666666665
+  peak_servo_temperature: 31.30497897470059
+  hottest_servo: j_c1_rr
+  heading: -0.3468200442005965
+  progress:
+  - 0.575
+  - 0.8
+  - 1.3
+  - 1.5
+  - 1.975
+  - 2.425
+  - 2.675
+  - 3.15
+  - 3.375
+  - 3.85
+  - 4.525
+  - 6.45
+  - 12.325
+course: docs/runs/incline-probe/courses/probe-cells-mu-course.yaml
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+  heading_gain: 1.0
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 6.119844899692655
+  front_femur_range: 0.6549340959548645
+  front_femur_shift: 1.0
+  front_tibia_period: 1.0
+  front_tibia_phase: 0.8132945483921832
+  front_tibia_range: 0.35
+  front_tibia_shift: 0.17
+  middle_femur_period: 1.0
+  middle_femur_phase: 5.8599489732866346
+  middle_femur_range: 0.53
+  middle_femur_shift: 0.6084176967745942
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 1.96
+  middle_tibia_range: 0.5862236838589492
+  middle_tibia_shift: 0.10591034856077651
+  rear_femur_period: 1.0
+  rear_femur_phase: 5.575015207920467
+  rear_femur_range: 0.5572710785777036
+  rear_femur_shift: 0.7909639183986905
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 1.7039917018526891
+  rear_tibia_range: 0.35
+  rear_tibia_shift: 0.17
+genome:
+- 1.0
+- 6.119844899692655
+- 0.6549340959548645
+- 1.0
+- 1.0
+- 0.8132945483921832
+- 0.35
+- 0.17
+- 1.0
+- 5.8599489732866346
+- 0.53
+- 0.6084176967745942
+- 1.0
+- 1.96
+- 0.5862236838589492
+- 0.10591034856077651
+- 1.0
+- 5.575015207920467
+- 0.5572710785777036
+- 0.7909639183986905
+- 1.0
+- 1.7039917018526891
+- 0.35
+- 0.17

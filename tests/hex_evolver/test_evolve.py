@@ -64,6 +64,7 @@ def test_best_yaml_is_loadable_by_hex_trial_and_reproduces_its_result(graph_run)
     result = run_inproc(TrialSpec(genome=tuple(genome), gait=gait, course="step_field", duration=3.0))
     assert result.fitness == best["result"]["fitness"]
     assert best["result"]["fitness"] == max(r["result"]["fitness"] for r in records(graph_run).values())
+    assert (best["course"], best["course_version"]) == ("step_field", 2)  # what it was walked on
 
 
 def read_trial(path):
@@ -220,6 +221,8 @@ def one_generation_run(tmp_path_factory):
     ("config.json", lambda c: c.update(course="moon"), "config.json: unknown course 'moon'"),
     ("config.json", lambda c: c.update(record_rate="10"), "config.json: "),  # a TypeError was a traceback
     ("config.json", lambda c: c.update(aggregate=5), "config.json: "),
+    ("config.json", lambda c: c.update(course_version=2.0),
+     "config.json: course_version must be a whole number >= 1 or None (this checkout's), got 2.0"),
     ("checkpoint.json", lambda c: c.pop("config"), "checkpoint.json is damaged (no 'config' in it)"),
     ("checkpoint.json", lambda c: c.update(population="x"), "checkpoint.json is damaged (ValueError: could not convert"),
 ])

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+import yaml
 from hypothesis import given, settings, strategies as st
 
 from hex_controller.genome_io import load_gait
@@ -93,6 +94,8 @@ def test_a_map_elites_run_writes_a_repertoire_one_gait_per_class_it_made_progres
         assert entry["score"] == best > 0
         genome, _ = load_gait(str(map_elites_run / "repertoire" / entry["file"]))  # a genome hex-trial takes
         np.testing.assert_array_equal(genome, records[(entry["generation"], entry["individual"])]["genome"])
+        written = yaml.safe_load((map_elites_run / "repertoire" / entry["file"]).read_text())
+        assert (written["course"], written["course_version"]) == ("paper", course.version)
     seeds = load_repertoire(map_elites_run / "repertoire")
     assert [name for name, _ in seeds] == [rep["classes"][c]["file"] for c in rep["classes"]]
 

@@ -27,6 +27,12 @@ def check_duration(seconds, what: str = "trial duration") -> float:
     return float(seconds)
 
 
+def check_course_version(version) -> None:
+    """ValueError unless `version` is None (this checkout's) or a course version: a whole number >= 1."""
+    if version is not None and (isinstance(version, bool) or not isinstance(version, int) or version < 1):
+        raise ValueError(f"course_version must be a whole number >= 1 or None (this checkout's), got {version!r:.40}")
+
+
 class TrialFailed(RuntimeError):
     """The trial could not be run to an end (a node refused or did not answer); says why."""
 
@@ -52,9 +58,7 @@ class TrialSpec:
             raise ValueError(f"dynamics must be a hex_sim.dynamics.Dynamics or None, got {self.dynamics!r}")
         if not self.max_body_contact > 0:
             raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
-        v = self.course_version
-        if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 1):
-            raise ValueError(f"course_version must be a whole number >= 1 or None (this checkout's), got {v!r:.40}")
+        check_course_version(self.course_version)
 
     def load_course(self) -> Course:
         """The course the trial walks, as this checkout has it; ValueError if that is not the version the trial

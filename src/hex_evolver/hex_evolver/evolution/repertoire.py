@@ -113,6 +113,7 @@ def write_repertoire(folder: Path, elites: list[dict], records: dict[tuple, dict
         extra = {"name": f"{run_name}: the archive's best on {c} ({best['scores'][c]:.3f} m/s through it)",
                  "obstacle_class": c, "class_score": best["scores"][c], "fitness": best["fitness"],
                  "distance": best["distance"], "behaviour": best["measures"], "course": course.name,
+                 "course_version": course.version,
                  "generation": best["generation"], "individual": best["individual"]}
         (folder / f"{c}.yaml").write_text(dump_gait(*split(best["genome"], gait), extra))
     (folder / "repertoire.json").write_text(json.dumps(summary, indent=1))

@@ -30,7 +30,7 @@ import numpy as np
 
 from hex_controller.gait import GaitConfig, validate_genome
 from hex_controller.genome_io import dump_gait, load_gait
-from hex_sim.course import load_course
+from hex_sim.course import build_terrain, load_course
 from hex_sim.dynamics import Dynamics, draw_for, load_profile
 from hex_sim.world import PhysicsConfig, check_engine
 from hex_common.contract import CONTROL_RATE, TRIAL_DURATION
@@ -44,7 +44,7 @@ from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_r
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
-from hex_evolver.spec import TrialSpec, check_duration
+from hex_evolver.spec import TrialSpec, check_course_version, check_duration
 
 @dataclass(frozen=True)
 class RunConfig:
@@ -83,9 +83,8 @@ class RunConfig:
 
     def check(self) -> None:
         """Everything but the seed gait's file (a resumed run has its gait recorded and needs no file)."""
-        from hex_sim.course import build_terrain
-
         course = load_course(self.course)
+        check_course_version(self.course_version)
         for seed in [s for seeds in self.seed_sets().values() for s in seeds]:
             build_terrain(course, seed)  # refuses a bad seed now, not per trial
         check_aggregate(self.aggregate)
@@ -305,6 +304,7 @@ class Run:
         extra = {"name": f"{self.folder.name} best (generation {best_record['generation']}, "
                          f"individual {best_record['individual']})",
                  "result": best_record["result"], "course": self.config.course, "seed": self.config.course_seed,
+                 "course_version": self.config.course_version,
                  **({"training_seeds": [t["seed"] for t in best_record["trials"]]} if "trials" in best_record else {})}
         write_atomic(self.folder / "best.yaml", dump_gait(*self.space.split(self.vector(best_record), self.gait), extra))
 

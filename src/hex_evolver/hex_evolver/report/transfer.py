@@ -60,7 +60,7 @@ def _same_file(a: str, b: str) -> bool:
     """Whether two course names or paths (a run may store either) name the same course file."""
     try:
         return course_path(a).resolve() == course_path(b).resolve()
-    except (CourseError, OSError):  # a course that is gone is not the one scored on
+    except (CourseError, OSError, TypeError):  # a course that is gone (or not a name) is not the one scored on
         return False
 
 

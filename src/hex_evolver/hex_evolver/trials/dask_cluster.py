@@ -72,6 +72,10 @@ def _start_graph(decimation: int, options: GraphOptions) -> list[int]:
 
 def _on_graph(job: Job, decimation: int, options: GraphOptions) -> Outcome:
     """The trial on this cluster worker's own worker graph, restarted and run again if it fails."""
+    try:
+        job.spec.load_course()  # a course this machine cannot walk as asked: no new graph would change that
+    except ValueError as err:
+        return Outcome(job.key, None, f"{type(err).__name__}: {err}", "dask")
     error = ""
     for _ in range(options.max_attempts):
         try:

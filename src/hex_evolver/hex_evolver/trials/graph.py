@@ -202,6 +202,11 @@ class GraphEvaluator:
     def _serve(self, worker: GraphWorker, todo: queue.Queue, done: queue.Queue):
         while (job := todo.get()) is not None:
             try:
+                job.spec.load_course()  # a course this checkout cannot walk as asked: no restart would change that
+            except ValueError as err:
+                done.put(Outcome(job.key, None, f"{type(err).__name__}: {err}", worker.name))
+                continue
+            try:
                 done.put(worker.run(job))
             except Exception as err:  # TrialFailed, or anything else: never lose the job
                 job.attempts += 1

@@ -37,10 +37,10 @@ import yaml
 from hex_evolver.report.transfer import gait_subject, run_subject
 from hex_evolver.spec import TrialSpec
 from hex_common.frames import roll_pitch_yaw
-from hex_evolver.trials.inproc import run_inproc
+from hex_evolver.trials.inproc import _exit_with_parent, run_inproc
 from hex_sim.course import CourseError, load_course
 from hex_sim.materials import pair
-from hex_sim.world import ENGINES, PhysicsConfig
+from hex_sim.world import ENGINES, PhysicsConfig, engine_version
 from _cli import count, trial_duration  # bench/_cli.py
 
 
@@ -105,27 +105,38 @@ def main(argv=None) -> int:
     opts = p.parse_args(argv)
     try:
         a, _, b = opts.seeds.partition("-")
-        seeds = list(range(int(a), int(b or a) + 1))
-        if not seeds or seeds[0] < 0:
+        seeds = range(int(a), int(b or a) + 1)
+        if not 1 <= len(seeds) <= 1000 or seeds[0] < 0:
             raise ValueError
+        seeds = list(seeds)
     except ValueError:
-        p.error(f"--seeds must be A-B with 0 <= A <= B, such as 100-109, got {opts.seeds!r}")
+        p.error(f"--seeds must be A-B with 0 <= A <= B, at most 1,000 seeds, such as 100-109, got {opts.seeds!r}")
     engines = opts.engines.split(",")
     if bad := [e for e in engines if e not in ENGINES]:
         p.error(f"--engines: unknown {', '.join(bad)}; choose from {', '.join(ENGINES)}")
+    if missing := [e for e in engines if not engine_version(e)]:
+        p.error(f"--engines: {', '.join(missing)} is not installed (pip install -r requirements.txt)")
+    if len(set(engines)) < len(engines):
+        p.error(f"--engines names an engine twice: {opts.engines}")
     try:
         frictions = [None if f == "course" else float(f) for f in opts.frictions.split(",")]
     except ValueError:
         p.error(f"--frictions must be 'course' and/or numbers, comma-separated, got {opts.frictions!r}")
+    if bad := [f for f in frictions if f is not None and not (math.isfinite(f) and 0 < f <= 2)]:
+        p.error(f"--frictions: {', '.join(map(str, bad))} is not a dry friction coefficient (above 0, at most 2)")
+    if len({'course' if f is None else f'{f:g}' for f in frictions}) < len(frictions):
+        p.error(f"--frictions names a coefficient twice: {opts.frictions}")
     if not (math.isfinite(opts.run_up) and 0.5 <= opts.run_up <= 10):
         p.error(f"--run-up must be 0.5 to 10 m (room for the stance and a few strides), got {opts.run_up}")
     if not (math.isfinite(opts.heading_gain) and opts.heading_gain >= 0):
         p.error(f"--heading-gain must be a number >= 0, got {opts.heading_gain}")
     try:
         subjects = [run_subject(r) for r in opts.runs] + [gait_subject(g) for g in opts.gait or ["all_terrain"]]
+        subjects = [replace(s, name=f"{s.name}, heading gain {s.gait.heading_gain:g}") if s.gait.heading_gain else s
+                    for s in subjects]  # a gait that steers already says so
         subjects += [replace(s, name=f"{s.name}, heading gain {opts.heading_gain:g}",
                              gait=replace(s.gait, heading_gain=opts.heading_gain))
-                     for s in subjects if opts.heading_gain > 0]
+                     for s in subjects if opts.heading_gain > 0 and not s.gait.heading_gain]
         courses = probe_courses(opts.run_up, frictions, opts.out)
     except (ValueError, OSError, CourseError) as err:  # a bad run folder, genome or friction: named
         print(f"incline_probe: {err}", file=sys.stderr)
@@ -137,7 +148,8 @@ def main(argv=None) -> int:
     if opts.workers == 1:
         walks = {key: walk(spec) for key, spec in jobs.items()}
     else:
-        with ProcessPoolExecutor(opts.workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        with ProcessPoolExecutor(opts.workers, mp_context=multiprocessing.get_context("spawn"),
+                                 initializer=_exit_with_parent) as pool:  # no orphans if this process is killed
             walks = dict(zip(jobs, pool.map(walk, jobs.values(), chunksize=4)))
     rows = []
     for i, s in enumerate(subjects):

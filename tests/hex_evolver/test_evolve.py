@@ -103,11 +103,12 @@ def test_a_trial_recorded_through_the_graph_reproduces_when_resimulated_in_proce
     assert outcome.rerun.as_dict() == record["result"]
 
 
-def test_worker_graphs_and_in_process_give_the_same_run(graph_run, tmp_path):
+def test_worker_graphs_and_in_process_give_the_same_run(graph_run, tmp_path, capsys):
     """The run through two worker graphs is the in-process run (one graph worker against in process:
     test_evaluator_contract; 1 or 2 in-process workers, per optimizer: test_it_gives_the_same_run_...)."""
     assert evolve([*TINY, "--workers", "2", "--inproc", "--out", str(tmp_path), "--name", "inproc", "--no-record",
                    "--no-report"]) == 0
+    assert "timing.csv, individuals.jsonl)" in capsys.readouterr().out  # no recordings named where none were made
     two = {k: (r["genome"], r["result"]) for k, r in records(graph_run).items()}
     assert {k: (r["genome"], r["result"]) for k, r in records(tmp_path / "inproc").items()} == two
 

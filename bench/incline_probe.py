@@ -40,7 +40,7 @@ from hex_common.frames import roll_pitch_yaw
 from hex_evolver.trials.inproc import _exit_with_parent, run_inproc
 from hex_sim.course import CourseError, load_course
 from hex_sim.materials import pair
-from hex_sim.world import ENGINES, PhysicsConfig, engine_version
+from hex_sim.world import ENGINES, PhysicsConfig, engine_version, make_world
 from _cli import count, trial_duration  # bench/_cli.py
 
 
@@ -70,6 +70,9 @@ def probe_courses(run_up: float, frictions: list[float | None], out: Path) -> di
     return files
 
 
+_WORLDS: dict = {}  # per process: one World per physics configuration, reused across walks (a reset restores it)
+
+
 def walk(spec: TrialSpec) -> dict:
     """One trial, with the base's furthest x and its most nose-up pitch on the way (the result keeps neither)."""
     seen = {"furthest_x": -math.inf, "nose_up_deg": 0.0}
@@ -78,7 +81,9 @@ def walk(spec: TrialSpec) -> dict:
         seen["furthest_x"] = max(seen["furthest_x"], float(state.base_position[0]))
         seen["nose_up_deg"] = max(seen["nose_up_deg"], -math.degrees(roll_pitch_yaw(state.base_orientation)[1]))
 
-    r = run_inproc(spec, observer=observe)
+    if (world := _WORLDS.get(spec.physics)) is None:
+        world = _WORLDS[spec.physics] = make_world(physics=spec.physics)
+    r = run_inproc(spec, world, observe)
     return {"seed": spec.seed, "end_reason": r.end_reason, "detail": r.detail, "distance": r.distance,
             "elapsed": r.elapsed, **seen}
 

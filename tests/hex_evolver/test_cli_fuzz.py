@@ -46,7 +46,7 @@ REPLAY_MODES = {  # a mode's own options mostly, so most examples get past argpa
 REPORT = {"--generations": ["0-2", "2-0", "x", "-1", ""], "--unseen": NUMBERS, "--workers": NUMBERS}
 TRANSFER = {
     "--gait": ["all_terrain", "nonexistent"], "--engines": ["pybullet,mujoco", "mujoco", "ode,mujoco", ""],
-    "--seeds": ["100-109", "9-1", "x", "-1"], "--course": ["paper", "moon"], "--duration": NUMBERS,
+    "--seeds": ["100-109", "9-1", "x", "-1", "0-1000"], "--course": ["paper", "moon"], "--duration": NUMBERS,
     "--generation": NUMBERS, "--genomes": NUMBERS, "--workers": NUMBERS, "--json": ["/dev/null/t.json", "t.txt"],
     "--heading-gain": NUMBERS,
 }

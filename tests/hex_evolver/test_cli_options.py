@@ -46,3 +46,5 @@ def test_values_are_refused_naming_the_option_and_the_file_where_it_is_wrong(tmp
     (tmp_path / "afile").write_text("")
     assert trial(["--genome", "all_terrain", "--inproc", "--record", str(tmp_path / "afile" / "t.mcap")]) == 2
     assert f"{tmp_path / 'afile'} is a file, not a folder" in capsys.readouterr().err
+    assert transfer(["runs/nowhere", "--seeds", "100-1100"]) == 2  # checked before any run is looked for
+    assert "--seeds 100-1100 is 1001 seeds: at most 1000" in capsys.readouterr().err

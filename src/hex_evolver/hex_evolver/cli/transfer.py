@@ -25,6 +25,7 @@ from hex_sim.world import ENGINES, check_engine
 
 from hex_evolver.cli import check_applies
 from hex_evolver.spec import check_duration
+from hex_evolver.evolution.seeds import MAX_SEEDS
 from hex_evolver.trials.evaluator import MAX_LOCAL_WORKERS
 from hex_evolver.report.transfer import (Subject, check_seeds, gait_subject, generation_genomes, rank_agreement,
                                          older_course, run_subject, score, table, transfer_ratios)
@@ -64,6 +65,9 @@ def _seeds(text: str) -> list[int]:
         raise ValueError(f"--seeds must be A-B such as 100-109, got {text!r}") from None
     if not 0 <= first <= last:
         raise ValueError(f"--seeds {text}: need 0 <= A <= B")
+    if last - first + 1 > MAX_SEEDS:
+        raise ValueError(f"--seeds {text} is {last - first + 1} seeds: at most {MAX_SEEDS} (every gait walks each "
+                         f"seed in every engine), e.g. {first}-{first + MAX_SEEDS - 1}")
     return list(range(first, last + 1))
 
 

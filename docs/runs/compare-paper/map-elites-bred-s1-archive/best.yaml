@@ -1,0 +1,131 @@
+name: map-elites-bred-s1-archive best (generation 6, individual 83)
+result:
+  fitness: 5.707539187651997
+  distance: 6.002053610208638
+  velocity: 0.0949316506161904
+  stability: 0.11176515907580664
+  instability: 0.07947332140615779
+  elapsed: 63.225
+  end_reason: roll
+  detail: roll -45.0 deg beyond 45
+  non_foot_load_share: 0.28596996870801833
+  body_contact_time: 6.762500000000003
+  peak_servo_temperature: 52.79595341815701
+  hottest_servo: j_thigh_lr
+  heading: 1.1740721681371868
+  progress:
+  - 0.875
+  - 1.4
+  - 1.925
+  - 2.175
+  - 2.675
+  - 3.15
+  - 3.85
+  - 4.375
+  - 4.625
+  - 5.1
+  - 5.6
+  - 5.85
+  - 6.35
+  - 6.85
+  - 7.125
+  - 7.625
+  - 8.15
+  - 8.4
+  - 9.025
+  - 9.55
+  - 10.725
+  - 11.975
+  - 12.275
+  - 12.75
+  - 13.925
+  - 14.425
+  - 15.675
+  - 17.2
+  - 17.7
+  - 18.25
+  - 18.85
+  - 20.025
+  - 20.3
+  - 22.275
+  - 24.45
+  - 24.8
+  - 25.275
+  - 25.75
+  - 27.0
+  - 27.4
+  - 27.775
+  - 28.3
+  - 29.375
+  - 31.5
+  - 32.1
+  - 32.425
+  - 32.8
+  - 33.75
+  - 34.55
+  - 35.125
+  - 35.625
+  - 36.5
+  - 37.65
+  - 38.825
+  - 39.275
+  - 39.6
+  - 40.1
+  - 40.775
+  - 45.275
+  - 62.85
+course: paper
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 5.821014672738428
+  front_femur_range: 0.5600093302298168
+  front_femur_shift: -0.025574313016388128
+  front_tibia_period: 1.0
+  front_tibia_phase: 1.111916875193065
+  front_tibia_range: 0.41847526932667223
+  front_tibia_shift: 0.7155916888418854
+  middle_femur_period: 1.0
+  middle_femur_phase: 6.24333899700591
+  middle_femur_range: 0.5997598619253317
+  middle_femur_shift: 0.4953307350634968
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 0.9409896598443487
+  middle_tibia_range: 0.544115377302335
+  middle_tibia_shift: 0.5489180011064734
+  rear_femur_period: 1.0
+  rear_femur_phase: 5.9362371861271415
+  rear_femur_range: 0.4523304722182377
+  rear_femur_shift: 1.0
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 1.6874443317478922
+  rear_tibia_range: 0.03782727107564572
+  rear_tibia_shift: 0.22469608947657838
+genome:
+- 1.0
+- 5.821014672738428
+- 0.5600093302298168
+- -0.025574313016388128
+- 1.0
+- 1.111916875193065
+- 0.41847526932667223
+- 0.7155916888418854
+- 1.0
+- 6.24333899700591
+- 0.5997598619253317
+- 0.4953307350634968
+- 1.0
+- 0.9409896598443487
+- 0.544115377302335
+- 0.5489180011064734
+- 1.0
+- 5.9362371861271415
+- 0.4523304722182377
+- 1.0
+- 1.0
+- 1.6874443317478922
+- 0.03782727107564572
+- 0.22469608947657838

@@ -1,0 +1,131 @@
+name: map-elites-bred-s1 best (generation 1, individual 21)
+result:
+  fitness: 5.76137643771237
+  distance: 6.057926364571826
+  velocity: 0.12158407154183293
+  stability: 0.12692782738270206
+  instability: 0.06878493003625474
+  elapsed: 49.825
+  end_reason: roll
+  detail: roll 45.6 deg beyond 45
+  non_foot_load_share: 0.48012125303430786
+  body_contact_time: 12.708333333333407
+  peak_servo_temperature: 46.905049797197194
+  hottest_servo: j_thigh_lm
+  heading: -1.2687636978202657
+  progress:
+  - 0.85
+  - 1.35
+  - 1.9
+  - 2.2
+  - 2.825
+  - 3.275
+  - 3.925
+  - 4.45
+  - 4.825
+  - 5.175
+  - 5.55
+  - 5.8
+  - 6.275
+  - 6.6
+  - 7.1
+  - 7.675
+  - 8.175
+  - 8.425
+  - 9.45
+  - 10.075
+  - 10.925
+  - 11.45
+  - 12.15
+  - 12.6
+  - 13.075
+  - 14.35
+  - 15.875
+  - 16.8
+  - 17.725
+  - 18.45
+  - 19.875
+  - 20.675
+  - 20.925
+  - 21.85
+  - 22.2
+  - 23.325
+  - 23.875
+  - 24.55
+  - 25.325
+  - 26.225
+  - 26.775
+  - 27.05
+  - 27.725
+  - 28.375
+  - 29.075
+  - 29.65
+  - 30.75
+  - 32.45
+  - 33.375
+  - 34.475
+  - 35.7
+  - 36.35
+  - 37.625
+  - 38.225
+  - 38.75
+  - 39.05
+  - 39.525
+  - 40.175
+  - 41.525
+  - 45.2
+course: paper
+seed: 0
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 5.681589165892537
+  front_femur_range: 0.8175161905948162
+  front_femur_shift: 0.8956893343110472
+  front_tibia_period: 1.0
+  front_tibia_phase: 0.5786671868378956
+  front_tibia_range: 0.0
+  front_tibia_shift: 0.10880395524224279
+  middle_femur_period: 1.0
+  middle_femur_phase: 0.6487491287066476
+  middle_femur_range: 1.2308158068151864
+  middle_femur_shift: 1.0
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 5.462386518844805
+  middle_tibia_range: 1.0605034799636075
+  middle_tibia_shift: 0.2501820213415159
+  rear_femur_period: 1.0
+  rear_femur_phase: 4.657163783590823
+  rear_femur_range: 0.3024439251140059
+  rear_femur_shift: 0.6894460019879556
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 4.881211051681455
+  rear_tibia_range: 0.03942556782711441
+  rear_tibia_shift: 0.4972307095095823
+genome:
+- 1.0
+- 5.681589165892537
+- 0.8175161905948162
+- 0.8956893343110472
+- 1.0
+- 0.5786671868378956
+- 0.0
+- 0.10880395524224279
+- 1.0
+- 0.6487491287066476
+- 1.2308158068151864
+- 1.0
+- 1.0
+- 5.462386518844805
+- 1.0605034799636075
+- 0.2501820213415159
+- 1.0
+- 4.657163783590823
+- 0.3024439251140059
+- 0.6894460019879556
+- 1.0
+- 4.881211051681455
+- 0.03942556782711441
+- 0.4972307095095823

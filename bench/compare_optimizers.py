@@ -10,6 +10,8 @@ the paper's 4,600 by default), once per optimizer seed (`--runs`, seeds 0, 1, ..
 in --configs gives that configuration N seeds; the runs go seed by seed, so an interrupted
 comparison has every configuration's first seed before any second):
     paper            the paper's EA, one training seed (the paper's setting)
+    paper-feet       the same, but a trial ends (body_contact) when the thorax drags 1 s without a
+                     break (--max-body-contact), so selection keeps the belly off the ground
     paper-train5     the paper's EA, 5 training seeds (mean fitness), population / 5
     paper-random5    the same with --randomize (the phantomx-1 dynamics profile)
     cmaes            CMA-ES, one training seed
@@ -29,7 +31,9 @@ run again until done; `--finished-only` starts nothing and tables the runs finis
 A finished configuration's cost is kept in its last run folder (compare-cost.json), so its
 summary files alone (as in docs/runs/compare-paper/) table it again.
 A second table says how each chosen genome's test walks ended (turned, tipped, backed up, a servo
-shut down, the time limit) and at what distances. Writes OUT/comparison.json and OUT/comparison.md
+shut down, the time limit) and at what distances; a third what carried the robot: how much of the
+ground's push went through the shins, femurs and thorax instead of the feet, and how long the
+thorax lay on the ground (a gait the real robot should not walk, however far it gets). Writes OUT/comparison.json and OUT/comparison.md
 (the tables; with other --test-seeds A-B, OUT/comparison-seeds-A-B.json and .md) and prints the
 tables. Each run folder keeps its test walks by seed (compare-test-ENGINE.json), so another
 range walks only the seeds not walked before.
@@ -59,13 +63,15 @@ from _cli import count, trial_duration  # bench/_cli.py
 
 COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
 DEFAULT_TEST_SEEDS = "100-109"
-CONFIGS = ("paper", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
+CONFIGS = ("paper", "paper-feet", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
+FEET_BODY_CONTACT = 1.0  # [s] paper-feet: a trial ends (body_contact) when the thorax drags this long
 
 
 def _phases(name: str, budget: int, population: int):
     """[(run suffix, hex-evolve options)] of one configuration at `budget` trials."""
-    if name == "paper":
-        return [("", ["--optimizer", "paper", "--population", str(population)], budget // population)]
+    if name in ("paper", "paper-feet"):
+        extra = ["--max-body-contact", str(FEET_BODY_CONTACT)] if name == "paper-feet" else []
+        return [("", ["--optimizer", "paper", "--population", str(population), *extra], budget // population)]
     if name in ("paper-train5", "paper-random5"):
         pop = max(2, population // 5)
         extra = ["--randomize"] if name == "paper-random5" else []
@@ -211,6 +217,24 @@ def ends_table(rows: list[dict], engines: list[str]) -> str:
     return "\n".join(out)
 
 
+def contacts_table(rows: list[dict], engines: list[str]) -> str:
+    """What carried the robot in each chosen genome's test walks, per engine: the share of the ground's
+    normal impulse through links other than the feet (median over the walks, 10th-90th percentile) and
+    the share of the walk with the thorax on the ground (median). Only the feet should touch: the
+    shipped gaits on flat ground put at most 2 % off the feet (README, "Only the feet touch")."""
+    def carried(results: list[dict]) -> str:
+        off = np.array([t["non_foot_load_share"] for t in results])
+        belly = np.array([t["body_contact_time"] / t["elapsed"] if t["elapsed"] > 0 else 0.0 for t in results])
+        return (f"{100 * np.median(off):.0f} % ({100 * np.percentile(off, 10):.0f}-{100 * np.percentile(off, 90):.0f}) | "
+                f"{100 * np.median(belly):.0f} %")
+    out = ["| configuration | optimizer seed | "
+           + " | ".join(f"{e}: ground impulse off the feet, median (10th-90th percentile) | {e}: thorax on the ground, "
+                        f"median share of the walk" for e in engines) + " |",
+           "|" + "---|" * (2 + 2 * len(engines))]
+    out += [f"| {r['config']} | {r['seed']} | {' | '.join(carried(r['tests'][e]) for e in engines)} |" for r in _by_config(rows)]
+    return "\n".join(out)
+
+
 def _selection_seeds(plan: list[tuple[str, int]]) -> set[int]:
     """Every course seed a planned run trains or validates on (the common test seeds must avoid them)."""
     used = set()
@@ -270,7 +294,7 @@ def main(argv=None) -> int:
         print(f"no run of {opts.configs} has finished in {opts.out}")
         return 0
     test_chosen(rows, seeds, engines, opts)
-    text = table(rows, seeds, engines) + "\n\n" + ends_table(rows, engines)
+    text = table(rows, seeds, engines) + "\n\n" + ends_table(rows, engines) + "\n\n" + contacts_table(rows, engines)
     if len(rows) < len(plan):
         text += f"\n\n{len(rows)} of the {len(plan)} runs {'has' if len(rows) == 1 else 'have'} finished."
     today = load_course("paper").version

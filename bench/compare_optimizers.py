@@ -10,6 +10,8 @@ the paper's 4,600 by default), once per optimizer seed (`--runs`, seeds 0, 1, ..
 in --configs gives that configuration N seeds; the runs go seed by seed, so an interrupted
 comparison has every configuration's first seed before any second):
     paper            the paper's EA, one training seed (the paper's setting)
+    paper-feet       the same, but a trial ends (body_contact) when the thorax drags 1 s without a
+                     break (--max-body-contact), so selection keeps the belly off the ground
     paper-train5     the paper's EA, 5 training seeds (mean fitness), population / 5
     paper-random5    the same with --randomize (the phantomx-1 dynamics profile)
     cmaes            CMA-ES, one training seed
@@ -61,13 +63,15 @@ from _cli import count, trial_duration  # bench/_cli.py
 
 COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
 DEFAULT_TEST_SEEDS = "100-109"
-CONFIGS = ("paper", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
+CONFIGS = ("paper", "paper-feet", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
+FEET_BODY_CONTACT = 1.0  # [s] paper-feet: a trial ends (body_contact) when the thorax drags this long
 
 
 def _phases(name: str, budget: int, population: int):
     """[(run suffix, hex-evolve options)] of one configuration at `budget` trials."""
-    if name == "paper":
-        return [("", ["--optimizer", "paper", "--population", str(population)], budget // population)]
+    if name in ("paper", "paper-feet"):
+        extra = ["--max-body-contact", str(FEET_BODY_CONTACT)] if name == "paper-feet" else []
+        return [("", ["--optimizer", "paper", "--population", str(population), *extra], budget // population)]
     if name in ("paper-train5", "paper-random5"):
         pop = max(2, population // 5)
         extra = ["--randomize"] if name == "paper-random5" else []

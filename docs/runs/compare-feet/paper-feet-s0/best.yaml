@@ -1,0 +1,135 @@
+name: paper-feet-s0 best (generation 7, individual 17)
+result:
+  fitness: 5.946311572807703
+  distance: 6.251262120092262
+  velocity: 0.1598788266008251
+  stability: 0.1522511744010897
+  instability: 0.05568093835293548
+  elapsed: 39.1
+  end_reason: pitch
+  detail: pitch -70.5 deg beyond 70
+  non_foot_load_share: 0.1711551901900758
+  body_contact_time: 1.629166666666664
+  peak_servo_temperature: 38.865527235171285
+  hottest_servo: j_thigh_rm
+  heading: -0.4950689269733997
+  progress:
+  - 0.6
+  - 0.9
+  - 1.425
+  - 1.9
+  - 2.175
+  - 2.6
+  - 3.025
+  - 3.45
+  - 3.9
+  - 4.45
+  - 4.9
+  - 5.25
+  - 5.7
+  - 6.225
+  - 6.575
+  - 7.05
+  - 7.575
+  - 8.0
+  - 8.7
+  - 9.375
+  - 9.625
+  - 10.1
+  - 10.625
+  - 11.125
+  - 11.725
+  - 12.05
+  - 12.55
+  - 12.825
+  - 13.3
+  - 13.825
+  - 14.575
+  - 15.0
+  - 15.65
+  - 17.075
+  - 18.175
+  - 18.625
+  - 18.95
+  - 19.475
+  - 19.9
+  - 20.2
+  - 20.7
+  - 21.175
+  - 21.5
+  - 22.025
+  - 22.5
+  - 22.775
+  - 23.3
+  - 23.775
+  - 24.25
+  - 24.95
+  - 26.15
+  - 26.975
+  - 27.4
+  - 27.75
+  - 29.6
+  - 29.775
+  - 30.675
+  - 31.075
+  - 31.475
+  - 32.075
+  - 33.275
+  - 34.025
+  - 36.6
+course: paper
+seed: 0
+course_version: 2
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 0.3265689239653211
+  front_femur_range: 0.607426751314573
+  front_femur_shift: 0.52
+  front_tibia_period: 2.0
+  front_tibia_phase: 2.5913468796900165
+  front_tibia_range: 0.5422085209923051
+  front_tibia_shift: 0.7274425122151004
+  middle_femur_period: 1.0
+  middle_femur_phase: 6.232375660799073
+  middle_femur_range: 0.53
+  middle_femur_shift: 0.18946807635191687
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 1.8733757838560061
+  middle_tibia_range: 0.45770836607388293
+  middle_tibia_shift: 0.17
+  rear_femur_period: 1.0
+  rear_femur_phase: 6.0
+  rear_femur_range: 0.6670743803123366
+  rear_femur_shift: 0.52
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 2.365377652587978
+  rear_tibia_range: 0.6682606079406535
+  rear_tibia_shift: -0.26398151316552776
+genome:
+- 1.0
+- 0.3265689239653211
+- 0.607426751314573
+- 0.52
+- 2.0
+- 2.5913468796900165
+- 0.5422085209923051
+- 0.7274425122151004
+- 1.0
+- 6.232375660799073
+- 0.53
+- 0.18946807635191687
+- 1.0
+- 1.8733757838560061
+- 0.45770836607388293
+- 0.17
+- 1.0
+- 6.0
+- 0.6670743803123366
+- 0.52
+- 1.0
+- 2.365377652587978
+- 0.6682606079406535
+- -0.26398151316552776

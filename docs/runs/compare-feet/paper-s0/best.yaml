@@ -1,0 +1,134 @@
+name: paper-s0 best (generation 4, individual 8)
+result:
+  fitness: 5.923174764388198
+  distance: 6.2270756623418
+  velocity: 0.06918972958157556
+  stability: 0.14905770326976084
+  instability: 0.05708811272841266
+  elapsed: 90.0
+  end_reason: time_limit
+  detail: 90 s
+  non_foot_load_share: 0.0911712171697564
+  body_contact_time: 2.7791666666666655
+  peak_servo_temperature: 56.006149063855275
+  hottest_servo: j_c1_rr
+  heading: 0.16882677991828332
+  progress:
+  - 0.7
+  - 1.325
+  - 1.85
+  - 2.05
+  - 2.6
+  - 3.075
+  - 3.25
+  - 3.75
+  - 3.9
+  - 4.45
+  - 5.0
+  - 5.225
+  - 5.7
+  - 6.175
+  - 6.35
+  - 6.825
+  - 7.05
+  - 7.575
+  - 8.15
+  - 8.35
+  - 8.95
+  - 9.475
+  - 10.05
+  - 10.725
+  - 10.9
+  - 11.3
+  - 11.825
+  - 12.575
+  - 13.125
+  - 13.3
+  - 14.45
+  - 14.9
+  - 15.1
+  - 15.65
+  - 16.3
+  - 16.975
+  - 17.675
+  - 18.25
+  - 18.725
+  - 20.65
+  - 23.225
+  - 23.9
+  - 24.475
+  - 25.025
+  - 25.175
+  - 25.725
+  - 26.275
+  - 27.65
+  - 28.05
+  - 28.25
+  - 28.8
+  - 29.525
+  - 30.725
+  - 31.225
+  - 32.0
+  - 33.15
+  - 34.25
+  - 34.5
+  - 35.3
+  - 35.75
+  - 40.775
+  - 52.8
+course: paper
+seed: 0
+course_version: 2
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 0.769346616445354
+  front_femur_range: 0.53
+  front_femur_shift: 0.5470681739321609
+  front_tibia_period: 2.0
+  front_tibia_phase: 1.3509773268782017
+  front_tibia_range: 0.35
+  front_tibia_shift: 0.17
+  middle_femur_period: 1.0
+  middle_femur_phase: 6.010671513615094
+  middle_femur_range: 0.53
+  middle_femur_shift: 0.52
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 1.7227071729745091
+  middle_tibia_range: 0.313711078034107
+  middle_tibia_shift: 0.17
+  rear_femur_period: 1.0
+  rear_femur_phase: 6.0
+  rear_femur_range: 0.53
+  rear_femur_shift: 0.36449302434316044
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 1.96
+  rear_tibia_range: 0.5157853672341998
+  rear_tibia_shift: 0.3924865813989372
+genome:
+- 1.0
+- 0.769346616445354
+- 0.53
+- 0.5470681739321609
+- 2.0
+- 1.3509773268782017
+- 0.35
+- 0.17
+- 1.0
+- 6.010671513615094
+- 0.53
+- 0.52
+- 1.0
+- 1.7227071729745091
+- 0.313711078034107
+- 0.17
+- 1.0
+- 6.0
+- 0.53
+- 0.36449302434316044
+- 1.0
+- 1.96
+- 0.5157853672341998
+- 0.3924865813989372

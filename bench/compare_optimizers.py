@@ -51,7 +51,7 @@ from pathlib import Path
 import numpy as np
 
 from hex_evolver.cli.evolve import main as evolve
-from hex_evolver.evolution.seeds import seed_sets
+from hex_evolver.evolution.seeds import MAX_SEEDS, seed_sets
 from hex_evolver.report.transfer import INCLINE_FOOT, incline_counts  # the goal line, defined once
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
@@ -275,6 +275,9 @@ def main(argv=None) -> int:
     span = re.fullmatch(r"([0-9]+)(?:-([0-9]+))?", opts.test_seeds.strip())
     if not span or int(span[1]) > int(span[2] or span[1]):
         p.error(f"--test-seeds {opts.test_seeds!r}: give A-B (or A) with whole numbers A <= B, e.g. 100-109")
+    if int(span[2] or span[1]) - int(span[1]) + 1 > MAX_SEEDS:
+        p.error(f"--test-seeds {opts.test_seeds}: at most {MAX_SEEDS} seeds (each chosen genome walks every one in "
+                f"every engine)")
     if opts.population < 2:
         p.error(f"--population {opts.population}: an optimizer needs at least 2 genomes per generation")
     if opts.out.exists() and not opts.out.is_dir():

@@ -3,6 +3,7 @@ import pytest
 
 from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.cli.replay import main as replay
+from hex_evolver.cli.report import main as report
 from hex_evolver.cli.transfer import main as transfer
 from hex_evolver.cli.trial import main as trial
 
@@ -48,3 +49,5 @@ def test_values_are_refused_naming_the_option_and_the_file_where_it_is_wrong(tmp
     assert f"{tmp_path / 'afile'} is a file, not a folder" in capsys.readouterr().err
     assert transfer(["runs/nowhere", "--seeds", "100-1100"]) == 2  # checked before any run is looked for
     assert "--seeds 100-1100 is 1001 seeds: at most 1000" in capsys.readouterr().err
+    assert report(["runs/nowhere", "--unseen", "1001"]) == 2
+    assert "--unseen must be from 0 to 1000" in capsys.readouterr().err

@@ -12,6 +12,7 @@ import re
 import sys
 from pathlib import Path
 
+from hex_evolver.evolution.seeds import MAX_SEEDS
 from hex_evolver.report.document import DEFAULT_GENERATIONS, write_report
 
 
@@ -40,8 +41,9 @@ def parse_range(text: str) -> tuple[int, int]:
 def main(argv: list[str] | None = None) -> int:
     opts = _parse(sys.argv[1:] if argv is None else argv)
     try:
-        if opts.unseen < 0 or opts.workers < 1:
-            raise ValueError("--unseen must be 0 or more and --workers at least 1")
+        if not 0 <= opts.unseen <= MAX_SEEDS or opts.workers < 1:
+            raise ValueError(f"--unseen must be from 0 to {MAX_SEEDS} and --workers at least 1, "
+                             f"got --unseen {opts.unseen} --workers {opts.workers}")
         requested = parse_range(DEFAULT_GENERATIONS if opts.generations is None else opts.generations)
         path = write_report(Path(opts.run_dir), requested, opts.generations is not None, opts.unseen, opts.workers,
                             progress=lambda text: print(text, flush=True))

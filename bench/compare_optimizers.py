@@ -32,8 +32,8 @@ A finished configuration's cost is kept in its last run folder (compare-cost.jso
 summary files alone (as in docs/runs/compare-paper/) table it again.
 A second table says how each chosen genome's test walks ended (turned, tipped, backed up, a servo
 shut down, the time limit) and at what distances; a third what carried the robot: how much of the
-ground's push went through the shins, femurs and thorax instead of the feet, and how long the
-thorax lay on the ground (a gait the real robot should not walk, however far it gets). Writes OUT/comparison.json and OUT/comparison.md
+ground's push went through links other than the feet (tibia, femur, coxa, thorax), and how long
+the thorax lay on the ground (a gait the real robot should not walk, however far it gets). Writes OUT/comparison.json and OUT/comparison.md
 (the tables; with other --test-seeds A-B, OUT/comparison-seeds-A-B.json and .md) and prints the
 tables. Each run folder keeps its test walks by seed (compare-test-ENGINE.json), so another
 range walks only the seeds not walked before.
@@ -220,13 +220,19 @@ def ends_table(rows: list[dict], engines: list[str]) -> str:
 def contacts_table(rows: list[dict], engines: list[str]) -> str:
     """What carried the robot in each chosen genome's test walks, per engine: the share of the ground's
     normal impulse through links other than the feet (median over the walks, 10th-90th percentile) and
-    the share of the walk with the thorax on the ground (median). Only the feet should touch: the
-    shipped gaits on flat ground put at most 2 % off the feet (README, "Only the feet touch")."""
+    the share of the walk with the thorax on the ground (median). A walk that ended before its first
+    tick (a servo shut down while the robot settled) says nothing and is left out, counted. Only the
+    feet should touch: the shipped gaits on flat ground put 0.0-0.1 % off them (README, "Only the feet
+    touch"; tested below 2 %)."""
     def carried(results: list[dict]) -> str:
-        off = np.array([t["non_foot_load_share"] for t in results])
-        belly = np.array([t["body_contact_time"] / t["elapsed"] if t["elapsed"] > 0 else 0.0 for t in results])
-        return (f"{100 * np.median(off):.0f} % ({100 * np.percentile(off, 10):.0f}-{100 * np.percentile(off, 90):.0f}) | "
-                f"{100 * np.median(belly):.0f} %")
+        walks = [t for t in results if t["elapsed"] > 0]
+        if not walks:
+            return "- | -"
+        off = np.array([t["non_foot_load_share"] for t in walks])
+        belly = np.array([t["body_contact_time"] / t["elapsed"] for t in walks])
+        left = f"; {len(results) - len(walks)} left out" if len(walks) < len(results) else ""
+        return (f"{100 * np.median(off):.0f} % ({100 * np.percentile(off, 10):.0f}-{100 * np.percentile(off, 90):.0f}"
+                f"{left}) | {100 * np.median(belly):.0f} %")
     out = ["| configuration | optimizer seed | "
            + " | ".join(f"{e}: ground impulse off the feet, median (10th-90th percentile) | {e}: thorax on the ground, "
                         f"median share of the walk" for e in engines) + " |",

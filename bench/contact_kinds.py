@@ -37,6 +37,12 @@ def walk(genome, gait, course: str, seed: int, duration: float, engine: str) -> 
     return totals.by_kind(), result
 
 
+def _label(name: str) -> str:
+    """A run's chosen.yaml or best.yaml by its run folder, another YAML by its path, a shipped gait by name."""
+    path = Path(name)
+    return path.parent.name if path.stem in ("chosen", "best") and path.parent.name else name
+
+
 def main(argv=None) -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("gaits", nargs="+", metavar="GAIT")
@@ -47,8 +53,8 @@ def main(argv=None) -> int:
     opts = p.parse_args(argv)
     try:
         engines = [check_engine(e.strip()) for e in opts.engines.split(",") if e.strip()]
-        if not engines:
-            raise ValueError("--engines names no engine; give e.g. mujoco,pybullet")
+        if not engines or len(set(engines)) < len(engines):
+            raise ValueError(f"--engines {opts.engines!r}: name each engine once, e.g. mujoco,pybullet")
         check_seed(opts.seed)
         load_course(opts.course)
         gaits = [(g, *load_gait(g)) for g in opts.gaits]
@@ -59,7 +65,7 @@ def main(argv=None) -> int:
           + " | ".join(f"{k} [% of the impulse]" for k in LINK_KINDS) + " | thorax down [% of the walk] |")
     print("|" + "---|" * (6 + len(LINK_KINDS)))
     for name, genome, gait in gaits:
-        label = Path(name).parent.name if Path(name).suffix else name  # a run's chosen.yaml by its run
+        label = _label(name)
         for engine in engines:
             shares, r = walk(genome, gait, opts.course, opts.seed, opts.duration, engine)
             print(f"| {label} | {engine} | {r.distance:.2f} | {r.end_reason} | {math.degrees(r.heading):.1f} | "

@@ -33,10 +33,10 @@ summary files alone (as in docs/runs/compare-paper/) table it again.
 A second table says how each chosen genome's test walks ended (turned, tipped, backed up, a servo
 shut down, the time limit) and at what distances; a third what carried the robot: how much of the
 ground's push went through links other than the feet (tibia, femur, coxa, thorax), and how long
-the thorax lay on the ground (a gait the real robot should not walk, however far it gets). Writes OUT/comparison.json and OUT/comparison.md
-(the tables; with other --test-seeds A-B, OUT/comparison-seeds-A-B.json and .md) and prints the
-tables. Each run folder keeps its test walks by seed (compare-test-ENGINE.json), so another
-range walks only the seeds not walked before.
+the thorax lay on the ground (a gait the real robot should not walk, however far it gets).
+Writes OUT/comparison.json and OUT/comparison.md (the tables; with other --test-seeds A-B,
+OUT/comparison-seeds-A-B.json and .md) and prints the tables. Each run folder keeps its test
+walks by seed (compare-test-ENGINE.json), so another range walks only the seeds not walked before.
 """
 from __future__ import annotations
 

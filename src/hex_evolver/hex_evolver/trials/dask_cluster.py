@@ -31,7 +31,7 @@ from pathlib import Path
 
 from hex_evolver.spec import TrialFailed
 
-from .evaluator import MAX_LOCAL_WORKERS, Job, Outcome
+from .evaluator import MAX_LOCAL_WORKERS, Job, Outcome, unwalkable
 from .inproc import _inproc_job
 
 ALLOWED_FAILURES = 3  # lost workers tolerated per trial before its outcome is an error (Dask's own default)
@@ -72,10 +72,8 @@ def _start_graph(decimation: int, options: GraphOptions) -> list[int]:
 
 def _on_graph(job: Job, decimation: int, options: GraphOptions) -> Outcome:
     """The trial on this cluster worker's own worker graph, restarted and run again if it fails."""
-    try:
-        job.spec.load_course()  # a course this machine cannot walk as asked: no new graph would change that
-    except ValueError as err:
-        return Outcome(job.key, None, f"{type(err).__name__}: {err}", "dask")
+    if refused := unwalkable(job, "dask"):
+        return refused
     error = ""
     for _ in range(options.max_attempts):
         try:

@@ -40,6 +40,16 @@ class Outcome:
     record_path: Path | None = None
 
 
+def unwalkable(job: Job, worker: str) -> Outcome | None:
+    """The error Outcome of a job whose course this checkout cannot walk as asked (another course
+    version, a course file gone), None if it can: no retry, restart or new graph would change it."""
+    try:
+        job.spec.load_course()
+    except ValueError as err:
+        return Outcome(job.key, None, f"{type(err).__name__}: {err}", worker)
+    return None
+
+
 @runtime_checkable
 class Evaluator(Protocol):
     def run(self, jobs: Iterable[Job]) -> Iterator[Outcome]:

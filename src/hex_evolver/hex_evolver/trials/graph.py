@@ -12,7 +12,7 @@ import time
 
 from hex_common.network import local_only
 
-from .evaluator import Job, Outcome
+from .evaluator import Job, Outcome, unwalkable
 from hex_evolver.spec import TrialFailed
 
 
@@ -201,10 +201,8 @@ class GraphEvaluator:
 
     def _serve(self, worker: GraphWorker, todo: queue.Queue, done: queue.Queue):
         while (job := todo.get()) is not None:
-            try:
-                job.spec.load_course()  # a course this checkout cannot walk as asked: no restart would change that
-            except ValueError as err:
-                done.put(Outcome(job.key, None, f"{type(err).__name__}: {err}", worker.name))
+            if refused := unwalkable(job, worker.name):
+                done.put(refused)
                 continue
             try:
                 done.put(worker.run(job))

@@ -44,14 +44,13 @@ import argparse
 import json
 import os
 import platform
-import re
 import sys
 from pathlib import Path
 
 import numpy as np
 
 from hex_evolver.cli.evolve import main as evolve
-from hex_evolver.evolution.seeds import MAX_SEEDS, seed_sets
+from hex_evolver.evolution.seeds import parse_seed_range, seed_sets
 from hex_evolver.report.transfer import INCLINE_FOOT, incline_counts  # the goal line, defined once
 from hex_evolver.spec import TrialSpec
 from hex_evolver.trials.evaluator import Job
@@ -278,17 +277,14 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=Path("runs/compare"))
     p.add_argument("--finished-only", action="store_true", help="start nothing; table the runs finished so far")
     opts = p.parse_args(argv)
-    span = re.fullmatch(r"([0-9]+)(?:-([0-9]+))?", opts.test_seeds.strip())
-    if not span or int(span[1]) > int(span[2] or span[1]):
-        p.error(f"--test-seeds {opts.test_seeds!r}: give A-B (or A) with whole numbers A <= B, e.g. 100-109")
-    if int(span[2] or span[1]) - int(span[1]) + 1 > MAX_SEEDS:
-        p.error(f"--test-seeds {opts.test_seeds}: at most {MAX_SEEDS} seeds (each chosen genome walks every one in "
-                f"every engine)")
+    try:
+        seeds = parse_seed_range(opts.test_seeds, "--test-seeds")
+    except ValueError as err:
+        p.error(str(err))
     if opts.population < 2:
         p.error(f"--population {opts.population}: an optimizer needs at least 2 genomes per generation")
     if opts.out.exists() and not opts.out.is_dir():
         p.error(f"--out {opts.out} is a file: give a folder for the runs (it is created if missing)")
-    seeds = list(range(int(span[1]), int(span[2] or span[1]) + 1))
     engines = list(dict.fromkeys([opts.engine, "pybullet"]))
     try:
         plan = _plan(opts.configs, opts.runs)

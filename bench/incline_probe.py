@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hex_evolver.evolution.seeds import MAX_SEEDS
+from hex_evolver.evolution.seeds import parse_seed_range
 from hex_evolver.report.transfer import gait_subject, run_subject
 from hex_evolver.spec import TrialSpec
 from hex_common.frames import roll_pitch_yaw
@@ -110,13 +110,9 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=Path("runs/incline-probe"))
     opts = p.parse_args(argv)
     try:
-        a, _, b = opts.seeds.partition("-")
-        seeds = range(int(a), int(b or a) + 1)
-        if not 1 <= len(seeds) <= MAX_SEEDS or seeds[0] < 0:
-            raise ValueError
-        seeds = list(seeds)
-    except ValueError:
-        p.error(f"--seeds must be A-B with 0 <= A <= B, at most {MAX_SEEDS} seeds, such as 100-109, got {opts.seeds!r}")
+        seeds = parse_seed_range(opts.seeds, "--seeds")
+    except ValueError as err:
+        p.error(str(err))
     engines = opts.engines.split(",")
     if bad := [e for e in engines if e not in ENGINES]:
         p.error(f"--engines: unknown {', '.join(bad)}; choose from {', '.join(ENGINES)}")

@@ -25,7 +25,7 @@ from hex_sim.world import ENGINES, check_engine
 
 from hex_evolver.cli import check_applies
 from hex_evolver.spec import check_duration
-from hex_evolver.evolution.seeds import MAX_SEEDS
+from hex_evolver.evolution.seeds import parse_seed_range
 from hex_evolver.trials.evaluator import MAX_LOCAL_WORKERS
 from hex_evolver.report.transfer import (Subject, check_seeds, gait_subject, generation_genomes, rank_agreement,
                                          older_course, run_subject, score, table, transfer_ratios)
@@ -57,20 +57,6 @@ def _parse(argv):
     return opts
 
 
-def _seeds(text: str) -> list[int]:
-    a, _, b = text.partition("-")
-    try:
-        first, last = int(a), int(b or a)
-    except ValueError:
-        raise ValueError(f"--seeds must be A-B such as 100-109, got {text!r}") from None
-    if not 0 <= first <= last:
-        raise ValueError(f"--seeds {text}: need 0 <= A <= B")
-    if last - first + 1 > MAX_SEEDS:
-        raise ValueError(f"--seeds {text} is {last - first + 1} seeds: at most {MAX_SEEDS} (every gait walks each "
-                         f"seed in every engine), e.g. {first}-{first + MAX_SEEDS - 1}")
-    return list(range(first, last + 1))
-
-
 def _steered(subject: Subject, gain: float) -> Subject:
     try:
         gait = replace(subject.gait, heading_gain=gain)
@@ -90,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
         if not 1 <= opts.workers <= MAX_LOCAL_WORKERS:
             raise ValueError(f"--workers must be from 1 to {MAX_LOCAL_WORKERS}, got {opts.workers}")
         check_duration(opts.duration, "--duration")
-        seeds = _seeds(opts.seeds)
+        seeds = parse_seed_range(opts.seeds, "--seeds")
         load_course(opts.course)  # an unknown course is refused before any trial
         if opts.json:
             check_output_file(opts.json, "--json")

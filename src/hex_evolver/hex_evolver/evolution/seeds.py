@@ -48,6 +48,22 @@ MAX_SEEDS = 1000
 built once when a run is checked (2 ms each on the paper course)."""
 
 
+def parse_seed_range(text: str, option: str) -> list[int]:
+    """The course seeds A..B of `A-B` (or `A`), as the seed-range options take them; ValueError naming
+    `option` unless 0 <= A <= B and the range holds at most MAX_SEEDS seeds."""
+    a, _, b = text.strip().partition("-")
+    try:
+        first, last = int(a), int(b or a)
+    except ValueError:
+        raise ValueError(f"{option} must be A-B such as 100-109, got {text!r}") from None
+    if not 0 <= first <= last:
+        raise ValueError(f"{option} {text}: need 0 <= A <= B")
+    if last - first + 1 > MAX_SEEDS:
+        raise ValueError(f"{option} {text} is {last - first + 1} seeds: at most {MAX_SEEDS} (each is walked by every "
+                         f"gait in every engine), e.g. {first}-{first + MAX_SEEDS - 1}")
+    return list(range(first, last + 1))
+
+
 def seed_sets(course_seed: int, train: int, test: int, validation: int) -> dict[str, list[int]]:
     for name, n, least in (("train-seeds", train, 1), ("test-seeds", test, 0), ("validation-seeds", validation, 0)):
         if isinstance(n, bool) or not isinstance(n, int) or not least <= n <= MAX_SEEDS:

@@ -19,14 +19,15 @@ EVOLVE = {
     "--seed": NUMBERS, "--seed-gait": ["all_terrain", "nonexistent", "/dev/null"],
     "--optimizer": ["paper", "cmaes", "map-elites", "ga"], "--genes": ["paper", "extended", "all"],
     "--mutation-sigma": NUMBERS, "--workers": NUMBERS, "--worker": ["ns1", "bad ns!", ""], "--horizon": NUMBERS,
-    "--max-body-contact": NUMBERS, "--record-rate": NUMBERS, "--name": ["r", "../up", "", "a/b"],
+    "--max-body-contact": NUMBERS, "--max-drag-share": NUMBERS, "--record-rate": NUMBERS, "--name": ["r", "../up", "", "a/b"],
     "--resume": ["", "/nonexistent/run"], "--seed-from": ["/nonexistent/repertoire"], "--randomize": ["phantomx-1", "moon"],
     "--heading-gain": NUMBERS, "--inproc": None, "--no-record": None, "--resample-seeds": None,
     "--process-per-node": None,
 }
 TRIAL = {
     "--course": ["paper", "moon"], "--seed": NUMBERS, "--duration": NUMBERS, "--genome-convention": ["here", "gazebo"],
-    "--max-body-contact": NUMBERS, "--randomize": ["phantomx-1", "moon"], "--engine": ["pybullet", "ode"],
+    "--max-body-contact": NUMBERS, "--max-drag-share": NUMBERS, "--randomize": ["phantomx-1", "moon"],
+    "--engine": ["pybullet", "ode"],
     "--timeout": NUMBERS, "--horizon": NUMBERS, "--live-rate": NUMBERS, "--heading-gain": NUMBERS, "--inproc": None,
     "--single-process": None,
 }

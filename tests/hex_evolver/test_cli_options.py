@@ -51,3 +51,17 @@ def test_values_are_refused_naming_the_option_and_the_file_where_it_is_wrong(tmp
     assert "--seeds 100-1100 is 1001 seeds: at most 1000" in capsys.readouterr().err
     assert report(["runs/nowhere", "--unseen", "1001"]) == 2
     assert "--unseen must be from 0 to 1000" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("value", ["0", "1", "1.5", "-0.2", "nan", "inf"])
+def test_a_drag_share_outside_0_to_1_is_refused_naming_the_option_before_anything_runs(tmp_path, capsys, value):
+    assert trial(["--genome", "all_terrain", "--inproc", "--duration", "1", "--max-drag-share", value]) == \
+        (0 if value == "inf" else 2)
+    err = capsys.readouterr().err
+    if value != "inf":  # inf: off, as leaving it out is (hex-trial's default)
+        assert "--max-drag-share: max_drag_share must be a share between 0 and 1, e.g. 0.3" in err
+        assert "leave it out for off" in err and "Traceback" not in err
+    assert evolve(["--inproc", "--out", str(tmp_path), "--name", "r", "--max-drag-share", value]) == 2
+    err = capsys.readouterr().err
+    assert "--max-drag-share: max_drag_share must be a share between 0 and 1" in err and "Traceback" not in err
+    assert not (tmp_path / "r").exists()

@@ -446,3 +446,24 @@ def test_a_run_name_that_would_leave_out_is_refused(tmp_path, capsys, name):
     assert evolve([*TINY, "--inproc", "--out", str(out), "--name", name]) == 2
     assert "a run's name is one folder name inside --out" in capsys.readouterr().err
     assert not any(tmp_path.rglob("config.json")) and not (tmp_path.parent / "escaped").exists()
+
+
+def test_a_run_with_a_drag_limit_ends_every_trial_that_drags_and_records_the_limit(tmp_path, capsys):
+    """Generation 0 mutates a gait that drags ~45 % of its load: every trial that went past 30 % over 2 s was
+    ended there (and no other), each recording can run again with the limit, and a resume cannot change it."""
+    data = Path(__file__).resolve().parents[1] / "data"
+    args = ["--inproc", "--workers", "1", "--population", "4", "--generations", "1", "--duration", "4",
+            "--course", "flat", "--seed-gait", str(data / "dragging.yaml"), "--max-drag-share", "0.3",
+            "--test-seeds", "0", "--validation-seeds", "1", "--no-report", "--out", str(tmp_path), "--name", "drag"]
+    assert evolve(args) == 0
+    run = tmp_path / "drag"
+    assert json.loads((run / "config.json").read_text())["max_drag_share"] == 0.3
+    results = [r["result"] for r in records(run).values()]
+    assert any(r["end_reason"] == "drag" for r in results)
+    assert all((r["end_reason"] == "drag") == (r["peak_drag_share"] > 0.3) for r in results)
+    rec = load_recording(sorted((run / "trials").glob("*.mcap"))[0])
+    assert rec.metadata["max_drag_share"] == 0.3 and rec.spec().max_drag_share == 0.3
+    capsys.readouterr()
+    with pytest.raises(SystemExit):
+        evolve(["--resume", str(run), "--max-drag-share", "0.5"])
+    assert "--max-drag-share does nothing here: --resume continues the run" in capsys.readouterr().err

@@ -1,6 +1,9 @@
 """hex-replay: recorded trials replayed over DDS, re-run from their metadata, rendered; damaged files refused."""
 import json
+import math
 import os
+from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,6 +17,9 @@ from hex_evolver.cli.replay import main as replay
 from hex_evolver.recording.video import VideoError
 from hex_listener.fitness import TrialResult
 from hex_common.robot_model import MODEL_VERSION
+
+
+DATA = Path(__file__).resolve().parents[1] / "data"
 
 
 def first_trial(run):
@@ -45,7 +51,7 @@ def rewrite(src, dst, drop=(), **metadata_changes):
 def test_a_recording_carries_everything_needed_to_run_it_again(small_run):
     rec = load_recording(first_trial(small_run))
     meta = rec.metadata
-    assert meta["format"] == 5 and meta["dynamics"] is None and meta["model"] == MODEL_VERSION and meta["course"] == "paper" and meta["seed"] == 0
+    assert meta["format"] == 6 and meta["dynamics"] is None and meta["model"] == MODEL_VERSION and meta["course"] == "paper" and meta["seed"] == 0
     assert "step_field" in meta["course_yaml"] and meta["physics"]["physics_rate"] == 240.0
     assert meta["physics"]["engine"] == "pybullet" and meta["engine_version"] == "3.2.7"
     record = json.loads((small_run / "individuals.jsonl").read_text().splitlines()[0])
@@ -272,6 +278,27 @@ def test_a_format_1_recording_runs_again_with_the_named_course_and_default_physi
     assert resimulate(rec).reproduced
 
 
+def test_a_drag_limited_trial_records_its_limit_and_runs_again_to_the_same_end(tmp_path):
+    from hex_evolver.cli.trial import main as trial
+
+    path = tmp_path / "drag.mcap"
+    assert trial(["--genome", str(DATA / "dragging.yaml"), "--course", "flat", "--duration", "6",
+                  "--max-drag-share", "0.3", "--inproc", "--record", str(path)]) == 0
+    rec = load_recording(path)
+    assert rec.metadata["max_drag_share"] == 0.3 and rec.result().end_reason == "drag"
+    assert rec.spec().max_drag_share == 0.3 and resimulate(rec).reproduced
+    # a format-5 recording has no limit (and no peak_drag_share figure): it runs again with the limit off, walks
+    # on to the time limit, and is compared on the figures it has
+    old = tmp_path / "format5.mcap"
+    rewrite(path, old, drop=("max_drag_share",), format=5)
+    outcome = resimulate(load_recording(old))
+    assert load_recording(old).spec().max_drag_share == math.inf and outcome.rerun.end_reason == "time_limit"
+    assert any(m.startswith("end_reason:") for m in outcome.mismatches)
+    changed = replace(outcome.recorded, peak_drag_share=0.9)  # a figure the recording would not have
+    assert compare_results(outcome.recorded, changed, figures={"distance", "end_reason"}) == []
+    assert compare_results(outcome.recorded, changed)[0].startswith("peak_drag_share: recorded")
+
+
 def test_a_recording_of_an_older_robot_model_is_not_re_run_but_still_renders(small_run, tmp_path, capsys):
     old = tmp_path / "model1.mcap"
     rewrite(first_trial(small_run), old, drop=("model",))
@@ -288,7 +315,7 @@ _JSON = st.recursive(st.none() | st.booleans() | st.integers(-10**12, 10**12) | 
                      | st.text(max_size=12), lambda inner: st.lists(inner, max_size=4)
                      | st.dictionaries(st.text(max_size=8), inner, max_size=4), max_leaves=8)
 _KEYS = ["format", "model", "genome", "gait", "course", "course_yaml", "seed", "duration", "physics",
-         "max_body_contact", "dynamics", "engine_version"]
+         "max_body_contact", "max_drag_share", "dynamics", "engine_version"]
 
 
 @pytest.fixture(scope="module")

@@ -176,6 +176,7 @@ def test_the_report_shows_the_best_gaits_servo_load_from_a_real_trial(written_re
     for joint, share, temp in zip(JOINT_NAMES, load.share_at_limit, load.peak_temperature):
         assert f"| {joint} |" in section and f"| {100 * share:.1f} | {temp:.1f} |" in section
     assert f"{100 * load.result.non_foot_load_share:.1f} % of the normal impulse" in section
+    assert f"over its worst 2 s, {100 * load.result.peak_drag_share:.0f} % went through the thorax" in section
     assert load.peak_temperature.min() >= 25.0  # the servos start at ambient and only warm up
 
 

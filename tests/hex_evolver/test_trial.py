@@ -78,7 +78,8 @@ TIPPING = {"course": str(DATA / "boulders.yaml"), "seed": 2}  # 25 cm cells: the
 @pytest.mark.parametrize("gait, where, reason, horizon", [
     ("all_terrain", TIPPING, "roll", 1),
     ("all_terrain", TIPPING, "roll", 400),
-    (str(DATA / "overloading.yaml"), {"course": "paper"}, "servo_shutdown", 1)])
+    (str(DATA / "overloading.yaml"), {"course": "paper"}, "servo_shutdown", 1),
+    (str(DATA / "dragging.yaml"), {"course": "flat", "max_drag_share": 0.3}, "drag", 1)])
 def test_graph_and_in_process_agree_when_the_trial_ends_early(gait, where, reason, horizon):
     """Also when the sim's tick report ends it (a servo's Alarm Shutdown, with the contact figures), and
     in the middle of a horizon: the listener ends the trial at its tick, whatever the sim stepped beyond."""
@@ -86,6 +87,19 @@ def test_graph_and_in_process_agree_when_the_trial_ends_early(gait, where, reaso
     graph, inproc = run_graph(s, horizon=horizon), run_inproc(s)
     assert graph == inproc and graph.end_reason == reason
     assert graph.non_foot_load_share > 0 and graph.peak_servo_temperature > 25.0 and graph.hottest_servo
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+def test_the_drag_limit_ends_a_gait_on_its_knees_and_not_one_on_its_feet(engine):
+    """On flat ground, where no step's face excuses a shin or a knee: the evolved gait of tests/data/dragging.yaml
+    has 30 % of its load on its thorax, coxae and femurs within its first 2 s; the shipped all-terrain gait not 1 %."""
+    physics = PhysicsConfig(engine=engine)
+    dragging = run_inproc(spec(str(DATA / "dragging.yaml"), "flat", duration=6.0, max_drag_share=0.3, physics=physics))
+    walks_on = run_inproc(spec(str(DATA / "dragging.yaml"), "flat", duration=6.0, physics=physics))
+    feet = run_inproc(spec("all_terrain", "flat", duration=6.0, max_drag_share=0.01, physics=physics))
+    assert dragging.end_reason == "drag" and dragging.elapsed == pytest.approx(2.0) and dragging.peak_drag_share > 0.3
+    assert walks_on.end_reason == "time_limit" and walks_on.peak_drag_share > 0.3
+    assert feet.end_reason == "time_limit" and feet.peak_drag_share < 0.01 and feet.distance > 1.0
 
 
 def test_a_stalled_servo_ends_the_trial_naming_it_and_the_alarm():

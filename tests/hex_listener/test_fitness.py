@@ -2,10 +2,11 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 
 from hex_common.frames import roll_pitch_yaw
-from hex_listener.fitness import PROGRESS_STEP, FitnessMonitor, TrialLimits, instability_of, reached_at
+from hex_common.contacts import ContactSample, TickReport
+from hex_listener.fitness import DRAG_WINDOW, PROGRESS_STEP, FitnessMonitor, TrialLimits, instability_of, reached_at
 
 
 def quat(roll=0.0, pitch=0.0, yaw=0.0):
@@ -109,3 +110,60 @@ def test_reached_at_is_the_first_tick_the_walk_was_that_far_ahead_rounded_up_to_
     else:
         first = round(t / 0.025)
         assert xs[first] >= line - 1e-9 and all(xs[:first] < line + 1e-9)
+
+
+def report(foot=1.0, thorax=0.0, coxa=0.0, femur=0.0, tibia=0.0):
+    return TickReport(ContactSample(np.array([foot, thorax, coxa, femur, tibia]), 0.0), np.full(18, 25.0))
+
+
+def walk_with(reports, limits=TrialLimits(), dt=0.025):
+    """Feed one report per tick, the base 1 cm further each tick; (result or None, ticks fed, monitor)."""
+    monitor = FitnessMonitor(limits)
+    for k, r in enumerate(reports):
+        if monitor.update(k * dt, (0.01 * k, 0.0, 0.1), quat(), r):
+            return monitor.result, k + 1, monitor
+    return None, len(reports), monitor
+
+
+def test_the_drag_share_is_thorax_coxa_and_femur_impulse_over_the_last_two_seconds_and_not_the_tibias():
+    window = round(DRAG_WINDOW / 0.025)  # 80 ticks
+    # 100 ticks on the feet (with a shin on a step's face: tibia, not counted), then 60 with half the load on
+    # a femur and the thorax: the last 80 ticks are 20 clean and 60 dragging
+    clean = [report(foot=1.0, tibia=1.0)] * 100
+    dragging = [report(foot=1.0, femur=0.6, thorax=0.4)] * 60
+    _, _, monitor = walk_with(clean + dragging)
+    result = monitor.summary("unfinished")
+    assert result.peak_drag_share == pytest.approx((60 * 1.0) / (20 * 2.0 + 60 * 2.0))
+    assert monitor.summary("unfinished").non_foot_load_share == pytest.approx((100 + 60) / (200 + 120))
+    # dragging from the first tick: the share is only measured (and can only end the trial) once 2 s have passed
+    result, ticks, _ = walk_with([report(foot=0.0, coxa=1.0)] * 200, TrialLimits(max_drag_share=0.5))
+    assert result.end_reason == "drag" and ticks == window + 1 and result.elapsed == pytest.approx(DRAG_WINDOW)
+    assert "100% of the ground's load through the thorax, coxae and femurs" in result.detail
+    assert "(limit 50%)" in result.detail and result.distance == pytest.approx(0.8)
+    assert result.peak_drag_share == 1.0
+
+
+def test_a_drag_share_at_the_limit_does_not_end_the_trial_and_just_above_it_does():
+    at_limit = [report(foot=0.7, femur=0.3)] * 200
+    assert walk_with(at_limit, TrialLimits(max_drag_share=0.3 + 1e-12))[0] is None
+    result, ticks, _ = walk_with(at_limit, TrialLimits(max_drag_share=0.29))
+    assert result.end_reason == "drag" and ticks == 81
+    # off (the paper's): a gait on its knees walks on; without contact reports (a real robot) the share stays 0
+    _, _, monitor = walk_with([report(foot=0.0, femur=1.0)] * 200)
+    assert monitor.summary("unfinished").peak_drag_share == 1.0
+    _, _, monitor = walk_with([None] * 200, TrialLimits(max_drag_share=0.01))
+    assert monitor.result is None and monitor.summary("unfinished").peak_drag_share == 0.0
+
+
+@given(st.lists(st.tuples(st.floats(0.0, 5.0), st.floats(0.0, 5.0), st.floats(0.0, 5.0)), min_size=81, max_size=200))
+@settings(max_examples=60, deadline=None)
+def test_the_peak_drag_share_is_the_largest_share_over_any_full_window(loads):
+    """Against a direct recomputation: feet, femur and tibia impulse per tick, any mix, airborne ticks too."""
+    reports = [report(foot=f, femur=d, tibia=t) for f, d, t in loads]
+    _, _, monitor = walk_with(reports)
+    shares = []
+    for end in range(80, len(loads)):
+        drag = sum(d for _, d, _ in loads[end - 79:end + 1])
+        total = sum(f + d + t for f, d, t in loads[end - 79:end + 1])
+        shares.append(drag / total if total > 1e-6 else 0.0)
+    assert monitor.summary("unfinished").peak_drag_share == pytest.approx(max(shares), abs=1e-9)

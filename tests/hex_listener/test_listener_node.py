@@ -221,3 +221,21 @@ def test_a_thorax_dragging_past_max_body_contact_ends_the_trial(reporting_listen
     _, result, _ = result_from_status(results[-1])
     assert result.end_reason == "body_contact" and "limit 0.05 s" in result.detail
     assert result.elapsed == pytest.approx(0.075)  # 3 ticks of 25 ms: 0.075 s > 0.05 s
+
+
+def test_a_gait_dragging_its_thorax_past_max_drag_share_ends_the_trial_once_two_seconds_are_in(reporting_listener):
+    """Every tick puts 0.5 N*s through the thorax beside 1.0 on the feet and 0.25 on a tibia (not counted):
+    a drag share of 0.5 / 1.75 = 29 %, over a 20 % limit; measured over 2 s, so the trial ends at tick 80."""
+    probe, results, statuses, set_params, odom, reports = reporting_listener
+    refused = set_params(max_drag_share=0.0)
+    assert not refused[0].successful
+    assert all(r.successful for r in set_params(max_drag_share=0.2, trial_start=2.0))
+    first = _tick(0, 0.0, thorax=0.025)
+    assert probe.spin_until(lambda: (odom.publish(first[0]), reports.publish(first[1]), statuses)[2], 10)
+    for k in range(1, 100):
+        for msg in _tick(k, 0.01 * k, thorax=0.025):
+            (reports if hasattr(msg, "status") else odom).publish(msg)
+    assert probe.spin_until(lambda: results, 5)
+    _, result, _ = result_from_status(results[-1])
+    assert result.end_reason == "drag" and "29% of the ground's load" in result.detail and "(limit 20%)" in result.detail
+    assert result.elapsed == pytest.approx(2.0) and result.peak_drag_share == pytest.approx(0.5 / 1.75)

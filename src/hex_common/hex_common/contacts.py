@@ -14,6 +14,10 @@ import numpy as np
 
 LINK_KINDS = ("foot", "thorax", "coxa", "femur", "tibia")
 """Kinds of robot link, in the order of every contact array here. Index 0 is the foot."""
+DRAG_KINDS = (1, 2, 3)
+"""The LINK_KINDS a real PhantomX would drag its servo cases or body plate over the ground on: thorax, coxa
+(which carries the femur's servo) and femur (the knee's). Not the tibia: its tip is the foot, and on a step
+field its shin honestly strikes the steps' faces."""
 
 
 @dataclass(frozen=True)
@@ -31,6 +35,11 @@ class ContactSample:
     @property
     def non_foot_impulse(self) -> float:
         return float(self.impulse[1:].sum())
+
+    @property
+    def drag_impulse(self) -> float:
+        """[N*s] of the period through the DRAG_KINDS links."""
+        return float(sum(self.impulse[k] for k in DRAG_KINDS))
 
 
 @dataclass(frozen=True)

@@ -84,8 +84,8 @@ def check_namespace(namespace: str, option: str, empty: bool = False) -> str:
                      f"each part starting with a letter or '_' (e.g. /worker1)")
 
 
-LISTENER_TRIAL_PARAMETERS = ("duration", "finish_x", "max_body_contact", "tick_reports", "control_rate",
-                             TRIAL_START)
+LISTENER_TRIAL_PARAMETERS = ("duration", "finish_x", "max_body_contact", "max_drag_share", "tick_reports",
+                             "control_rate", TRIAL_START)
 SIM_TRIAL_PARAMETERS = ("course", "course_yaml", "seed", "dynamics", "engine", "physics_rate", "control_rate",
                         "solver_iterations")
 

@@ -33,6 +33,17 @@ def check_course_version(version) -> None:
         raise ValueError(f"course_version must be a whole number >= 1 or None (this checkout's), got {version!r:.40}")
 
 
+def check_selection_limits(max_body_contact, max_drag_share, inf_is_off: bool = False) -> None:
+    """ValueError unless each is None (off, the paper's; inf too if `inf_is_off`) or in range: `max_body_contact`
+    a positive number of seconds, `max_drag_share` a share between 0 and 1 (both exclusive)."""
+    for name, value, high, what in (("max_body_contact", max_body_contact, math.inf, "a positive number of seconds"),
+                                    ("max_drag_share", max_drag_share, 1.0, "a share between 0 and 1, e.g. 0.3")):
+        if value is None or (inf_is_off and value == math.inf):
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < high:
+            raise ValueError(f"{name} must be {what}, got {value!r:.40} (leave it out for off, the paper's setting)")
+
+
 class TrialFailed(RuntimeError):
     """The trial could not be run to an end (a node refused or did not answer); says why."""
 
@@ -46,18 +57,20 @@ class TrialSpec:
     duration: float = TRIAL_DURATION  # [s] trial time limit
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
     max_body_contact: float = math.inf  # [s] unbroken thorax contact that ends the trial; inf = off (the paper's)
+    max_drag_share: float = math.inf  # [0..1] drag share over a window that ends the trial (hex_listener.fitness);
+    #   inf = off (the paper's)
     dynamics: Dynamics | None = None  # the trial's drawn physical properties (hex_sim.dynamics); None = nominal
     course_version: int | None = None  # the course version it must walk (a run's); None: this checkout's
 
     def __post_init__(self):
         object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
         object.__setattr__(self, "duration", check_duration(self.duration))
-        object.__setattr__(self, "max_body_contact", float(self.max_body_contact))
+        check_selection_limits(self.max_body_contact, self.max_drag_share, inf_is_off=True)
+        for name in ("max_body_contact", "max_drag_share"):  # None (a run's "off") is inf here
+            object.__setattr__(self, name, math.inf if getattr(self, name) is None else float(getattr(self, name)))
         check_seed(self.seed)
         if self.dynamics is not None and not isinstance(self.dynamics, Dynamics):
             raise ValueError(f"dynamics must be a hex_sim.dynamics.Dynamics or None, got {self.dynamics!r}")
-        if not self.max_body_contact > 0:
-            raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
         check_course_version(self.course_version)
 
     def load_course(self) -> Course:
@@ -71,4 +84,4 @@ class TrialSpec:
 
     def limits(self) -> TrialLimits:
         return TrialLimits(duration=self.duration, finish_x=self.load_course().length,
-                           max_body_contact=self.max_body_contact)
+                           max_body_contact=self.max_body_contact, max_drag_share=self.max_drag_share)

@@ -14,12 +14,15 @@ bounded 5 % stability bonus).
 Beside the pose, the monitor takes the sim's per-tick report (hex_common.contacts.TickReport) where
 there is one: the trial's ground contacts give `non_foot_load_share` and `body_contact_time`,
 and the servos' heat `peak_servo_temperature`; a servo's Alarm Shutdown ends the trial
-(`servo_shutdown`), and so, if `max_body_contact` is set, does a thorax dragging that long.
+(`servo_shutdown`), and so, if `max_body_contact` is set, does a thorax dragging that long, and, if
+`max_drag_share` is set, a gait carrying more than that share of its load on its servo cases and body
+plate (hex_common.contacts.DRAG_KINDS: thorax, coxae, femurs) over the last DRAG_WINDOW (`drag`).
 Without reports (a real robot) these figures stay 0 and those ends cannot happen.
 """
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -29,6 +32,9 @@ from hex_common.contract import TRIAL_DURATION
 from hex_common.frames import roll_pitch_yaw
 from hex_common.robot_model import JOINT_NAMES
 
+DRAG_WINDOW = 2.0
+"""[s] the trailing window over which `drag_share` is measured: two cycles of the 1 Hz gaits, so a share
+off the feet that one step puts on a step's edge is averaged with the steps around it."""
 PROGRESS_STEP = 0.1
 """[m] the spacing of TrialResult.progress: the time each further 10 cm of forward progress was first reached."""
 
@@ -43,8 +49,8 @@ def reached_at(progress, d: float) -> float | None:
     return progress[steps - 1] if steps <= len(progress) else None
 
 
-END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "body_contact", "servo_shutdown",
-               "blow_up", "timeout")
+END_REASONS = ("time_limit", "course_end", "roll", "pitch", "yaw", "backwards", "body_contact", "drag",
+               "servo_shutdown", "blow_up", "timeout")
 
 
 @dataclass(frozen=True)
@@ -58,6 +64,7 @@ class TrialLimits:
     stability_weight: float = 0.05  # [-] share of stability in the fitness
     instability_scale: float = 0.01  # [1/s] mean |dw/dt| at which the stability score is 0.5
     max_body_contact: float = math.inf  # [s] of unbroken thorax-ground contact that ends the trial; inf = off
+    max_drag_share: float = math.inf  # [0..1] drag share over DRAG_WINDOW above which the trial ends; >= 1 = off
 
     def __post_init__(self):
         for name, value in asdict(self).items():
@@ -79,6 +86,8 @@ class TrialResult:
     detail: str = ""  # e.g. the angle that tipped it
     non_foot_load_share: float = 0.0  # [0..1] of the ground's normal impulse through links other than the feet
     body_contact_time: float = 0.0  # [s] with the thorax touching the ground
+    peak_drag_share: float = 0.0  # [0..1] the most of the ground's normal impulse over any DRAG_WINDOW of the trial
+    #   that went through the thorax, coxae and femurs (0: shorter than DRAG_WINDOW, or no contact report)
     peak_servo_temperature: float = 0.0  # [deg C] the hottest any servo got (0: no servo report)
     hottest_servo: str = ""  # the joint whose servo got hottest
     heading: float = 0.0  # [rad] yaw from the course direction at the end (+ turned left)
@@ -111,6 +120,9 @@ class FitnessMonitor:
         self._peak_temperature, self._hottest = 0.0, ""
         self._shutdown = ""
         self._yaw = 0.0
+        self._window: deque = deque()  # (trial time [s], drag impulse, total impulse) of the last DRAG_WINDOW of ticks
+        self._window_sums = [0.0, 0.0]  # their drag and total impulse [N*s]
+        self._drag_share = self._peak_drag = 0.0
         self._progress: list[float] = []
         self.result: TrialResult | None = None
 
@@ -132,10 +144,10 @@ class FitnessMonitor:
         elif t > self._last[0]:
             self._dw_sum += abs(w - self._last[1]) / (t - self._last[0])
             self._ticks += 1
-        if report is not None:
-            self._take_report(report)
         self._last = (t, w)
         self._x, self._max_x, self._elapsed = x, max(self._max_x, x), t - self._t0
+        if report is not None:
+            self._take_report(report)
         while x - self._start_x >= (len(self._progress) + 1) * PROGRESS_STEP - 1e-12:
             self._progress.append(self._elapsed)
         reason, detail = self._end_reason(orientation_xyzw)
@@ -145,11 +157,26 @@ class FitnessMonitor:
 
     def _take_report(self, report: TickReport) -> None:
         self._contacts.add(report.contacts)
+        self._take_drag(report.contacts.drag_impulse, float(report.contacts.impulse.sum()))
         temps = report.servo_temperatures
         hottest = int(temps.argmax())
         if temps[hottest] > self._peak_temperature:
             self._peak_temperature, self._hottest = float(temps[hottest]), JOINT_NAMES[hottest]
         self._shutdown = report.shutdown
+
+    def _take_drag(self, drag: float, total: float) -> None:
+        """The drag share over the ticks of the last DRAG_WINDOW, once the trial is that long."""
+        window, sums, now = self._window, self._window_sums, self._elapsed
+        window.append((now, drag, total))
+        sums[0] += drag
+        sums[1] += total
+        while window[0][0] <= now - DRAG_WINDOW + 1e-9:
+            _, old_drag, old_total = window.popleft()
+            sums[0] -= old_drag
+            sums[1] -= old_total
+        if now >= DRAG_WINDOW - 1e-9:  # the first tick (t = 0) has just left: the window is full
+            self._drag_share = min(max(sums[0] / sums[1], 0.0), 1.0) if sums[1] > 1e-6 else 0.0
+            self._peak_drag = max(self._peak_drag, self._drag_share)
 
     def _end_reason(self, q) -> tuple[str, str]:
         lim = self.limits
@@ -168,6 +195,9 @@ class FitnessMonitor:
         if self._contacts.body_contact_run > lim.max_body_contact + 1e-9:
             return "body_contact", (f"thorax on the ground for {self._contacts.body_contact_run:.2f} s "
                                     f"without a break (limit {lim.max_body_contact:g} s)")
+        if self._drag_share > lim.max_drag_share:
+            return "drag", (f"{self._drag_share:.0%} of the ground's load through the thorax, coxae and femurs over "
+                            f"the last {DRAG_WINDOW:g} s (limit {lim.max_drag_share:.0%})")
         if self._x >= lim.finish_x:
             return "course_end", f"reached x = {self._x:.2f} m"
         if self._elapsed >= lim.duration - 1e-9:
@@ -191,7 +221,7 @@ class FitnessMonitor:
         return TrialResult(fitness=fitness, distance=distance, velocity=velocity, stability=stability,
                            instability=instability, elapsed=self._elapsed, end_reason=reason, detail=detail,
                            non_foot_load_share=self._contacts.non_foot_load_share,
-                           body_contact_time=self._contacts.body_contact_time,
+                           body_contact_time=self._contacts.body_contact_time, peak_drag_share=self._peak_drag,
                            peak_servo_temperature=self._peak_temperature, hottest_servo=self._hottest,
                            heading=self._yaw, progress=tuple(self._progress))
 

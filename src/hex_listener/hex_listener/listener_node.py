@@ -41,6 +41,7 @@ _LIMIT_PARAMETERS = {  # parameter -> (TrialLimits field, scale to SI)
     "stability_weight": ("stability_weight", 1.0),
     "instability_scale": ("instability_scale", 1.0),
     "max_body_contact": ("max_body_contact", 1.0),
+    "max_drag_share": ("max_drag_share", 1.0),
 }
 _LIMIT_RANGES = {  # parameter -> (low, high, description); 1e9 stands for "off"
     "duration": (0.001, 1e9, "[s] trial time limit"),
@@ -52,6 +53,8 @@ _LIMIT_RANGES = {  # parameter -> (low, high, description); 1e9 stands for "off"
     "stability_weight": (0.0, 0.999, "share of stability in the fitness"),
     "instability_scale": (1e-9, 1e9, "[1/s] mean |dw/dt| at which the stability score is 0.5"),
     "max_body_contact": (0.001, 1e9, "[s] unbroken thorax contact that ends the trial; 1e9 = off"),
+    "max_drag_share": (0.001, 1e9, "[0..1] share of the ground's load through the thorax, coxae and femurs over the "
+                                   "last 2 s above which the trial ends (drag); 1 or more (1e9) = off"),
 }
 MAX_TIME = 1e12  # [s] later than any clock a trial runs on (sim time from 1 s, or epoch seconds on a robot)
 _STATUS_PERIOD = 0.5  # [s wall]

@@ -25,7 +25,8 @@ PRESETS = {
 
 _RUN_OPTIONS = ("preset", "population", "generations", "duration", "course", "course_seed", "train_seeds",
                 "resample_seeds", "aggregate", "test_seeds", "validation_seeds", "randomize", "engine", "seed",
-                "seed_gait", "optimizer", "genes", "seed_from", "mutation_sigma", "max_body_contact", "no_record",
+                "seed_gait", "optimizer", "genes", "seed_from", "mutation_sigma", "max_body_contact", "max_drag_share",
+                "no_record",
                 "record_rate", "heading_gain", "out", "name")  # what config.json holds: a resumed run keeps its own
 _GRAPH_OPTIONS = ("worker", "robot", "horizon", "process_per_node")
 
@@ -45,7 +46,7 @@ def parse(argv):
 
 _FLAGS = {"population": "--population", "generations": "--generations", "duration": "--duration",
           "mutation_sigma": "--mutation-sigma", "initial_sigma": "--mutation-sigma", "record_rate": "--record-rate",
-          "max_body_contact": "--max-body-contact", "course seed": "--course-seed",
+          "max_body_contact": "--max-body-contact", "max_drag_share": "--max-drag-share", "course seed": "--course-seed",
           "heading_gain": "--heading-gain"}
 
 
@@ -124,6 +125,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--max-body-contact", type=float, metavar="SECONDS",
                    help="end a trial (body_contact) when the thorax drags this long without a break (default: off, "
                         "as in the paper)")
+    p.add_argument("--max-drag-share", type=float, metavar="SHARE",
+                   help="end a trial (drag) when more than this share (0..1) of the ground's load goes through the "
+                        "thorax, coxae and femurs over 2 s: a gait the real robot could walk only by dragging its "
+                        "servo cases and body plate (default: off, as in the paper)")
     p.add_argument("--no-record", action="store_true", help="do not write an MCAP per trial")
     p.add_argument("--live", metavar="[HOST:]PORT", help="serve the best trial so far to the Foxglove app, played "
                    "over and over at real time as the run goes on (ws://127.0.0.1:PORT; 8765: the app's default)")
@@ -146,7 +151,8 @@ def run_config(opts) -> RunConfig:
     config = RunConfig(ea=ea, seed_gait=opts.seed_gait, course=pick(opts.course, "course"),
                        course_seed=opts.course_seed, duration=pick(opts.duration, "duration"),
                        record=not opts.no_record, record_rate=opts.record_rate,
-                       max_body_contact=opts.max_body_contact, optimizer=opts.optimizer,
+                       max_body_contact=opts.max_body_contact, max_drag_share=opts.max_drag_share,
+                       optimizer=opts.optimizer,
                        train_seeds=opts.train_seeds, resample_seeds=opts.resample_seeds, aggregate=opts.aggregate,
                        test_seeds=pick(opts.test_seeds, "test_seeds"),
                        validation_seeds=pick(opts.validation_seeds, "validation_seeds"),

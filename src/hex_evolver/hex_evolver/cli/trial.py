@@ -24,7 +24,8 @@ from hex_evolver.cli import check_applies, check_graph_horizon
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import run_inproc
-from hex_evolver.spec import TrialFailed, TrialSpec
+from hex_evolver.cli.evolve_options import flagged
+from hex_evolver.spec import TrialFailed, TrialSpec, check_selection_limits
 
 
 def _parse(argv):
@@ -39,6 +40,9 @@ def _parse(argv):
                              "(the paper's Gazebo model, HumaRobotics phantomx_description; converted, README)")
     parser.add_argument("--max-body-contact", type=float, default=math.inf, metavar="SECONDS",
                         help="end the trial (body_contact) when the thorax drags this long without a break (default off)")
+    parser.add_argument("--max-drag-share", type=float, default=math.inf, metavar="SHARE",
+                        help="end the trial (drag) when more than this share (0..1) of the ground's load goes through "
+                             "the thorax, coxae and femurs over 2 s (default off)")
     parser.add_argument("--randomize", metavar="PROFILE",
                         help="draw the trial's friction, masses, servo strength and latency from PROFILE (phantomx-1 "
                              "or a YAML file) with --seed, as hex-evolve --randomize does")
@@ -148,8 +152,12 @@ def main(argv: list[str] | None = None) -> int:
         genome = convert(genome, opts.genome_convention)
         course = load_course(opts.course)
         dynamics = draw_for(opts.randomize, opts.seed, course) if opts.randomize else None
+        try:
+            check_selection_limits(opts.max_body_contact, opts.max_drag_share, inf_is_off=True)
+        except ValueError as err:
+            raise ValueError(flagged(str(err))) from None
         spec = TrialSpec(genome=tuple(genome), gait=gait, course=opts.course, seed=opts.seed, duration=opts.duration,
-                         max_body_contact=opts.max_body_contact, dynamics=dynamics,
+                         max_body_contact=opts.max_body_contact, max_drag_share=opts.max_drag_share, dynamics=dynamics,
                          physics=PhysicsConfig(engine=opts.engine))
         record = _record_path(opts.record)
         check_graph_horizon(opts.horizon, gait)
@@ -180,7 +188,8 @@ def main(argv: list[str] | None = None) -> int:
               f"fitness {result.fitness:.4f}, stability {result.stability:.3f} "
               f"({result.detail}; {wall:.1f} s wall)\n"
               f"  ground load off the feet {100 * result.non_foot_load_share:.1f} %, thorax on the ground "
-              f"{result.body_contact_time:.2f} s, hottest servo {result.hottest_servo or '-'} "
+              f"{result.body_contact_time:.2f} s, at most {100 * result.peak_drag_share:.0f} % on the thorax, coxae "
+              f"and femurs over 2 s, hottest servo {result.hottest_servo or '-'} "
               f"{result.peak_servo_temperature:.1f} C")
     return 0
 

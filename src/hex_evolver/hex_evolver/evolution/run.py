@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import csv
 import json
-import math
 import os
 import time
 from dataclasses import asdict, dataclass, field, replace
@@ -44,7 +43,7 @@ from hex_evolver.evolution.runfiles import (append_line, drop_torn_line, first_r
 from hex_evolver.evolution.seeds import check_aggregate, combine, seed_sets, training_seeds
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
-from hex_evolver.spec import TrialSpec, check_course_version, check_duration
+from hex_evolver.spec import TrialSpec, check_course_version, check_duration, check_selection_limits
 
 @dataclass(frozen=True)
 class RunConfig:
@@ -62,6 +61,7 @@ class RunConfig:
     record_rate: float = 10.0  # [Hz] ticks recorded to MCAP (of the 40 Hz control rate)
     optimizer: str = "paper"  # a key of evolution.optimizer.OPTIMIZERS
     max_body_contact: float | None = None  # [s] unbroken thorax contact that ends a trial; None = off (the paper's)
+    max_drag_share: float | None = None  # [0..1] drag share that ends a trial (hex_listener.fitness); None = off
     model: int = MODEL_VERSION  # the simulated robot's version (hex_common.robot_model.MODEL_VERSION)
     seed_from: str | None = None  # a repertoire folder whose genomes generation 0 starts from too (evolution.repertoire)
     seed_genomes: list | None = None  # those genomes, as read when the run started (a resume needs no folder)
@@ -95,8 +95,7 @@ class RunConfig:
         if self.randomize is not None:
             load_profile(self.randomize)
         check_duration(self.duration, "duration")
-        if self.max_body_contact is not None and not (math.isfinite(self.max_body_contact) and self.max_body_contact > 0):
-            raise ValueError(f"max_body_contact must be a positive number of seconds, got {self.max_body_contact}")
+        check_selection_limits(self.max_body_contact, self.max_drag_share)
         self.decimation()
 
     def seed_sets(self) -> dict[str, list[int]]:
@@ -174,11 +173,11 @@ class Run:
     def spec(self, vector, seed: int | None = None) -> TrialSpec:
         """The trial of an optimizer's `vector` (a genome, with --genes extended and its gait genes) on
         course seed `seed` (default: the first training seed)."""
-        body, seed = self.config.max_body_contact, self.config.course_seed if seed is None else seed
+        c, seed = self.config, self.config.course_seed if seed is None else seed
         genome, gait = self.space.split(vector, self.gait)
-        return TrialSpec(genome=tuple(genome), gait=gait, course=self.config.course, seed=seed,
-                         duration=self.config.duration, max_body_contact=math.inf if body is None else body,
-                         dynamics=self._dynamics(seed), physics=self._physics, course_version=self.config.course_version)
+        return TrialSpec(genome=tuple(genome), gait=gait, course=c.course, seed=seed, duration=c.duration,
+                         max_body_contact=c.max_body_contact, max_drag_share=c.max_drag_share,
+                         dynamics=self._dynamics(seed), physics=self._physics, course_version=c.course_version)
 
     def _dynamics(self, seed: int) -> Dynamics | None:
         """The dynamics of course seed `seed`'s trials (the same for every genome on that seed)."""

@@ -10,8 +10,9 @@ from hex_sim.world import engine_version
 
 from hex_evolver.spec import TrialSpec
 
-RECORDING_FORMAT = 5  # 1: before course_yaml and physics were stored; 2: before model and max_body_contact;
-#   3: before dynamics (a trial's randomised physics); 4: before the engine (physics.engine; PyBullet until then)
+RECORDING_FORMAT = 6  # 1: before course_yaml and physics were stored; 2: before model and max_body_contact;
+#   3: before dynamics (a trial's randomised physics); 4: before the engine (physics.engine; PyBullet until then);
+#   5: before max_drag_share
 
 
 def trial_metadata(spec: TrialSpec, **extra) -> dict:
@@ -21,4 +22,5 @@ def trial_metadata(spec: TrialSpec, **extra) -> dict:
             "duration": spec.duration, "physics": asdict(spec.physics),
             "engine_version": engine_version(spec.physics.engine),
             "max_body_contact": None if math.isinf(spec.max_body_contact) else spec.max_body_contact,
+            "max_drag_share": None if math.isinf(spec.max_drag_share) else spec.max_drag_share,
             "dynamics": spec.dynamics.as_dict() if spec.dynamics else None}

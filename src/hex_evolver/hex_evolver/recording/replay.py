@@ -81,6 +81,11 @@ class Recording:
             raise RecordingError(f"{self.path} has no {RESULT_TOPIC} message: it is not a finished trial recording")
         return result_from_status(statuses[-1])[1]
 
+    def result_figures(self) -> set[str]:
+        """The names of the result figures the recording has (one made before a figure existed lacks it)."""
+        statuses = self.decoded(RESULT_TOPIC)
+        return {kv.key for kv in statuses[-1].values} if statuses else set()
+
     def spec(self, rerun: bool = True) -> TrialSpec:
         """The trial as it was run, from the metadata (the course from its recorded YAML).
 
@@ -124,7 +129,7 @@ class Recording:
         if not all(isinstance(g, (int, float)) and not isinstance(g, bool) for g in genome):
             raise RecordingError(f"{self.path}: hex_trial metadata 'genome' must be 24 numbers, got {genome!r}")
         physics = PhysicsConfig(**typed("physics", dict, "a mapping of PhysicsConfig fields", {}))
-        body = meta.get("max_body_contact")
+        body, drag = meta.get("max_body_contact"), meta.get("max_drag_share")  # absent before formats 2 and 6: off
         dynamics = meta.get("dynamics")
         return TrialSpec(genome=tuple(genome), gait=GaitConfig(**typed("gait", dict, "a mapping of frequency and "
                                                                                    "coxa_amplitude")),
@@ -132,6 +137,8 @@ class Recording:
                          duration=float(typed("duration", (int, float), "a number of seconds")), physics=physics,
                          max_body_contact=math.inf if body is None else float(typed("max_body_contact", (int, float),
                                                                                     "a number of seconds or null")),
+                         max_drag_share=math.inf if drag is None else float(typed("max_drag_share", (int, float),
+                                                                                  "a share (0..1) or null")),
                          dynamics=None if dynamics is None else Dynamics.from_dict(dynamics))
 
 

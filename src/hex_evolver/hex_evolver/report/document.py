@@ -210,7 +210,8 @@ def _servo_section(run, best, spec, load) -> str:
         "curve: Overload's Alarm Shutdown comes after an unbroken second of it) and its peak temperature "
         "(Overheating at 70 C).", "",
         f"Ground contact: {100 * r.non_foot_load_share:.1f} % of the normal impulse went through links other than the "
-        f"feet; the thorax touched the ground for {r.body_contact_time:.2f} s.", "",
+        f"feet; the thorax touched the ground for {r.body_contact_time:.2f} s; over its worst 2 s, "
+        f"{100 * r.peak_drag_share:.0f} % went through the thorax, coxae and femurs (`--max-drag-share`).", "",
         _table(["joint", "peak speed [% of no-load]", "out of range [% of cycle]", "at torque limit [% of trial]",
                 "peak temperature [C]"], rows)])
 

@@ -142,7 +142,8 @@ class TrialClient:
         start = float(json.loads(reset.message)["trial_start"])
         self.trial_start = start
         self.set_parameters(c.LISTENER_NODE, duration=float(limits.duration), finish_x=float(limits.finish_x),
-                            max_body_contact=min(float(limits.max_body_contact), 1e9), tick_reports=not self.robot,
+                            max_body_contact=min(float(limits.max_body_contact), 1e9),
+                            max_drag_share=min(float(limits.max_drag_share), 1e9), tick_reports=not self.robot,
                             control_rate=0.0 if self.robot else float(spec.physics.control_rate), trial_start=start)
         self.set_parameters(c.CONTROLLER_NODE, trial_start=start)
         try:

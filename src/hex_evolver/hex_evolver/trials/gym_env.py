@@ -10,7 +10,7 @@ The reward of a step is the change of the paper's fitness, (1 - w) * distance + 
 so an episode's return is that trial's fitness: an episode driven by a genome's gait gives the
 very result `run_inproc` gives (tested). `info["reward_parts"]` names its two parts. An episode
 is `terminated` for the end reasons of a failing or finished trial (roll, pitch, yaw, backwards,
-body_contact, servo_shutdown, blow_up, course_end) and `truncated` at the time limit; the last
+body_contact, drag, servo_shutdown, blow_up, course_end) and `truncated` at the time limit; the last
 step's `info["result"]` is the TrialResult as a dict.
 
     import gymnasium, hex_evolver.trials.gym_env
@@ -36,7 +36,7 @@ from hex_listener.fitness import FitnessMonitor, TrialLimits
 from hex_sim.course import load_course
 from hex_sim.world import PhysicsBlowUp, PhysicsConfig, make_world
 
-from hex_evolver.spec import check_duration
+from hex_evolver.spec import check_duration, check_selection_limits
 
 ENV_ID = "hex_evolver/HexCourse-v1"  # v1: the courses at version 2 (the start off the first cells)
 TRUNCATING = ("time_limit",)
@@ -56,6 +56,7 @@ class HexCourse(gym.Env):
 
     def __init__(self, course: str = "paper", engine: str | None = None, duration: float = 90.0,
                  max_body_contact: float | None = None, stability_weight: float | None = None,
+                 max_drag_share: float | None = None,
                  physics: PhysicsConfig | None = None):
         physics = physics or PhysicsConfig()
         if engine is not None:
@@ -63,8 +64,10 @@ class HexCourse(gym.Env):
         duration = check_duration(duration, "duration")  # the trial time limit's one rule (hex_evolver.spec)
         self.course = load_course(course)  # an unknown course: ValueError naming it, before a world is made
         self.world = make_world(physics=physics)
+        check_selection_limits(max_body_contact, max_drag_share)  # their one rule (hex_evolver.spec)
         limits = dict(duration=float(duration), finish_x=self.course.length,
-                      max_body_contact=math.inf if max_body_contact is None else float(max_body_contact))
+                      max_body_contact=math.inf if max_body_contact is None else float(max_body_contact),
+                      max_drag_share=math.inf if max_drag_share is None else float(max_drag_share))
         if stability_weight is not None:
             limits["stability_weight"] = float(stability_weight)
         self.limits = TrialLimits(**limits)

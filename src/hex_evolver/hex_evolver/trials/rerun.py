@@ -48,17 +48,21 @@ def resimulate(recording: Recording, tolerance: float = 0.0, engine: str | None 
             poses[tick] = np.concatenate([state.base_position, state.base_orientation])
 
     rerun = run_inproc(spec, observer=observe)
-    mismatches = compare_results(recorded, rerun, tolerance)
+    mismatches = compare_results(recorded, rerun, tolerance, recording.result_figures())
     divergence = first_divergence(recorded_poses, poses, tolerance, spec.physics.control_rate)
     if divergence:
         mismatches.append(divergence)
     return Resimulation(recorded, rerun, mismatches, len(recorded_poses), spec.physics.engine)
 
 
-def compare_results(recorded: TrialResult, rerun: TrialResult, tolerance: float = 0.0) -> list[str]:
-    """One line per result figure that differs: its name, both values and the difference."""
+def compare_results(recorded: TrialResult, rerun: TrialResult, tolerance: float = 0.0,
+                    figures: set[str] | None = None) -> list[str]:
+    """One line per result figure that differs: its name, both values and the difference. `figures`: the
+    ones to compare (a recording's: it cannot have recorded a figure newer than itself); default all."""
     out = []
     for f in fields(TrialResult):
+        if figures is not None and f.name not in figures:
+            continue
         a, b = getattr(recorded, f.name), getattr(rerun, f.name)
         if isinstance(a, float):
             if not (abs(a - b) <= tolerance or (math.isnan(a) and math.isnan(b))):

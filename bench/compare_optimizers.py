@@ -12,6 +12,9 @@ comparison has every configuration's first seed before any second):
     paper            the paper's EA, one training seed (the paper's setting)
     paper-feet       the same, but a trial ends (body_contact) when the thorax drags 1 s without a
                      break (--max-body-contact), so selection keeps the belly off the ground
+    paper-drag       the same, but a trial ends (drag) when more than 30 % of the ground's load goes
+                     through the thorax, coxae and femurs over 2 s (--max-drag-share), so selection
+                     keeps the servo cases and body plate off the ground
     paper-train5     the paper's EA, 5 training seeds (mean fitness), population / 5
     paper-random5    the same with --randomize (the phantomx-1 dynamics profile)
     cmaes            CMA-ES, one training seed
@@ -62,14 +65,17 @@ from _cli import count, trial_duration  # bench/_cli.py
 
 COURSE_SEED, RUN_TEST_SEEDS, RUN_VALIDATION_SEEDS = 0, 3, 2  # each run's own seeds (evolution.seeds.seed_sets)
 DEFAULT_TEST_SEEDS = "100-109"
-CONFIGS = ("paper", "paper-feet", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
+CONFIGS = ("paper", "paper-feet", "paper-drag", "paper-train5", "paper-random5", "cmaes", "map-elites-bred")
 FEET_BODY_CONTACT = 1.0  # [s] paper-feet: a trial ends (body_contact) when the thorax drags this long
+DRAG_SHARE = 0.3  # paper-drag: a trial ends (drag) past this share on the thorax, coxae and femurs over 2 s; on flat
+#   ground (MuJoCo) the shipped gaits peak at 0 % and section 6's nine chosen gaits at 7-44 %, three of them above 30 %
 
 
 def _phases(name: str, budget: int, population: int):
     """[(run suffix, hex-evolve options)] of one configuration at `budget` trials."""
-    if name in ("paper", "paper-feet"):
-        extra = ["--max-body-contact", str(FEET_BODY_CONTACT)] if name == "paper-feet" else []
+    if name in ("paper", "paper-feet", "paper-drag"):
+        extra = {"paper": [], "paper-feet": ["--max-body-contact", str(FEET_BODY_CONTACT)],
+                 "paper-drag": ["--max-drag-share", str(DRAG_SHARE)]}[name]
         return [("", ["--optimizer", "paper", "--population", str(population), *extra], budget // population)]
     if name in ("paper-train5", "paper-random5"):
         pop = max(2, population // 5)

@@ -89,10 +89,36 @@ def test_an_action_that_is_not_18_finite_goals_is_refused_naming_it(env, action)
     ({"course": "moon"}, "unknown course 'moon'"),
     ({"duration": 0}, "duration must be a positive number"),
     ({"engine": "gazebo"}, "engine"),
+    ({"max_drag_share": 1.0}, "max_drag_share must be a share between 0 and 1"),
+    ({"max_drag_share": 0.3, "duration": 1.5}, "max_drag_share is measured over the last 2 s of a trial"),
+    ({"max_body_contact": -1.0}, "max_body_contact must be a positive number of seconds"),
+    ({"stability_weight": 1.0}, "stability_weight must be below 1"),
 ])
 def test_bad_settings_are_refused_naming_them(kwargs, message):
     with pytest.raises(ValueError, match=message):
         HexCourse(**kwargs)
+
+
+def test_a_gait_on_its_knees_is_terminated_by_the_drag_limit_as_its_trial_is():
+    """tests/data/dragging.yaml on flat ground with max_drag_share=0.3: terminated at 2 s, as run_inproc ends it."""
+    from pathlib import Path
+
+    path = str(Path(__file__).resolve().parents[1] / "data" / "dragging.yaml")
+    genome, gait = load_gait(path)
+    env = HexCourse(course="flat", duration=6.0, max_drag_share=0.3, max_body_contact=float("inf"))
+    try:
+        env.reset(options={"course_seed": 0})
+        period, tick = control_period_ns(env.world.physics.control_rate), 0
+        while True:
+            _, _, terminated, truncated, info = env.step(joint_angles(np.array(genome), trial_time(tick * period), gait))
+            tick += 1
+            if terminated or truncated:
+                break
+    finally:
+        env.close()
+    trial = run_inproc(TrialSpec(genome=tuple(genome), gait=gait, course="flat", duration=6.0, max_drag_share=0.3))
+    assert terminated and not truncated and info["result"]["end_reason"] == "drag"
+    assert info["result"] == trial.as_dict()
 
 
 @pytest.mark.parametrize("seed", [-1, 2**31, "7", True])

@@ -1,8 +1,6 @@
 """hex-replay: recorded trials replayed over DDS, re-run from their metadata, rendered; damaged files refused."""
 import json
-import math
 import os
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -286,17 +284,37 @@ def test_a_drag_limited_trial_records_its_limit_and_runs_again_to_the_same_end(t
                   "--max-drag-share", "0.3", "--inproc", "--record", str(path)]) == 0
     rec = load_recording(path)
     assert rec.metadata["max_drag_share"] == 0.3 and rec.result().end_reason == "drag"
-    assert rec.spec().max_drag_share == 0.3 and resimulate(rec).reproduced
-    # a format-5 recording has no limit (and no peak_drag_share figure): it runs again with the limit off, walks
-    # on to the time limit, and is compared on the figures it has
-    old = tmp_path / "format5.mcap"
+    assert rec.spec().max_drag_share == 0.3
+    outcome = resimulate(rec)
+    assert outcome.reproduced and outcome.uncompared == () and outcome.rerun.end_reason == "drag"
+    # without the limit in its metadata it re-runs without it: the same gait walks on to the time limit
+    rewrite(path, tmp_path / "nolimit.mcap", drop=("max_drag_share",))
+    outcome = resimulate(load_recording(tmp_path / "nolimit.mcap"))
+    assert outcome.rerun.end_reason == "time_limit" and "end_reason: recorded 'drag', re-run 'time_limit'" in \
+        outcome.mismatches
+
+
+def test_a_recording_older_than_a_result_figure_reproduces_on_the_figures_it_has(tmp_path, monkeypatch, capsys):
+    """A format-5 recording has no limit and no peak_drag_share in its result: it runs again without the limit
+    and is compared on what it recorded, the CLI naming the figure it could not compare."""
+    from hex_evolver.cli.trial import main as trial
+
+    as_dict = TrialResult.as_dict
+    monkeypatch.setattr(TrialResult, "as_dict", lambda self: {k: v for k, v in as_dict(self).items()
+                                                              if k != "peak_drag_share"})
+    path, old = tmp_path / "made.mcap", tmp_path / "format5.mcap"
+    assert trial(["--genome", str(DATA / "dragging.yaml"), "--course", "flat", "--duration", "3", "--inproc",
+                  "--record", str(path)]) == 0
+    monkeypatch.undo()
     rewrite(path, old, drop=("max_drag_share",), format=5)
-    outcome = resimulate(load_recording(old))
-    assert load_recording(old).spec().max_drag_share == math.inf and outcome.rerun.end_reason == "time_limit"
-    assert any(m.startswith("end_reason:") for m in outcome.mismatches)
-    changed = replace(outcome.recorded, peak_drag_share=0.9)  # a figure the recording would not have
-    assert compare_results(outcome.recorded, changed, figures={"distance", "end_reason"}) == []
-    assert compare_results(outcome.recorded, changed)[0].startswith("peak_drag_share: recorded")
+    rec = load_recording(old)
+    assert "peak_drag_share" not in rec.result_figures() and rec.result().peak_drag_share == 0.0
+    outcome = resimulate(rec)
+    assert outcome.rerun.peak_drag_share > 0.3  # it would differ, were it compared
+    assert outcome.reproduced and outcome.uncompared == ("peak_drag_share",)
+    capsys.readouterr()
+    assert replay([str(old), "--resimulate"]) == 0
+    assert "(peak_drag_share: not in the recording, which predates it, so not compared)" in capsys.readouterr().out
 
 
 def test_a_recording_of_an_older_robot_model_is_not_re_run_but_still_renders(small_run, tmp_path, capsys):

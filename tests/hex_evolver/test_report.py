@@ -176,7 +176,8 @@ def test_the_report_shows_the_best_gaits_servo_load_from_a_real_trial(written_re
     for joint, share, temp in zip(JOINT_NAMES, load.share_at_limit, load.peak_temperature):
         assert f"| {joint} |" in section and f"| {100 * share:.1f} | {temp:.1f} |" in section
     assert f"{100 * load.result.non_foot_load_share:.1f} % of the normal impulse" in section
-    assert f"over its worst 2 s, {100 * load.result.peak_drag_share:.0f} % went through the thorax" in section
+    drag = f"over its worst 2 s, {100 * load.result.peak_drag_share:.0f} % went through the thorax"
+    assert (drag in section) == (load.result.elapsed >= 2.0)  # a trial under 2 s has no drag share to give
     assert load.peak_temperature.min() >= 25.0  # the servos start at ambient and only warm up
 
 

@@ -138,15 +138,15 @@ def test_the_drag_share_is_thorax_coxa_and_femur_impulse_over_the_last_two_secon
     # dragging from the first tick: the share is only measured (and can only end the trial) once 2 s have passed
     result, ticks, _ = walk_with([report(foot=0.0, coxa=1.0)] * 200, TrialLimits(max_drag_share=0.5))
     assert result.end_reason == "drag" and ticks == window + 1 and result.elapsed == pytest.approx(DRAG_WINDOW)
-    assert "100% of the ground's load through the thorax, coxae and femurs" in result.detail
-    assert "(limit 50%)" in result.detail and result.distance == pytest.approx(0.8)
+    assert "100.0% of the ground's load through the thorax, coxae and femurs" in result.detail
+    assert "(limit 0.5)" in result.detail and result.distance == pytest.approx(0.8)
     assert result.peak_drag_share == 1.0
 
 
 def test_a_drag_share_at_the_limit_does_not_end_the_trial_and_just_above_it_does():
-    at_limit = [report(foot=0.7, femur=0.3)] * 200
-    assert walk_with(at_limit, TrialLimits(max_drag_share=0.3 + 1e-12))[0] is None
-    result, ticks, _ = walk_with(at_limit, TrialLimits(max_drag_share=0.29))
+    at_limit = [report(foot=0.75, femur=0.25)] * 200  # binary fractions: every running sum exact, the share 0.25
+    assert walk_with(at_limit, TrialLimits(max_drag_share=0.25))[0] is None
+    result, ticks, _ = walk_with(at_limit, TrialLimits(max_drag_share=0.2499))
     assert result.end_reason == "drag" and ticks == 81
     # off (the paper's): a gait on its knees walks on; without contact reports (a real robot) the share stays 0
     _, _, monitor = walk_with([report(foot=0.0, femur=1.0)] * 200)

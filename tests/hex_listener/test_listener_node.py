@@ -237,5 +237,5 @@ def test_a_gait_dragging_its_thorax_past_max_drag_share_ends_the_trial_once_two_
             (reports if hasattr(msg, "status") else odom).publish(msg)
     assert probe.spin_until(lambda: results, 5)
     _, result, _ = result_from_status(results[-1])
-    assert result.end_reason == "drag" and "29% of the ground's load" in result.detail and "(limit 20%)" in result.detail
+    assert result.end_reason == "drag" and "28.6% of the ground's load" in result.detail and "(limit 0.2)" in result.detail
     assert result.elapsed == pytest.approx(2.0) and result.peak_drag_share == pytest.approx(0.5 / 1.75)

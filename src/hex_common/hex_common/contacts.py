@@ -3,7 +3,8 @@
 An engine reports its contacts each physics step as (robot link, other body, normal force).
 `ContactLedger` sums, per control period, the normal impulse [N*s] that the ground (every
 body that is not the robot) puts through each kind of link, and how long the thorax was
-touching. A trial's `non_foot_load_share` and `body_contact_time` are built from these
+touching. A trial's `non_foot_load_share`, `body_contact_time` and `peak_drag_share` (the
+DRAG_KINDS links' share over a trailing window, hex_listener.fitness) are built from these
 per-period figures, the same way in process and through the graph.
 """
 from __future__ import annotations
@@ -14,7 +15,7 @@ import numpy as np
 
 LINK_KINDS = ("foot", "thorax", "coxa", "femur", "tibia")
 """Kinds of robot link, in the order of every contact array here. Index 0 is the foot."""
-DRAG_KINDS = (1, 2, 3)
+DRAG_KINDS = tuple(LINK_KINDS.index(k) for k in ("thorax", "coxa", "femur"))
 """The LINK_KINDS a real PhantomX would drag its servo cases or body plate over the ground on: thorax, coxa
 (which carries the femur's servo) and femur (the knee's). Not the tibia: its tip is the foot, and on a step
 field its shin honestly strikes the steps' faces."""

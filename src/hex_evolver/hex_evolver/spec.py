@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 from hex_common.contract import CONTROL_RATE, MAX_TRIAL_DURATION, TRIAL_DURATION
 from hex_controller.gait import GaitConfig, validate_genome
-from hex_listener.fitness import TrialLimits
+from hex_listener.fitness import DRAG_WINDOW, TrialLimits
 from hex_sim.course import Course, check_seed, load_course
 from hex_sim.dynamics import Dynamics
 from hex_sim.world import PhysicsConfig
@@ -33,15 +33,21 @@ def check_course_version(version) -> None:
         raise ValueError(f"course_version must be a whole number >= 1 or None (this checkout's), got {version!r:.40}")
 
 
-def check_selection_limits(max_body_contact, max_drag_share, inf_is_off: bool = False) -> None:
+def check_selection_limits(max_body_contact, max_drag_share, duration: float | None = None,
+                           inf_is_off: bool = False) -> None:
     """ValueError unless each is None (off, the paper's; inf too if `inf_is_off`) or in range: `max_body_contact`
-    a positive number of seconds, `max_drag_share` a share between 0 and 1 (both exclusive)."""
+    a positive number of seconds, `max_drag_share` a share between 0 and 1, both exclusive (the listener also takes
+    1 or more, which never ends a trial), and only on trials of `duration` [s] long enough to measure it."""
     for name, value, high, what in (("max_body_contact", max_body_contact, math.inf, "a positive number of seconds"),
                                     ("max_drag_share", max_drag_share, 1.0, "a share between 0 and 1, e.g. 0.3")):
         if value is None or (inf_is_off and value == math.inf):
             continue
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < high:
             raise ValueError(f"{name} must be {what}, got {value!r:.40} (leave it out for off, the paper's setting)")
+        if name == "max_drag_share" and duration is not None and duration < DRAG_WINDOW:
+            raise ValueError(f"max_drag_share is measured over the last {DRAG_WINDOW:g} s of a trial, which a "
+                             f"{duration:g} s trial never has: give a duration of {DRAG_WINDOW:g} s or more, or leave "
+                             f"the limit out")
 
 
 class TrialFailed(RuntimeError):
@@ -65,7 +71,7 @@ class TrialSpec:
     def __post_init__(self):
         object.__setattr__(self, "genome", tuple(float(g) for g in validate_genome(self.genome)))
         object.__setattr__(self, "duration", check_duration(self.duration))
-        check_selection_limits(self.max_body_contact, self.max_drag_share, inf_is_off=True)
+        check_selection_limits(self.max_body_contact, self.max_drag_share, self.duration, inf_is_off=True)
         for name in ("max_body_contact", "max_drag_share"):  # None (a run's "off") is inf here
             object.__setattr__(self, name, math.inf if getattr(self, name) is None else float(getattr(self, name)))
         check_seed(self.seed)

@@ -165,7 +165,9 @@ class FitnessMonitor:
         self._shutdown = report.shutdown
 
     def _take_drag(self, drag: float, total: float) -> None:
-        """The drag share over the ticks of the last DRAG_WINDOW, once the trial is that long."""
+        """The drag share over the ticks of the last DRAG_WINDOW, once the trial is that long. Running sums: the
+        same operations in the same order in process and through the graph, so the same bits; within rounding
+        (~1e-15 of the window's impulse) of summing the window afresh."""
         window, sums, now = self._window, self._window_sums, self._elapsed
         window.append((now, drag, total))
         sums[0] += drag
@@ -196,8 +198,8 @@ class FitnessMonitor:
             return "body_contact", (f"thorax on the ground for {self._contacts.body_contact_run:.2f} s "
                                     f"without a break (limit {lim.max_body_contact:g} s)")
         if self._drag_share > lim.max_drag_share:
-            return "drag", (f"{self._drag_share:.0%} of the ground's load through the thorax, coxae and femurs over "
-                            f"the last {DRAG_WINDOW:g} s (limit {lim.max_drag_share:.0%})")
+            return "drag", (f"{self._drag_share:.1%} of the ground's load through the thorax, coxae and femurs over "
+                            f"the last {DRAG_WINDOW:g} s (limit {lim.max_drag_share:g})")
         if self._x >= lim.finish_x:
             return "course_end", f"reached x = {self._x:.2f} m"
         if self._elapsed >= lim.duration - 1e-9:

@@ -27,3 +27,17 @@ def check_graph_horizon(horizon: int | None, gait) -> None:
     if gait.closed_loop and horizon != 1:
         raise ValueError(f"--horizon {horizon} does nothing here: the gait is steered (heading_gain {gait.heading_gain:g}), "
                          f"which takes one command per tick; leave --horizon out")
+
+
+_FLAGS = {"population": "--population", "generations": "--generations", "duration": "--duration",
+          "mutation_sigma": "--mutation-sigma", "initial_sigma": "--mutation-sigma", "record_rate": "--record-rate",
+          "max_body_contact": "--max-body-contact", "max_drag_share": "--max-drag-share", "course seed": "--course-seed",
+          "heading_gain": "--heading-gain"}
+
+
+def flagged(text: str) -> str:
+    """`text`, led by the option its first words name (a RunConfig or TrialSpec field), if they name one."""
+    for field, flag in _FLAGS.items():
+        if text.startswith(field + " "):
+            return f"{flag}: {text}"
+    return text

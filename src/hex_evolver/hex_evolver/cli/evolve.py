@@ -12,8 +12,8 @@ from hex_common.contract import check_namespace
 from hex_controller.gait import GenomeError
 from hex_sim.course import CourseError
 
-from hex_evolver.cli import check_graph_horizon
-from hex_evolver.cli.evolve_options import flagged, parse, run_config
+from hex_evolver.cli import check_graph_horizon, flagged
+from hex_evolver.cli.evolve_options import parse, run_config
 from hex_evolver.cli.progress import Progress, duration_text
 from hex_evolver.evolution.run import Run
 from hex_evolver.evolution.runfiles import measured_time, new_run_folder

@@ -44,20 +44,6 @@ def parse(argv):
     return opts
 
 
-_FLAGS = {"population": "--population", "generations": "--generations", "duration": "--duration",
-          "mutation_sigma": "--mutation-sigma", "initial_sigma": "--mutation-sigma", "record_rate": "--record-rate",
-          "max_body_contact": "--max-body-contact", "max_drag_share": "--max-drag-share", "course seed": "--course-seed",
-          "heading_gain": "--heading-gain"}
-
-
-def flagged(text: str) -> str:
-    """`text`, led by the option its first words name (a RunConfig field), if they name one."""
-    for field, flag in _FLAGS.items():
-        if text.startswith(field + " "):
-            return f"{flag}: {text}"
-    return text
-
-
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="hex-evolve", description="hex-evolve (ros2 run hex_evolver evolve): the paper's "
                          "evolution, over worker graphs or in process.")

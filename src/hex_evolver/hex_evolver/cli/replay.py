@@ -137,7 +137,10 @@ def _resimulate(recording, tolerance: float, engine: str | None = None) -> int:
         same = "identical" if tolerance == 0 else f"within {tolerance:g}"
         poses = (f", and so are all {outcome.poses_compared} recorded base poses" if outcome.poses_compared
                  else "; the recording has no poses to compare")
-        print(f"reproduced: the result figures of {recording.path} are {same}{poses}")
+        them = "it" if len(outcome.uncompared) == 1 else "them"
+        older = (f" ({', '.join(outcome.uncompared)}: not in the recording, which predates {them}, so not compared)"
+                 if outcome.uncompared else "")
+        print(f"reproduced: the result figures of {recording.path} are {same}{older}{poses}")
         return 0
     print(f"NOT reproduced: {recording.path} differs in", file=sys.stderr)
     for line in outcome.mismatches:

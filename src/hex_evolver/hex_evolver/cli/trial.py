@@ -15,16 +15,15 @@ from hex_common.timebase import control_period_ns
 from hex_controller.gait import GenomeError
 from hex_controller.conventions import CONVENTIONS, convert
 from hex_controller.genome_io import load_gait
-from hex_listener.fitness import TrialResult
+from hex_listener.fitness import DRAG_WINDOW, TrialResult
 from hex_sim.course import CourseError, load_course
 from hex_sim.dynamics import draw_for
 from hex_sim.world import ENGINES, PhysicsConfig
 
-from hex_evolver.cli import check_applies, check_graph_horizon
+from hex_evolver.cli import check_applies, check_graph_horizon, flagged
 from hex_evolver.recording.metadata import trial_metadata
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import run_inproc
-from hex_evolver.cli.evolve_options import flagged
 from hex_evolver.spec import TrialFailed, TrialSpec, check_selection_limits
 
 
@@ -153,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
         course = load_course(opts.course)
         dynamics = draw_for(opts.randomize, opts.seed, course) if opts.randomize else None
         try:
-            check_selection_limits(opts.max_body_contact, opts.max_drag_share, inf_is_off=True)
+            check_selection_limits(opts.max_body_contact, opts.max_drag_share, opts.duration, inf_is_off=True)
         except ValueError as err:
             raise ValueError(flagged(str(err))) from None
         spec = TrialSpec(genome=tuple(genome), gait=gait, course=opts.course, seed=opts.seed, duration=opts.duration,
@@ -188,10 +187,15 @@ def main(argv: list[str] | None = None) -> int:
               f"fitness {result.fitness:.4f}, stability {result.stability:.3f} "
               f"({result.detail}; {wall:.1f} s wall)\n"
               f"  ground load off the feet {100 * result.non_foot_load_share:.1f} %, thorax on the ground "
-              f"{result.body_contact_time:.2f} s, at most {100 * result.peak_drag_share:.0f} % on the thorax, coxae "
-              f"and femurs over 2 s, hottest servo {result.hottest_servo or '-'} "
+              f"{result.body_contact_time:.2f} s, {_drag(result)}, hottest servo {result.hottest_servo or '-'} "
               f"{result.peak_servo_temperature:.1f} C")
     return 0
+
+
+def _drag(result) -> str:
+    if result.elapsed < DRAG_WINDOW:
+        return f"drag share not measured (under {DRAG_WINDOW:g} s)"
+    return f"at most {100 * result.peak_drag_share:.0f} % on the thorax, coxae and femurs over {DRAG_WINDOW:g} s"
 
 
 if __name__ == "__main__":

@@ -94,8 +94,7 @@ class RunConfig:
         check_engine(self.engine)
         if self.randomize is not None:
             load_profile(self.randomize)
-        check_duration(self.duration, "duration")
-        check_selection_limits(self.max_body_contact, self.max_drag_share)
+        check_selection_limits(self.max_body_contact, self.max_drag_share, check_duration(self.duration, "duration"))
         self.decimation()
 
     def seed_sets(self) -> dict[str, list[int]]:

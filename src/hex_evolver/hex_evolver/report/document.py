@@ -18,7 +18,7 @@ import numpy as np
 from hex_controller.feasibility import feasibility
 from hex_controller.gait import GENES
 from hex_common.robot_model import MODEL_VERSION
-from hex_listener.fitness import TrialLimits
+from hex_listener.fitness import DRAG_WINDOW, TrialLimits
 from hex_sim.course import load_course
 
 from . import analysis as rp
@@ -210,8 +210,9 @@ def _servo_section(run, best, spec, load) -> str:
         "curve: Overload's Alarm Shutdown comes after an unbroken second of it) and its peak temperature "
         "(Overheating at 70 C).", "",
         f"Ground contact: {100 * r.non_foot_load_share:.1f} % of the normal impulse went through links other than the "
-        f"feet; the thorax touched the ground for {r.body_contact_time:.2f} s; over its worst 2 s, "
-        f"{100 * r.peak_drag_share:.0f} % went through the thorax, coxae and femurs (`--max-drag-share`).", "",
+        f"feet; the thorax touched the ground for {r.body_contact_time:.2f} s"
+        + (f"; over its worst {DRAG_WINDOW:g} s, {100 * r.peak_drag_share:.0f} % went through the thorax, coxae and "
+           f"femurs (`--max-drag-share`)." if r.elapsed >= DRAG_WINDOW else "."), "",
         _table(["joint", "peak speed [% of no-load]", "out of range [% of cycle]", "at torque limit [% of trial]",
                 "peak temperature [C]"], rows)])
 

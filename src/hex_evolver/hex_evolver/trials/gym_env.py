@@ -56,21 +56,20 @@ class HexCourse(gym.Env):
 
     def __init__(self, course: str = "paper", engine: str | None = None, duration: float = 90.0,
                  max_body_contact: float | None = None, stability_weight: float | None = None,
-                 max_drag_share: float | None = None,
-                 physics: PhysicsConfig | None = None):
+                 physics: PhysicsConfig | None = None, max_drag_share: float | None = None):
         physics = physics or PhysicsConfig()
         if engine is not None:
             physics = replace(physics, engine=engine)
         duration = check_duration(duration, "duration")  # the trial time limit's one rule (hex_evolver.spec)
+        check_selection_limits(max_body_contact, max_drag_share, duration, inf_is_off=True)  # theirs
         self.course = load_course(course)  # an unknown course: ValueError naming it, before a world is made
-        self.world = make_world(physics=physics)
-        check_selection_limits(max_body_contact, max_drag_share)  # their one rule (hex_evolver.spec)
         limits = dict(duration=float(duration), finish_x=self.course.length,
                       max_body_contact=math.inf if max_body_contact is None else float(max_body_contact),
                       max_drag_share=math.inf if max_drag_share is None else float(max_drag_share))
         if stability_weight is not None:
             limits["stability_weight"] = float(stability_weight)
-        self.limits = TrialLimits(**limits)
+        self.limits = TrialLimits(**limits)  # a bad stability_weight: ValueError, before a world is made
+        self.world = make_world(physics=physics)
         self._period_ns = control_period_ns(physics.control_rate)
         ranges = self.world.model.joint_limits()
         low = np.array([ranges[j][0] for j in JOINT_NAMES])

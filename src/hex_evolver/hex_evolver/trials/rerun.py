@@ -24,6 +24,7 @@ class Resimulation:
     mismatches: list[str]  # empty when the trial reproduced
     poses_compared: int  # recorded base poses checked against the re-run
     engine: str = "pybullet"  # the engine of the re-run
+    uncompared: tuple[str, ...] = ()  # result figures newer than the recording, which it could not have recorded
 
     @property
     def reproduced(self) -> bool:
@@ -48,11 +49,13 @@ def resimulate(recording: Recording, tolerance: float = 0.0, engine: str | None 
             poses[tick] = np.concatenate([state.base_position, state.base_orientation])
 
     rerun = run_inproc(spec, observer=observe)
-    mismatches = compare_results(recorded, rerun, tolerance, recording.result_figures())
+    figures = recording.result_figures()
+    mismatches = compare_results(recorded, rerun, tolerance, figures)
     divergence = first_divergence(recorded_poses, poses, tolerance, spec.physics.control_rate)
     if divergence:
         mismatches.append(divergence)
-    return Resimulation(recorded, rerun, mismatches, len(recorded_poses), spec.physics.engine)
+    return Resimulation(recorded, rerun, mismatches, len(recorded_poses), spec.physics.engine,
+                        tuple(f.name for f in fields(TrialResult) if f.name not in figures))
 
 
 def compare_results(recorded: TrialResult, rerun: TrialResult, tolerance: float = 0.0,

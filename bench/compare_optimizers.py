@@ -56,6 +56,7 @@ from hex_evolver.cli.evolve import main as evolve
 from hex_evolver.evolution.seeds import parse_seed_range, seed_sets
 from hex_evolver.report.transfer import INCLINE_FOOT, incline_counts  # the goal line, defined once
 from hex_evolver.spec import TrialSpec
+from hex_listener.fitness import DRAG_WINDOW
 from hex_evolver.trials.evaluator import Job
 from hex_evolver.trials.inproc import InprocEvaluator
 from hex_controller.genome_io import load_gait
@@ -225,23 +226,30 @@ def ends_table(rows: list[dict], engines: list[str]) -> str:
 def contacts_table(rows: list[dict], engines: list[str]) -> str:
     """What carried the robot in each chosen genome's test walks, per engine: the share of the ground's
     normal impulse through links other than the feet (median over the walks, 10th-90th percentile) and
-    the share of the walk with the thorax on the ground (median). A walk that ended before its first
+    the share of the walk with the thorax on the ground (median), and the walks' peak drag share (the most
+    of the impulse over any 2 s through the thorax, coxae and femurs; median, 10th-90th percentile, over
+    the walks of 2 s or more that recorded it: cached walks from before the figure have none). A walk that
+    ended before its first
     tick (a servo shut down while the robot settled) says nothing and is left out, counted. Only the
     feet should touch: the shipped gaits on flat ground put 0.0-0.1 % off them (README, "Only the feet
     touch"; tested below 2 %)."""
     def carried(results: list[dict]) -> str:
         walks = [t for t in results if t["elapsed"] > 0]
         if not walks:
-            return "- | -"
+            return "- | - | -"
         off = np.array([t["non_foot_load_share"] for t in walks])
         belly = np.array([t["body_contact_time"] / t["elapsed"] for t in walks])
+        drag = np.array([t["peak_drag_share"] for t in walks if "peak_drag_share" in t and t["elapsed"] >= DRAG_WINDOW])
         left = f"; {len(results) - len(walks)} left out" if len(walks) < len(results) else ""
         return (f"{100 * np.median(off):.0f} % ({100 * np.percentile(off, 10):.0f}-{100 * np.percentile(off, 90):.0f}"
-                f"{left}) | {100 * np.median(belly):.0f} %")
+                f"{left}) | {100 * np.median(belly):.0f} % | "
+                + (f"{100 * np.median(drag):.0f} % ({100 * np.percentile(drag, 10):.0f}-{100 * np.percentile(drag, 90):.0f})"
+                   if len(drag) else "-"))
     out = ["| configuration | optimizer seed | "
            + " | ".join(f"{e}: ground impulse off the feet, median (10th-90th percentile) | {e}: thorax on the ground, "
-                        f"median share of the walk" for e in engines) + " |",
-           "|" + "---|" * (2 + 2 * len(engines))]
+                        f"median share of the walk | {e}: peak drag share over 2 s, median (10th-90th percentile)"
+                        for e in engines) + " |",
+           "|" + "---|" * (2 + 3 * len(engines))]
     out += [f"| {r['config']} | {r['seed']} | {' | '.join(carried(r['tests'][e]) for e in engines)} |" for r in _by_config(rows)]
     return "\n".join(out)
 

@@ -6,8 +6,10 @@ GAIT is a shipped gait's name (all_terrain, flat_tripod) or a genome YAML (a run
 Each walk is one deterministic in-process trial (nominal dynamics); the table gives where it
 ended, its heading from the course direction there (+ turned left), the share of
 the walk's normal impulse from the ground through each kind of link (hex_common.contacts:
-foot, thorax, coxa, femur, tibia) and the share of the walk with the thorax down. A trial's
-`non_foot_load_share` is the sum of every column but the foot's. On `flat` only the feet should
+foot, thorax, coxa, femur, tibia), the share of the walk with the thorax down, and the walk's
+`peak_drag_share` (the most of the impulse over any 2 s through the thorax, coxae and femurs:
+what `--max-drag-share` limits). A trial's `non_foot_load_share` is the sum of every column but
+the foot's. On `flat` only the feet should
 touch (the shipped gaits put 0.0-0.1 % elsewhere); on the step field a shin striking a step's
 face is a real contact.
 """
@@ -22,6 +24,7 @@ from hex_common.contacts import LINK_KINDS, ContactTotals
 from hex_controller.gait import GenomeError
 from hex_controller.genome_io import load_gait
 from hex_evolver.spec import TrialSpec
+from hex_listener.fitness import DRAG_WINDOW
 from hex_evolver.trials.inproc import run_inproc
 from hex_sim.course import CourseError, check_seed, load_course
 from hex_sim.world import PhysicsConfig, check_engine
@@ -62,15 +65,16 @@ def main(argv=None) -> int:
         p.error(str(err))
     print(f"`python bench/contact_kinds.py {' '.join(argv if argv is not None else sys.argv[1:])}`\n")
     print("| gait | engine | distance [m] | end | heading at the end [deg] | "
-          + " | ".join(f"{k} [% of the impulse]" for k in LINK_KINDS) + " | thorax down [% of the walk] |")
-    print("|" + "---|" * (6 + len(LINK_KINDS)))
+          + " | ".join(f"{k} [% of the impulse]" for k in LINK_KINDS) + " | thorax down [% of the walk] | peak drag share over 2 s [%] |")
+    print("|" + "---|" * (7 + len(LINK_KINDS)))
     for name, genome, gait in gaits:
         label = _label(name)
         for engine in engines:
             shares, r = walk(genome, gait, opts.course, opts.seed, opts.duration, engine)
             print(f"| {label} | {engine} | {r.distance:.2f} | {r.end_reason} | {math.degrees(r.heading):.1f} | "
                   + " | ".join(f"{100 * v:.1f}" for v in shares.values())
-                  + f" | {100 * r.body_contact_time / r.elapsed if r.elapsed > 0 else 0.0:.1f} |")
+                  + f" | {100 * r.body_contact_time / r.elapsed if r.elapsed > 0 else 0.0:.1f}"
+                  + f" | {f'{100 * r.peak_drag_share:.1f}' if r.elapsed >= DRAG_WINDOW else '-'} |")
     return 0
 
 

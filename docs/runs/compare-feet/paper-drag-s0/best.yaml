@@ -1,0 +1,136 @@
+name: paper-drag-s0 best (generation 2, individual 24)
+result:
+  fitness: 5.866982385527473
+  distance: 6.166322732839977
+  velocity: 0.09428628031865408
+  stability: 0.17951578658990114
+  instability: 0.04570540725114457
+  elapsed: 65.4
+  end_reason: backwards
+  detail: 0.20 m behind its furthest point
+  non_foot_load_share: 0.11339019126650395
+  body_contact_time: 4.891666666666683
+  peak_drag_share: 0.24991545394129544
+  peak_servo_temperature: 54.63374726676288
+  hottest_servo: j_c1_rf
+  heading: 0.8489851885043649
+  progress:
+  - 0.525
+  - 0.8
+  - 1.3
+  - 1.55
+  - 2.0
+  - 2.35
+  - 2.6
+  - 2.9
+  - 3.225
+  - 3.575
+  - 3.9
+  - 4.6
+  - 5.025
+  - 5.275
+  - 5.675
+  - 5.975
+  - 6.35
+  - 6.825
+  - 7.125
+  - 7.675
+  - 8.125
+  - 8.575
+  - 8.85
+  - 9.3
+  - 9.475
+  - 9.9
+  - 10.1
+  - 10.375
+  - 10.75
+  - 12.6
+  - 13.775
+  - 14.1
+  - 14.475
+  - 15.025
+  - 15.475
+  - 15.9
+  - 16.325
+  - 16.575
+  - 16.975
+  - 17.4
+  - 17.65
+  - 18.1
+  - 18.35
+  - 18.75
+  - 19.025
+  - 19.525
+  - 20.9
+  - 25.15
+  - 25.7
+  - 26.2
+  - 26.475
+  - 27.075
+  - 50.05
+  - 50.2
+  - 50.625
+  - 50.9
+  - 51.375
+  - 51.825
+  - 52.125
+  - 52.575
+  - 53.875
+  - 57.05
+  - 63.4
+course: paper
+seed: 0
+course_version: 2
+gait:
+  frequency: 0.8
+  coxa_amplitude: 0.5
+genes:
+  front_femur_period: 1.0
+  front_femur_phase: 6.0
+  front_femur_range: 0.607426751314573
+  front_femur_shift: 0.52
+  front_tibia_period: 2.0
+  front_tibia_phase: 1.96
+  front_tibia_range: 0.35
+  front_tibia_shift: 0.3222636508093395
+  middle_femur_period: 1.0
+  middle_femur_phase: 6.232375660799073
+  middle_femur_range: 0.5895346960232278
+  middle_femur_shift: 0.52
+  middle_tibia_period: 1.0
+  middle_tibia_phase: 1.8733757838560061
+  middle_tibia_range: 0.35
+  middle_tibia_shift: 0.17
+  rear_femur_period: 1.0
+  rear_femur_phase: 6.0
+  rear_femur_range: 0.8976141055839899
+  rear_femur_shift: 0.52
+  rear_tibia_period: 1.0
+  rear_tibia_phase: 1.8127777875587943
+  rear_tibia_range: 0.5276116588409314
+  rear_tibia_shift: 0.17
+genome:
+- 1.0
+- 6.0
+- 0.607426751314573
+- 0.52
+- 2.0
+- 1.96
+- 0.35
+- 0.3222636508093395
+- 1.0
+- 6.232375660799073
+- 0.5895346960232278
+- 0.52
+- 1.0
+- 1.8733757838560061
+- 0.35
+- 0.17
+- 1.0
+- 6.0
+- 0.8976141055839899
+- 0.52
+- 1.0
+- 1.8127777875587943
+- 0.5276116588409314
+- 0.17

@@ -33,8 +33,9 @@ from hex_common.frames import roll_pitch_yaw
 from hex_common.robot_model import JOINT_NAMES
 
 DRAG_WINDOW = 2.0
-"""[s] the trailing window over which `drag_share` is measured: two cycles of the 1 Hz gaits, so a share
-off the feet that one step puts on a step's edge is averaged with the steps around it."""
+"""[s] the trailing window over which the drag share (`peak_drag_share`, `max_drag_share`) is measured: two
+cycles of the 1 Hz gaits, so a share off the feet that one step puts on a step's edge is averaged with the
+steps around it."""
 PROGRESS_STEP = 0.1
 """[m] the spacing of TrialResult.progress: the time each further 10 cm of forward progress was first reached."""
 

@@ -15,7 +15,7 @@ import math
 import re
 import shutil
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 
@@ -53,6 +53,7 @@ class Recording:
     metadata: dict
     messages: list[RecordedMessage]  # in log-time order; equal stamps keep the file's order
     schemas: dict  # type name -> mcap Schema record, for decoding
+    _status: object = field(default=None, init=False, repr=False, compare=False)  # see _final_status
 
     def topics(self) -> dict[str, str]:
         """topic -> message type, in order of first appearance."""
@@ -76,15 +77,20 @@ class Recording:
         """The listener's result as recorded at the end of the trial."""
         from hex_listener.messages import result_from_status
 
-        statuses = self.decoded(RESULT_TOPIC)
-        if not statuses:
-            raise RecordingError(f"{self.path} has no {RESULT_TOPIC} message: it is not a finished trial recording")
-        return result_from_status(statuses[-1])[1]
+        return result_from_status(self._final_status())[1]
 
     def result_figures(self) -> set[str]:
         """The names of the result figures the recording has (one made before a figure existed lacks it)."""
-        statuses = self.decoded(RESULT_TOPIC)
-        return {kv.key for kv in statuses[-1].values} if statuses else set()
+        return {kv.key for kv in self._final_status().values}
+
+    def _final_status(self):
+        """The last listener result message, decoded once (result() and result_figures() both read it)."""
+        if self._status is None:
+            statuses = self.decoded(RESULT_TOPIC)
+            if not statuses:
+                raise RecordingError(f"{self.path} has no {RESULT_TOPIC} message: it is not a finished trial recording")
+            self._status = statuses[-1]
+        return self._status
 
     def spec(self, rerun: bool = True) -> TrialSpec:
         """The trial as it was run, from the metadata (the course from its recorded YAML).
